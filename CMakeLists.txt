@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(demsph VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Coupled DEM-SPH for convex polyhedra (Nassauer, Liedke & Kuna 2016)")
+
+# All dependencies come from Debian packages through find_package: nothing is vendored or downloaded.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DEMSPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(DEMSPH_BUILD_TESTS "Build the verification suite (needs GTest)" ON)
+option(DEMSPH_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+
+# Warnings apply to the project's own targets only (not to Eigen or GTest headers, which are SYSTEM).
+add_library(demsph_warnings INTERFACE)
+target_compile_options(demsph_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(DEMSPH_SANITIZE)
+  target_compile_options(demsph_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=undefined)
+  target_link_options(demsph_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(reference)
+add_subdirectory(kernels)
+
+if(DEMSPH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(verification)
+endif()
+if(DEMSPH_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()
