@@ -18,3 +18,4 @@ endfunction()
 
 add_subdirectory(geometry)
 add_subdirectory(cli)
+add_subdirectory(project)

@@ -1,0 +1,1 @@
+demsph_add_test(readme_commands_test SOURCES readme_commands_test.cpp)

@@ -1,0 +1,56 @@
+// The README's set-up commands and .ci/run stay in step: CI must run exactly what a user is told to run.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+std::vector<std::string> readLines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+/// The first line of the fenced code block that follows `marker` in README.md.
+std::string commandAfter(const std::vector<std::string>& readme, const std::string& marker) {
+  for (std::size_t i = 0; i < readme.size(); ++i) {
+    if (readme[i] != marker) continue;
+    for (std::size_t j = i + 1; j + 1 < readme.size(); ++j)
+      if (readme[j].rfind("```", 0) == 0) return readme[j + 1];
+  }
+  return {};
+}
+
+bool containsLine(const std::vector<std::string>& lines, const std::string& wanted) {
+  for (const std::string& l : lines)
+    if (l == wanted) return true;
+  return false;
+}
+
+const std::string kSource = DEMSPH_SOURCE_DIR;
+
+}  // namespace
+
+TEST(ReadmeCommands, CiRunsCommandTwo) {
+  const auto readme = readLines(kSource + "/README.md");
+  const auto ci = readLines(kSource + "/.ci/run");
+  const std::string command2 = commandAfter(readme, "<!-- command-2 -->");
+  ASSERT_FALSE(command2.empty()) << "README.md has no code block after <!-- command-2 -->";
+  EXPECT_NE(command2.find("ctest"), std::string::npos) << "command 2 must run the suite through ctest";
+  EXPECT_TRUE(containsLine(ci, command2)) << ".ci/run does not contain README command 2 verbatim:\n" << command2;
+}
+
+TEST(ReadmeCommands, CommandOneInstallsBuildsAndRunsTheHeadline) {
+  const auto readme = readLines(kSource + "/README.md");
+  const std::string command1 = commandAfter(readme, "<!-- command-1 -->");
+  ASSERT_FALSE(command1.empty()) << "README.md has no code block after <!-- command-1 -->";
+  // Every Debian package the build's find_package calls need (CMakeLists.txt) is installed by command 1.
+  for (const char* pkg : {"g++", "cmake", "libeigen3-dev", "libboost-dev", "nlohmann-json3-dev", "libgtest-dev",
+                          "libbenchmark-dev"})
+    EXPECT_NE(command1.find(std::string(" ") + pkg), std::string::npos) << "command 1 does not install " << pkg;
+  EXPECT_NE(command1.find("demsph inspect data/cases/"), std::string::npos);
+}
