@@ -1,0 +1,34 @@
+// Reading a case file (docs/case-format.md) into a CaseDef, and building the shapes it defines.
+// Every problem is a CaseError naming the file and the JSON path (see json_reader.hpp for the format).
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cases/case_def.hpp"
+#include "cases/json_reader.hpp"
+#include "geometry/convex_polyhedron.hpp"
+
+namespace demsph::cases {
+
+/// Read and check the case file `file`; shape files it names are read relative to its folder.
+CaseDef readCase(const std::filesystem::path& file);
+
+/// Check an already parsed case document. `fileName` prefixes the messages; `baseDir` is the folder
+/// relative "file" shape paths are resolved against.
+CaseDef parseCase(const nlohmann::json& document, const std::string& fileName,
+                  const std::filesystem::path& baseDir);
+
+/// Read one shape object (the value of a body's "shape", or a shape file's root). `baseDir` resolves a
+/// "file" shape's path; `allowFile` is false inside a shape file (a shape file cannot name another).
+ShapeDef parseShape(const JsonView& shape, const std::filesystem::path& baseDir, bool allowFile = true);
+
+/// The JSON "type" name of a shape.
+const char* shapeTypeName(const ShapeDef& shape);
+
+/// The polyhedron of `shape` in its own frame. A GeometryError (empty, unbounded, flat, ...) becomes a
+/// CaseError "<file>: <path of the shape>: body "<bodyName>": <geometry message>".
+geometry::ConvexPolyhedron buildShape(const ShapeDef& shape, const std::string& bodyName);
+
+}  // namespace demsph::cases

@@ -1,0 +1,100 @@
+#include "cases/inspect_report.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "cases/case_reader.hpp"
+#include "geometry/mass_properties.hpp"
+#include "geometry/overlap.hpp"
+
+namespace demsph::cases {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/// Writes numbers into the report, refusing non-finite ones with a message naming the case and the quantity.
+class FiniteWriter {
+ public:
+  explicit FiniteWriter(const std::string& caseFile) : caseFile_(caseFile) {}
+
+  Json number(double x, const std::string& what) const {
+    if (!std::isfinite(x))
+      throw CaseError(caseFile_ + ": " + what + " is not finite (" + std::to_string(x) + ")");
+    return x;
+  }
+  Json vector(const geometry::Vec3& v, const std::string& what) const {
+    Json out = Json::array();
+    for (int i = 0; i < 3; ++i) out.push_back(number(v[i], what));
+    return out;
+  }
+  Json matrix(const geometry::Mat3& m, const std::string& what) const {
+    Json out = Json::array();
+    for (int r = 0; r < 3; ++r) out.push_back(vector(m.row(r).transpose(), what));
+    return out;
+  }
+
+ private:
+  const std::string& caseFile_;
+};
+
+}  // namespace
+
+nlohmann::ordered_json inspectReport(const CaseDef& def) {
+  const FiniteWriter w(def.file);
+  std::vector<geometry::ConvexPolyhedron> world;
+  world.reserve(def.bodies.size());
+
+  Json bodies = Json::array();
+  for (const BodyDef& body : def.bodies) {
+    const geometry::Pose pose{body.position, body.orientation};
+    const geometry::ConvexPolyhedron shape = buildShape(body.shape, body.name);
+    world.push_back(shape.transformed(pose));
+    // Mass properties in the shape's own frame, then placed: keeps full relative precision for bodies far
+    // from the world origin (a world-frame integration loses eps·|position|/size).
+    geometry::MassProperties mp = geometry::massProperties(shape, body.density);
+    const geometry::Mat3 r = body.orientation.normalized().toRotationMatrix();
+    mp.centroid = pose.toWorld(mp.centroid);
+    mp.inertia = (r * mp.inertia * r.transpose()).eval();
+    const std::string of = "body \"" + body.name + "\": ";
+    Json b;
+    b["name"] = body.name;
+    b["volume"] = w.number(mp.volume, of + "volume");
+    b["area"] = w.number(mp.area, of + "area");
+    b["mass"] = w.number(mp.mass, of + "mass");
+    b["centroid"] = w.vector(mp.centroid, of + "centroid");
+    b["inertia"] = w.matrix(mp.inertia, of + "inertia");
+    b["principal_moments"] = w.vector(mp.principalMoments, of + "principal moments");
+    b["bounding_radius"] = w.number(mp.boundingRadius, of + "bounding radius");
+    b["vertices"] = world.back().vertices().size();
+    b["edges"] = world.back().edges().size();
+    b["faces"] = world.back().faces().size();
+    bodies.push_back(std::move(b));
+  }
+
+  Json contacts = Json::array();
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    for (std::size_t j = i + 1; j < world.size(); ++j) {
+      const geometry::OverlapResult o = geometry::overlap(world[i], world[j]);
+      if (!o.overlapping || !(o.volume > 0.0)) continue;
+      const std::string of = "contact \"" + def.bodies[i].name + "\" and \"" + def.bodies[j].name + "\": ";
+      Json c;
+      c["bodies"] = Json::array({def.bodies[i].name, def.bodies[j].name});
+      c["overlap_volume"] = w.number(o.volume, of + "overlap volume");
+      c["overlap_centroid"] = w.vector(o.centroid, of + "overlap centroid");
+      c["normal"] = w.vector(o.normal, of + "normal");
+      c["depth"] = w.number(o.depth, of + "depth");
+      c["normal_from_faces"] = o.normalFromFaces;
+      contacts.push_back(std::move(c));
+    }
+  }
+
+  Json report;
+  report["case"] = def.name;
+  report["bodies"] = std::move(bodies);
+  report["contacts"] = std::move(contacts);
+  return report;
+}
+
+}  // namespace demsph::cases
