@@ -2,6 +2,7 @@
 #include "geometry/closest_point.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 namespace demsph::geometry {
@@ -39,7 +40,11 @@ SurfacePoint closestPoint(const ConvexPolyhedron& poly, const Vec3& x) {
   const auto& verts = poly.vertices();
   const double eps = kClipRelTol * poly.lengthScale();
   const int nf = static_cast<int>(faces.size());
-  std::vector<double> s(nf);
+  // Signed plane distances; on the stack for the usual grains (no allocation per query).
+  std::array<double, 64> stackBuffer{};
+  std::vector<double> heapBuffer;
+  if (nf > static_cast<int>(stackBuffer.size())) heapBuffer.resize(nf);
+  double* s = nf > static_cast<int>(stackBuffer.size()) ? heapBuffer.data() : stackBuffer.data();
   int imax = 0;
   for (int i = 0; i < nf; ++i) {
     s[i] = faces[i].plane.signedDistance(x);

@@ -8,8 +8,9 @@
 //               the outward normals of A: it points from A into B. The force of A on B is +Fn·n_f and the
 //               force on A is −Fn·n_f. The faces on B's planes sum to exactly −Σ A_i n_i (a closed surface),
 //               so swapping A and B flips n_f.
-//               If no face of the overlap lies on A (B inside A) the sum is zero; n_f is then the unit vector
-//               from A's centroid to B's centroid, or zero if they coincide (flag normalFromFaces = false).
+//               If the overlap's faces all lie on one body (B inside A, or A inside B) the sum is zero; n_f
+//               is then the unit vector from A's centroid to B's centroid, or zero if they coincide (flag
+//               normalFromFaces = false).
 //   depth     d: extent of the overlap along n_f, max_v n_f·v − min_v n_f·v over its vertices [m]. For a
 //               body with a spherical surface of radius R pressed into a plane this is the cap height, and
 //               Vo = π d² (R − d/3).
@@ -29,8 +30,10 @@ struct OverlapResult {
   bool normalFromFaces = true;    ///< false when n_f came from the centroid fallback
 };
 
-/// The intersection polyhedron A ∩ B (faces tagged owner 0 = A, 1 = B), or nullopt if it has no volume.
-/// Early-outs: bounding spheres apart, or a face plane of either body with the other body wholly outside.
+/// The intersection polyhedron A ∩ B (faces tagged owner 0 = A, 1 = B, finalized: merged vertices, edges,
+/// its own volume, centroid and bounding radius), or nullopt if it has no volume. Early-outs: bounding
+/// spheres apart, or a face plane of either body with the other body wholly outside. overlap() skips the
+/// finalize step (it needs only volume, centroid, face areas and vertices).
 std::optional<ConvexPolyhedron> intersection(const ConvexPolyhedron& a, const ConvexPolyhedron& b);
 
 /// Vo, Co, n_f and d of A ∩ B (see the conventions above).

@@ -1,0 +1,15 @@
+# Google Benchmark programs (Debian libbenchmark-dev). Build: cmake --build <dir> --target demsph_bench_geometry
+# Run and keep the numbers: see docs/benchmarks.md.
+add_executable(demsph_bench_geometry geometry_bench.cpp)
+target_link_libraries(demsph_bench_geometry PRIVATE demsph_geometry demsph_warnings benchmark::benchmark)
+set_target_properties(demsph_bench_geometry PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# A smoke run (0.1 s) that proves the program starts and the rarest pair scene can still be drawn; no timing is
+# checked. Label "bench", not "default": `ctest -L default` skips it, a plain `ctest` pays its 0.1 s. add_test is
+# a no-op unless the top level enabled testing.
+add_test(NAME bench_geometry_smoke
+         COMMAND demsph_bench_geometry --benchmark_min_time=0.01
+                 --benchmark_filter=BM_Overlap/overlapping|BM_Overlap/separated_edge_edge|BM_ClosestPoint/outside_gap_10pct)
+# A scene that could not be drawn reports "ERROR OCCURRED" but exits 0: make that (and a stale filter) fail.
+set_tests_properties(bench_geometry_smoke PROPERTIES LABELS bench TIMEOUT 120
+                     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")
