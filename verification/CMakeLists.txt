@@ -13,9 +13,17 @@ function(demsph_add_test name)
   if(NOT labels)
     set(labels default)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests(PROPERTIES LABELS a b) would keep only the first label: set them on the discovered
+  # list in an include file of our own, read after the discovery file.
+  gtest_discover_tests(${name} TEST_LIST ${name}_tests DISCOVERY_TIMEOUT 60)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake
+       "foreach(t IN LISTS ${name}_tests)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels}\")\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
 endfunction()
 
 add_subdirectory(geometry)
 add_subdirectory(cli)
 add_subdirectory(project)
+add_subdirectory(sph)
+add_subdirectory(sph_physics)
+add_subdirectory(run)

@@ -1,14 +1,20 @@
-// demsph: the command-line tool. Verbs: inspect. Exit status: 0 success, 1 an error in the case (message on
-// stderr), 2 a usage error or a case file that does not exist. No exception leaves main.
+// demsph: the command-line tool. Verbs: inspect, run. Exit status: 0 success, 1 an error in the case or in
+// writing the output (message on stderr), 2 a usage error or a case file that does not exist, 3 a run the
+// watchdog stopped as unstable (its last good output is kept). No exception leaves main.
+#include <charconv>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "cases/case_reader.hpp"
 #include "cases/inspect_report.hpp"
+#include "io/number_format.hpp"
+#include "run/run_case.hpp"
 
 #ifndef DEMSPH_VERSION
 #error "DEMSPH_VERSION must be defined by the build (PROJECT_VERSION)"
@@ -21,6 +27,7 @@ namespace {
 constexpr int kOk = 0;
 constexpr int kCaseError = 1;
 constexpr int kUsageError = 2;
+constexpr int kUnstable = 3;
 
 constexpr std::string_view kUsage =
     "Usage: demsph <command> [arguments]\n"
@@ -30,12 +37,18 @@ constexpr std::string_view kUsage =
     "Commands:\n"
     "  inspect CASE.json   read a case and print, as JSON on stdout, each body's volume, area, mass,\n"
     "                      centroid and inertia (world frame) and every overlapping pair of bodies\n"
+    "  run CASE.json --out DIR [--quiet] [--progress-after SECONDS]\n"
+    "                      run a fluid case; write DIR/summary.json, DIR/series.csv and, unless the case\n"
+    "                      turns VTK off, DIR/fluid_NNNNNN.vtp with DIR/fluid.pvd (open it in ParaView).\n"
+    "                      Progress goes to stderr once a run has taken SECONDS of wall time (default 2),\n"
+    "                      at most once a second; --quiet silences it (warnings still show)\n"
     "\n"
     "Options:\n"
     "  -h, --help          print this help and exit\n"
     "  --version           print the version and exit\n"
     "\n"
-    "Exit status: 0 success; 1 an error in the case (message on stderr); 2 a usage error or a missing file.\n"
+    "Exit status: 0 success; 1 an error in the case or in writing the output (message on stderr); 2 a usage\n"
+    "error or a missing file; 3 a run stopped as unstable (summary.json says why; the last good output is kept).\n"
     "The case format is described in docs/case-format.md.\n";
 
 int usageError(const std::string& message) {
@@ -62,6 +75,65 @@ int inspect(const std::vector<std::string>& args) {
   return kOk;
 }
 
+/// The case file argument: exists and is a regular file (else a usage error, exit 2).
+std::optional<int> checkCaseFile(const std::string& arg) {
+  const std::filesystem::path file(arg);
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return usageError(arg + ": no such file");
+  if (!std::filesystem::is_regular_file(file, ec)) return usageError(arg + ": not a regular file");
+  return std::nullopt;
+}
+
+int runVerb(const std::vector<std::string>& args) {
+  std::optional<std::string> caseFile, outDir;
+  run::RunOptions options;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "-h" || a == "--help") {
+      std::cout << kUsage;
+      return kOk;
+    }
+    if (a == "--quiet") {
+      options.quiet = true;
+    } else if (a == "--out" || a == "--progress-after") {
+      if (i + 1 == args.size()) return usageError("run: " + a + " needs a value");
+      const std::string& value = args[++i];
+      if (a == "--out") {
+        if (outDir) return usageError("run: --out given twice");
+        if (value.empty()) return usageError("run: --out needs a folder");
+        outDir = value;
+      } else {
+        double seconds = -1.0;
+        const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), seconds);
+        if (ec != std::errc() || end != value.data() + value.size() || !(seconds >= 0.0) || !std::isfinite(seconds)) {
+          return usageError("run: --progress-after expects a number of seconds >= 0, found '" + value + "'");
+        }
+        options.progressAfter = seconds;
+      }
+    } else if (a.starts_with("-") && a.size() > 1) {
+      return usageError("run: unknown option '" + a + "'");
+    } else {
+      if (caseFile) return usageError("run takes one case file, found '" + *caseFile + "' and '" + a + "'");
+      caseFile = a;
+    }
+  }
+  if (!caseFile) return usageError("run: no case file given");
+  if (!outDir) return usageError("run: --out DIR is required (the folder for summary.json, series.csv, VTK)");
+  if (const auto bad = checkCaseFile(*caseFile)) return *bad;
+  const cases::CaseDef def = cases::readCase(*caseFile);
+  options.outDir = *outDir;
+  const run::RunResult result = run::runCase(def, options);
+  if (result.unstable) {
+    std::cerr << "demsph: unstable: " << result.summary.diagnostic << "\n"
+              << "demsph: stopped at t = " << result.summary.simTime << " s after " << result.summary.steps
+              << " steps; the last good output (" << result.outputs << " output time"
+              << (result.outputs == 1 ? "" : "s") << ") and summary.json (status \"unstable\") are in "
+              << *outDir << '\n';
+    return kUnstable;
+  }
+  return kOk;
+}
+
 int run(const std::vector<std::string>& args) {
   if (args.empty()) return usageError("no command given");
   const std::string& verb = args[0];
@@ -74,6 +146,7 @@ int run(const std::vector<std::string>& args) {
     return kOk;
   }
   if (verb == "inspect") return inspect(std::vector<std::string>(args.begin() + 1, args.end()));
+  if (verb == "run") return runVerb(std::vector<std::string>(args.begin() + 1, args.end()));
   return usageError("unknown command '" + verb + "'");
 }
 
@@ -85,6 +158,9 @@ int main(int argc, char** argv) {
   try {
     return demsph::app::run(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const demsph::cases::CaseError& e) {
+    std::cerr << "demsph: error: " << e.what() << '\n';
+    return demsph::app::kCaseError;
+  } catch (const demsph::io::OutputError& e) {
     std::cerr << "demsph: error: " << e.what() << '\n';
     return demsph::app::kCaseError;
   } catch (const std::exception& e) {

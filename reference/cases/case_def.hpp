@@ -1,17 +1,22 @@
 // The definition of a case as read from its JSON file: plain aggregates with defaults, SI units throughout.
 // The format (every key, unit, default and allowed value) is documented in docs/case-format.md.
 //
-// Meant to grow: later issues add top-level sections (fluid, domain, gravity, time, output, monitors, model)
-// as new members of CaseDef, and per-body sections (velocity, material, motion) as new members of BodyDef,
-// each with its own aggregate and its own key whitelist in case_reader.cpp.
+// Sections: name, description, bodies (rigid bodies and their shapes), model (the variant chosen on each axis
+// of kernels/registry.hpp), fluid, domain, gravity, time, output and monitors. Per-body sections (velocity,
+// material, motion) will be new members of BodyDef, each with its own aggregate and its own key whitelist in
+// case_reader.cpp.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "geometry/types.hpp"
+#include "kernels/registry.hpp"
 
 namespace demsph::cases {
 
@@ -111,11 +116,146 @@ struct BodyDef {
   bool hasDensity = false;              ///< whether the file gave "density"
 };
 
+// ---- model: one variant per axis of kernels/registry.hpp, chosen by its JSON name ------------------------
+
+/// The compile-time variants a case selects. Each member is a registry Choice (a std::variant of mp_identity
+/// tags): `run` turns the four of them into template arguments with one std::visit.
+struct ModelDef {
+  kernels::Choice<kernels::SmoothingKernels> kernel = kernels::byName<kernels::SmoothingKernels>("cubic_spline");
+  kernels::Choice<kernels::EquationsOfState> eos = kernels::byName<kernels::EquationsOfState>("tait");
+  kernels::Choice<kernels::Viscosities> viscosity = kernels::byName<kernels::Viscosities>("morris");
+  kernels::Choice<kernels::Scalars> scalar = kernels::byName<kernels::Scalars>("double");
+};
+
+/// The JSON name of the variant held by a registry Choice ("cubic_spline", "float", ...).
+template <class... Tags>
+std::string_view choiceName(const std::variant<Tags...>& choice) {
+  return std::visit([](auto tag) { return kernels::nameOf<typename decltype(tag)::type>(); }, choice);
+}
+
+// ---- fluid ------------------------------------------------------------------------------------------------
+
+/// Axis index 0, 1, 2 for "x", "y", "z".
+using Axis = int;
+
+/// The equation-of-state constants (TaitEos::Params without ρ0, which is the fluid's density).
+struct EosDef {
+  double B = 0.0;           ///< pressure constant [Pa]; from "B", or ρ0 c²/χ when "sound_speed" c is given
+  double chi = 1.0;         ///< exponent χ [-] (the paper's χ = 1)
+  bool fromSoundSpeed = false;  ///< whether the file gave "sound_speed" rather than "B"
+};
+
+/// Monaghan's artificial viscosity as LIGGGHTS uses it (model viscosity "artificial_liggghts").
+struct ArtificialViscosityDef {
+  double alpha = 0.0;              ///< α [-]
+  double beta = 0.0;               ///< β [-]
+  std::optional<double> etaArt;    ///< η_art [m²]; absent: 0.01 h²
+};
+
+/// The box the fluid lattice fills: particles at lo + (i + ½) l, for every i with lo + (i + 1) l <= hi.
+struct BoxRegion {
+  Vec3 lo = Vec3::Zero();  ///< [m]
+  Vec3 hi = Vec3::Ones();  ///< [m]
+};
+
+struct UniformVelocity {
+  static constexpr const char* kType = "uniform";
+  Vec3 value = Vec3::Zero();  ///< [m/s]
+};
+/// u_component = U sin(2π (x_axis − lo_axis) / λ), lo the domain's lower corner.
+struct ShearWaveVelocity {
+  static constexpr const char* kType = "shear_wave";
+  double amplitude = 0.0;   ///< U [m/s]
+  Axis component = 0;       ///< velocity component set [-]
+  Axis axis = 1;            ///< axis the velocity varies along (≠ component) [-]
+  double wavelength = 0.0;  ///< λ [m] (the reader fills in the domain length along axis when absent)
+};
+/// u_component = rate · (x_axis − origin).
+struct LinearShearVelocity {
+  static constexpr const char* kType = "linear_shear";
+  double rate = 0.0;    ///< shear rate γ̇ [1/s]
+  Axis component = 0;   ///< velocity component set [-]
+  Axis axis = 1;        ///< axis the velocity varies along (≠ component) [-]
+  double origin = 0.0;  ///< coordinate along axis where the velocity is zero [m] (default: domain centre)
+};
+using InitialVelocity = std::variant<UniformVelocity, ShearWaveVelocity, LinearShearVelocity>;
+
+struct FluidDef {
+  double density = 0.0;                 ///< reference density ρ0 [kg/m³]; also the initial density
+  std::optional<double> viscosity;      ///< dynamic viscosity η [Pa s] (model viscosity "morris")
+  EosDef eos;
+  double spacing = 0.0;                 ///< lattice spacing l [m]; mass per particle ρ0 l³
+  double hRatio = 1.5;                  ///< smoothing length h / l [-]
+  std::optional<ArtificialViscosityDef> artificialViscosity;  ///< model viscosity "artificial_liggghts"
+  BoxRegion region;
+  InitialVelocity initialVelocity = UniformVelocity{};  ///< default: at rest
+
+  double h() const { return hRatio * spacing; }  ///< smoothing length [m]
+};
+
+// ---- domain, time, output ---------------------------------------------------------------------------------
+
+struct DomainDef {
+  Vec3 lo = Vec3::Zero();                         ///< [m]
+  Vec3 hi = Vec3::Ones();                         ///< [m]
+  std::array<bool, 3> periodic{false, false, false};  ///< per axis x, y, z
+};
+
+struct TimeDef {
+  double end = 0.0;              ///< simulated time [s]
+  std::optional<double> dt;      ///< fixed time step [s]; absent: automatic
+  double safetyFactor = 1.0;     ///< automatic step = safetyFactor × the stability limit [-]
+  bool allowUnstableDt = false;  ///< a step above 1.25 × the limit at t = 0 only warns
+};
+
+struct OutputDef {
+  double interval = 0.0;  ///< [s] (the reader fills in time.end / 100 when absent)
+  bool vtk = true;        ///< write fluid_NNNNNN.vtp and fluid.pvd
+};
+
+// ---- monitors: one aggregate per JSON "type" --------------------------------------------------------------
+
+struct KineticEnergyMonitor {
+  static constexpr const char* kType = "kinetic_energy";  ///< Σ ½ m |v|² [J]
+};
+struct TotalMomentumMonitor {
+  static constexpr const char* kType = "total_momentum";  ///< Σ m v [kg m/s]
+};
+struct DensityRangeMonitor {
+  static constexpr const char* kType = "density_range";  ///< [min ρ, max ρ] [kg/m³]
+};
+struct MaxMachMonitor {
+  static constexpr const char* kType = "max_mach";  ///< max |v| / c [-]
+};
+/// Mean of one velocity component over each of `bins` equal slabs of the domain along `axis` [m/s].
+struct VelocityProfileMonitor {
+  static constexpr const char* kType = "velocity_profile";
+  Axis axis = 1;       ///< [-]
+  Axis component = 0;  ///< [-]
+  int bins = 10;       ///< [-]
+};
+using MonitorKind = std::variant<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor,
+                                 MaxMachMonitor, VelocityProfileMonitor>;
+
+struct MonitorDef {
+  std::string name;     ///< the key in "monitors": letters, digits, '_'
+  MonitorKind kind;
+  double window = 0.2;  ///< fraction of the run, at its end, that "mean" averages over, in (0, 1] [-]
+  std::string path;     ///< JSON pointer of the monitor (for messages)
+};
+
 struct CaseDef {
   std::string name;             ///< the case's "name" [-]
   std::string description;      ///< the optional "description" text
   std::string file;             ///< the case file's name as given (prefix of error messages)
-  std::vector<BodyDef> bodies;  ///< in file order (contacts name the earlier body A)
+  std::vector<BodyDef> bodies;  ///< in file order (contacts name the earlier body A); empty when absent
+  ModelDef model;
+  std::optional<FluidDef> fluid;    ///< present: `domain` and `time` are too
+  std::optional<DomainDef> domain;
+  Vec3 gravity = Vec3::Zero();      ///< body force per unit mass [m/s²]
+  std::optional<TimeDef> time;
+  OutputDef output;
+  std::vector<MonitorDef> monitors;  ///< in the order of their names (JSON objects are read sorted)
 };
 
 }  // namespace demsph::cases

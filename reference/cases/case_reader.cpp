@@ -1,7 +1,12 @@
 #include "cases/case_reader.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 
@@ -140,6 +145,332 @@ BodyDef parseBody(const JsonView& v, const fs::path& baseDir) {
   return body;
 }
 
+// ---- the sections of a fluid case (docs/case-format.md, "Model" to "Monitors") ----------------------------
+
+constexpr const char* kAxisNames[3] = {"x", "y", "z"};
+
+Axis parseAxis(const JsonView& v) {
+  if (v.json().is_string()) {
+    const std::string name = v.asString();
+    for (Axis k = 0; k < 3; ++k)
+      if (name == kAxisNames[k]) return k;
+  }
+  v.expected("an axis, one of \"x\", \"y\", \"z\"");
+}
+
+std::string formatLength(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
+/// The registry member named by the string at `v`; the error lists the registry's names.
+template <class List>
+kernels::Choice<List> parseChoice(const JsonView& v) {
+  const std::string name = v.asString();
+  try {
+    return kernels::byName<List>(name);
+  } catch (const std::invalid_argument& e) {
+    v.fail(e.what());  // "expected one of "a", "b", found "c""
+  }
+}
+
+ModelDef parseModel(const JsonView& v) {
+  v.checkObject({"kernel", "eos", "viscosity", "scalar"});
+  ModelDef model;
+  if (const auto k = v.find("kernel")) model.kernel = parseChoice<kernels::SmoothingKernels>(*k);
+  if (const auto e = v.find("eos")) model.eos = parseChoice<kernels::EquationsOfState>(*e);
+  if (const auto m = v.find("viscosity")) model.viscosity = parseChoice<kernels::Viscosities>(*m);
+  if (const auto s = v.find("scalar")) model.scalar = parseChoice<kernels::Scalars>(*s);
+  return model;
+}
+
+DomainDef parseDomain(const JsonView& v) {
+  v.checkObject({"box", "periodic"});
+  DomainDef domain;
+  const JsonView box = v.at("box");
+  const std::vector<JsonView> corners = box.items();
+  if (corners.size() != 2) box.expected("a box [[x0,y0,z0],[x1,y1,z1]]");
+  domain.lo = corners[0].asVec3();
+  domain.hi = corners[1].asVec3();
+  for (Axis k = 0; k < 3; ++k) {
+    if (!(domain.hi[k] > domain.lo[k])) {
+      box.fail(std::string("expected a box [[x0,y0,z0],[x1,y1,z1]] with x1 > x0, y1 > y0, z1 > z0, found ") +
+               describeJson(box.json()) + " (empty along " + kAxisNames[k] + ")");
+    }
+  }
+  if (const auto p = v.find("periodic")) {
+    for (const JsonView& a : p->items()) {
+      const Axis k = parseAxis(a);
+      if (domain.periodic[k]) a.fail(std::string("axis \"") + kAxisNames[k] + "\" is listed twice");
+      domain.periodic[k] = true;
+    }
+  }
+  return domain;
+}
+
+TimeDef parseTime(const JsonView& v) {
+  v.checkObject({"end", "dt", "safety_factor", "allow_unstable_dt"});
+  TimeDef time;
+  time.end = v.requirePositive("end");
+  if (const auto dt = v.find("dt")) time.dt = dt->asPositive();
+  if (const auto s = v.find("safety_factor")) {
+    if (time.dt) s->fail("\"safety_factor\" scales the automatic step only; give it or \"dt\", not both");
+    time.safetyFactor = s->asPositive();
+  }
+  time.allowUnstableDt = v.optionalBool("allow_unstable_dt", false);
+  return time;
+}
+
+OutputDef parseOutput(const JsonView& v, double end) {
+  v.checkObject({"interval", "vtk"});
+  OutputDef output;
+  output.interval = v.optionalPositive("interval", end / 100.0);
+  output.vtk = v.optionalBool("vtk", true);
+  return output;
+}
+
+EosDef parseEos(const JsonView& v, double rho0) {
+  v.checkObject({"B", "sound_speed", "chi"});
+  EosDef eos;
+  eos.chi = v.optionalPositive("chi", 1.0);
+  const auto b = v.find("B");
+  const auto c = v.find("sound_speed");
+  if (b.has_value() == c.has_value()) {
+    v.fail(std::string("expected exactly one of \"B\" [Pa] or \"sound_speed\" [m/s], found ") +
+           (b ? "both" : "neither"));
+  }
+  if (b) {
+    eos.B = b->asPositive();
+  } else {
+    const double speed = c->asPositive();
+    eos.B = rho0 * speed * speed / eos.chi;  // c² = χ B / ρ0 (Eq. 17)
+    eos.fromSoundSpeed = true;
+  }
+  return eos;
+}
+
+ArtificialViscosityDef parseArtificialViscosity(const JsonView& v) {
+  v.checkObject({"alpha", "beta", "eta_art"});
+  ArtificialViscosityDef av;
+  auto nonNegative = [&](std::string_view key, double fallback) {
+    const auto x = v.find(key);
+    if (!x) return fallback;
+    const double value = x->asDouble();
+    if (!(value >= 0.0)) x->expected("a number >= 0");
+    return value;
+  };
+  if (!v.has("alpha")) v.at("alpha");  // "missing (required key)"
+  av.alpha = nonNegative("alpha", 0.0);
+  av.beta = nonNegative("beta", 0.0);
+  if (v.has("eta_art")) av.etaArt = v.requirePositive("eta_art");
+  return av;
+}
+
+BoxRegion parseRegion(const JsonView& v) {
+  v.checkObject({"box"});
+  const JsonView box = v.at("box");
+  const std::vector<JsonView> corners = box.items();
+  if (corners.size() != 2) box.expected("a box [[x0,y0,z0],[x1,y1,z1]]");
+  BoxRegion region{corners[0].asVec3(), corners[1].asVec3()};
+  for (Axis k = 0; k < 3; ++k) {
+    if (!(region.hi[k] > region.lo[k])) {
+      box.fail(std::string("expected a box [[x0,y0,z0],[x1,y1,z1]] with x1 > x0, y1 > y0, z1 > z0, found ") +
+               describeJson(box.json()) + " (empty along " + kAxisNames[k] + ")");
+    }
+  }
+  return region;
+}
+
+/// "component" and "axis" of a shear profile: both required, and different.
+std::pair<Axis, Axis> parseComponentAndAxis(const JsonView& v) {
+  const Axis component = parseAxis(v.at("component"));
+  const JsonView axisView = v.at("axis");
+  const Axis axis = parseAxis(axisView);
+  if (axis == component) {
+    axisView.fail(std::string("expected an axis other than the component \"") + kAxisNames[component] +
+                  "\" (the velocity varies across the flow), found " + describeJson(axisView.json()));
+  }
+  return {component, axis};
+}
+
+InitialVelocity parseInitialVelocity(const JsonView& v, const DomainDef& domain) {
+  if (!v.json().is_object()) v.expected("an initial velocity object {\"type\": ..., ...}");
+  const JsonView typeView = v.at("type");
+  const std::string type = typeView.asString();
+  if (type == UniformVelocity::kType) {
+    v.checkObject({"type", "value"});
+    return UniformVelocity{v.requireVec3("value")};
+  }
+  if (type == ShearWaveVelocity::kType) {
+    v.checkObject({"type", "amplitude", "component", "axis", "wavelength"});
+    ShearWaveVelocity wave;
+    wave.amplitude = v.requireDouble("amplitude");
+    std::tie(wave.component, wave.axis) = parseComponentAndAxis(v);
+    wave.wavelength = v.optionalPositive("wavelength", domain.hi[wave.axis] - domain.lo[wave.axis]);
+    return wave;
+  }
+  if (type == LinearShearVelocity::kType) {
+    v.checkObject({"type", "rate", "component", "axis", "origin"});
+    LinearShearVelocity shear;
+    shear.rate = v.requireDouble("rate");
+    std::tie(shear.component, shear.axis) = parseComponentAndAxis(v);
+    shear.origin = v.optionalDouble("origin", 0.5 * (domain.lo[shear.axis] + domain.hi[shear.axis]));
+    return shear;
+  }
+  typeView.expected(std::string("an initial velocity type, one of \"") + UniformVelocity::kType + "\", \"" +
+                    ShearWaveVelocity::kType + "\", \"" + LinearShearVelocity::kType + "\"");
+}
+
+std::string describeBox(const Vec3& lo, const Vec3& hi) {
+  std::ostringstream out;
+  out << "[[" << lo[0] << ',' << lo[1] << ',' << lo[2] << "],[" << hi[0] << ',' << hi[1] << ',' << hi[2] << "]]";
+  return out.str();
+}
+
+/// The lattice of the region and the domain agree: the region fits the domain, holds at least one layer
+/// along each axis, and along a periodic axis that it spans it is a whole number of spacings; a periodic
+/// axis is at least 3 kernel supports long (the periodic cell list's minimum).
+void checkFluidFitsDomain(const FluidDef& fluid, const DomainDef& domain, const ModelDef& model,
+                          const JsonView& fluidView, const JsonView& domainView) {
+  const JsonView regionBox = fluidView.at("region").at("box");
+  const double l = fluid.spacing;
+  for (Axis k = 0; k < 3; ++k) {
+    const double length = domain.hi[k] - domain.lo[k];
+    const double tol = 1e-9 * length;
+    const char* axis = kAxisNames[k];
+    if (fluid.region.lo[k] < domain.lo[k] - tol || fluid.region.hi[k] > domain.hi[k] + tol) {
+      regionBox.fail("the fluid region " + describeBox(fluid.region.lo, fluid.region.hi) +
+                     " does not fit the domain " + describeBox(domain.lo, domain.hi) + " along " + axis);
+    }
+    const double layers = (fluid.region.hi[k] - fluid.region.lo[k]) / l;
+    if (layers < 1.0 - 1e-6) {
+      regionBox.fail(std::string("the fluid region is thinner than one spacing along ") + axis + " (" +
+                     formatLength(fluid.region.hi[k] - fluid.region.lo[k]) + " m < l = " + formatLength(l) +
+                     " m): it holds no particle");
+    }
+    if (!domain.periodic[k]) continue;
+    const bool spans = std::abs(fluid.region.lo[k] - domain.lo[k]) <= tol &&
+                       std::abs(fluid.region.hi[k] - domain.hi[k]) <= tol;
+    const double ratio = length / l;
+    if (spans && std::abs(ratio - std::round(ratio)) > 1e-6 * std::max(1.0, ratio)) {
+      const double n0 = std::max(1.0, std::floor(ratio)), n1 = std::ceil(ratio);
+      fluidView.at("spacing").fail(
+          std::string("along the periodic axis ") + axis + " the fluid fills the domain, whose length " +
+          formatLength(length) + " m is " + formatLength(ratio) + " spacings: a periodic lattice needs a whole " +
+          "number (e.g. spacing " + formatLength(length / n0) + " or " + formatLength(length / n1) +
+          " m), otherwise the layers across the periodic boundary are too close or too far apart");
+    }
+    const double support = std::visit([](auto tag) { return decltype(tag)::type::support; }, model.kernel);
+    const double cutoff = support * fluid.h();
+    // The cell count exactly as sph::CellList::build computes it (cutoff in the solver's scalar type), so a
+    // box of 3 cutoffs that round-off makes 2.9999 cells is caught here and not deep in the run.
+    const double cells = std::visit(
+        [&](auto tag) {
+          using Real = typename decltype(tag)::type;
+          return std::floor(length / static_cast<double>(Real(cutoff)));
+        },
+        model.scalar);
+    if (cells < 3.0) {
+      domainView.at("box").fail(std::string("along the periodic axis ") + axis + " the domain is " +
+                                formatLength(length) + " m long, shorter than 3 kernel supports (3 × " +
+                                formatLength(support) + " h = " + formatLength(3.0 * cutoff) +
+                                " m, in whole cells of at least one cutoff) that the periodic neighbour search needs; make the box longer or h smaller");
+    }
+  }
+}
+
+FluidDef parseFluid(const JsonView& v, const ModelDef& model, const DomainDef& domain) {
+  v.checkObject({"density", "viscosity", "eos", "spacing", "h_ratio", "artificial_viscosity", "region",
+                 "initial_velocity"});
+  FluidDef fluid;
+  fluid.density = v.requirePositive("density");
+  const std::string_view viscosityModel = choiceName(model.viscosity);
+  const bool morris = viscosityModel == kernels::MorrisViscosity::name;
+  if (const auto eta = v.find("viscosity")) {
+    if (!morris) {
+      eta->fail("\"viscosity\" (η) is read by the model viscosity \"morris\" only; with \"" +
+                std::string(viscosityModel) + "\" give \"artificial_viscosity\" instead");
+    }
+    const double x = eta->asDouble();
+    if (!(x >= 0.0)) eta->expected("a dynamic viscosity >= 0 [Pa s]");
+    fluid.viscosity = x;
+  } else if (morris) {
+    throw CaseError(v.where() + "/viscosity: missing (required key for the model viscosity \"morris\")");
+  }
+  fluid.eos = parseEos(v.at("eos"), fluid.density);
+  fluid.spacing = v.requirePositive("spacing");
+  fluid.hRatio = v.optionalPositive("h_ratio", 1.5);
+  const bool artificial = viscosityModel == kernels::ArtificialViscosityLiggghts::name;
+  if (const auto av = v.find("artificial_viscosity")) {
+    if (!artificial) {
+      av->fail("\"artificial_viscosity\" is read by the model viscosity \"artificial_liggghts\" only; the "
+               "model viscosity is \"" + std::string(viscosityModel) + "\"");
+    }
+    fluid.artificialViscosity = parseArtificialViscosity(*av);
+  } else if (artificial) {
+    throw CaseError(v.where() +
+                    "/artificial_viscosity: missing (required key for the model viscosity \"artificial_liggghts\")");
+  }
+  fluid.region = parseRegion(v.at("region"));
+  if (const auto iv = v.find("initial_velocity")) fluid.initialVelocity = parseInitialVelocity(*iv, domain);
+  return fluid;
+}
+
+MonitorDef parseMonitor(const std::string& name, const JsonView& v) {
+  if (!v.json().is_object()) v.expected("a monitor object {\"type\": ..., ...}");
+  const JsonView typeView = v.at("type");
+  const std::string type = typeView.asString();
+  MonitorDef monitor;
+  monitor.name = name;
+  monitor.path = v.path();
+  if (type == VelocityProfileMonitor::kType) {
+    v.checkObject({"type", "window", "axis", "component", "bins"});
+    monitor.kind = VelocityProfileMonitor{parseAxis(v.at("axis")), parseAxis(v.at("component")),
+                                          v.requireInt("bins", 1, 100000)};
+  } else {
+    v.checkObject({"type", "window"});
+    if (type == KineticEnergyMonitor::kType) {
+      monitor.kind = KineticEnergyMonitor{};
+    } else if (type == TotalMomentumMonitor::kType) {
+      monitor.kind = TotalMomentumMonitor{};
+    } else if (type == DensityRangeMonitor::kType) {
+      monitor.kind = DensityRangeMonitor{};
+    } else if (type == MaxMachMonitor::kType) {
+      monitor.kind = MaxMachMonitor{};
+    } else {
+      typeView.expected(std::string("a monitor type, one of \"") + KineticEnergyMonitor::kType + "\", \"" +
+                        TotalMomentumMonitor::kType + "\", \"" + DensityRangeMonitor::kType + "\", \"" +
+                        MaxMachMonitor::kType + "\", \"" + VelocityProfileMonitor::kType + "\"");
+    }
+  }
+  if (const auto w = v.find("window")) {
+    monitor.window = w->asDouble();
+    if (!(monitor.window > 0.0 && monitor.window <= 1.0)) w->expected("a fraction of the run in (0, 1]");
+  }
+  return monitor;
+}
+
+std::vector<MonitorDef> parseMonitors(const JsonView& v) {
+  if (!v.json().is_object()) v.expected("an object of monitors {NAME: {\"type\": ...}, ...}");
+  std::vector<MonitorDef> monitors;
+  std::map<std::string, std::string> columnOwner{{"time", "the time column"}};
+  for (const auto& [name, value] : v.json().items()) {
+    const JsonView m(value, v.file(), v.path() + "/" + escapePointerToken(name));
+    const bool valid = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+      return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+    });
+    if (!valid) m.fail("a monitor name (a series.csv column) must be letters, digits and '_', found \"" + name + "\"");
+    MonitorDef monitor = parseMonitor(name, m);
+    for (const std::string& column : monitorColumns(monitor)) {
+      const auto [it, inserted] = columnOwner.emplace(column, m.path());
+      if (!inserted) m.fail("its series.csv column \"" + column + "\" is already " + it->second);
+    }
+    monitors.push_back(std::move(monitor));
+  }
+  return monitors;
+}
+
 // ---- building ---------------------------------------------------------------------------------------------
 
 using geometry::ConvexPolyhedron;
@@ -231,21 +562,74 @@ geometry::ConvexPolyhedron buildShape(const ShapeDef& shape, const std::string& 
 
 CaseDef parseCase(const nlohmann::json& document, const std::string& fileName, const fs::path& baseDir) {
   const JsonView root(document, fileName);
-  root.checkObject({"name", "description", "bodies"});
+  root.checkObject({"name", "description", "bodies", "model", "fluid", "domain", "gravity", "time", "output",
+                    "monitors"});
   CaseDef def;
   def.file = fileName;
   def.name = root.at("name").asNonEmptyString();
   def.description = root.optionalString("description", "");
   std::map<std::string, std::string> firstPath;  // body name → path of the body that has it
-  for (const JsonView& b : root.requireArray("bodies")) {
-    BodyDef body = parseBody(b, baseDir);
-    const auto [it, inserted] = firstPath.emplace(body.name, b.path());
-    if (!inserted) {
-      b.at("name").fail("duplicate body name \"" + body.name + "\" (already the name of " + it->second + ")");
+  if (const auto bodies = root.find("bodies")) {
+    for (const JsonView& b : bodies->items()) {
+      BodyDef body = parseBody(b, baseDir);
+      const auto [it, inserted] = firstPath.emplace(body.name, b.path());
+      if (!inserted) {
+        b.at("name").fail("duplicate body name \"" + body.name + "\" (already the name of " + it->second + ")");
+      }
+      def.bodies.push_back(std::move(body));
     }
-    def.bodies.push_back(std::move(body));
+  }
+
+  if (const auto m = root.find("model")) def.model = parseModel(*m);
+  def.gravity = root.optionalVec3("gravity", Vec3::Zero());
+  const auto fluidView = root.find("fluid");
+  auto requiredWithFluid = [&](std::string_view key) {
+    if (fluidView && !root.has(key)) {
+      throw CaseError(fileName + ": /" + std::string(key) + ": missing (required key when the case has a \"fluid\")");
+    }
+  };
+  requiredWithFluid("domain");
+  requiredWithFluid("time");
+  if (const auto d = root.find("domain")) def.domain = parseDomain(*d);
+  if (const auto t = root.find("time")) def.time = parseTime(*t);
+  if (const auto o = root.find("output")) {
+    if (!def.time) o->fail("\"output\" needs a \"time\" section (its interval defaults to time.end / 100)");
+    def.output = parseOutput(*o, def.time->end);
+  } else if (def.time) {
+    def.output.interval = def.time->end / 100.0;
+  }
+  if (fluidView) {
+    def.fluid = parseFluid(*fluidView, def.model, *def.domain);
+    checkFluidFitsDomain(*def.fluid, *def.domain, def.model, *fluidView, *root.find("domain"));
+  }
+  if (const auto mon = root.find("monitors")) {
+    if (!def.fluid) mon->fail("the monitors measure the fluid, and this case has no \"fluid\"");
+    def.monitors = parseMonitors(*mon);
   }
   return def;
+}
+
+std::vector<std::string> monitorColumns(const MonitorDef& monitor) {
+  const std::string& n = monitor.name;
+  return std::visit(
+      [&]<class Kind>(const Kind& kind) -> std::vector<std::string> {
+        if constexpr (std::is_same_v<Kind, TotalMomentumMonitor>) {
+          return {n + "_x", n + "_y", n + "_z"};
+        } else if constexpr (std::is_same_v<Kind, DensityRangeMonitor>) {
+          return {n + "_min", n + "_max"};
+        } else if constexpr (std::is_same_v<Kind, VelocityProfileMonitor>) {
+          std::vector<std::string> columns;
+          for (int i = 0; i < kind.bins; ++i) columns.push_back(n + "_" + std::to_string(i));
+          return columns;
+        } else {
+          return {n};
+        }
+      },
+      monitor.kind);
+}
+
+const char* axisName(Axis axis) {
+  return kAxisNames[axis];
 }
 
 CaseDef readCase(const fs::path& file) {

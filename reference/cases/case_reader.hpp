@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "cases/case_def.hpp"
 #include "cases/json_reader.hpp"
@@ -26,6 +27,13 @@ ShapeDef parseShape(const JsonView& shape, const std::filesystem::path& baseDir,
 
 /// The JSON "type" name of a shape.
 const char* shapeTypeName(const ShapeDef& shape);
+
+/// The CSV column names of a monitor, one per component: "<name>" for a scalar, "<name>_x" … for a vector,
+/// "<name>_min", "<name>_max" for a density range, "<name>_0" … "<name>_<bins−1>" for a velocity profile.
+std::vector<std::string> monitorColumns(const MonitorDef& monitor);
+
+/// "x", "y" or "z".
+const char* axisName(Axis axis);
 
 /// The polyhedron of `shape` in its own frame. A GeometryError (empty, unbounded, flat, ...) becomes a
 /// CaseError "<file>: <path of the shape>: body "<bodyName>": <geometry message>".

@@ -135,8 +135,8 @@ TEST(CaseErrors, UnknownKeyNamesItsPathAndTheAllowedKeys) {
 TEST(CaseErrors, UnknownTopLevelSectionListsTheSectionsOfThisVersion) {
   EXPECT_TRUE(contains(
       badCase("unknown_section.json"),
-      "unknown_section.json: /gravity: unknown key; allowed keys here are \"name\", \"description\", "
-      "\"bodies\""));
+      "unknown_section.json: /thermal: unknown key; allowed keys here are \"name\", \"description\", "
+      "\"bodies\", \"model\", \"fluid\", \"domain\", \"gravity\", \"time\", \"output\", \"monitors\""));
 }
 
 TEST(CaseErrors, WrongTypeSaysWhatWasExpected) {

@@ -1,0 +1,170 @@
+// Benchmarks of the SPH fluid solver (reference/sph; Nassauer, Liedke & Kuna, Comp. Part. Mech. 2016,
+// doi 10.1007/s40571-015-0097-9, §3): FluidSolver::step on a periodic box of PEG300 (ρ0 = 1130 kg/m³,
+// η = 0.09 Pa s, B = 1e7 Pa, χ = 1) at h = 1.5 l, for every smoothing kernel of the registry and both scalar
+// types, from 10³ to ~10⁵ particles. The scene (verification/sph_physics/sph_scenes.hpp, shared with the
+// tests): a lattice jittered by ±0.05 l, random velocities of ±1 m/s on a uniform drift of 5 m/s (Mach 0.05)
+// along x, so that particles keep moving relative to the Verlet list (which is rebuilt when one has moved by
+// skin/2; the drift sets how often) while the random part decays.
+//
+// Counters: particle_steps/s and pairs/s (rates over CPU time: the pairs closer than the cutoff, each
+// evaluated once per step), pairs/particle, list_builds/step, solver_bytes/particle (the capacities of the
+// solver's arrays) and peak_rss_bytes/particle (the growth of the process's peak resident set, VmHWM of
+// /proc/self/status, reset through /proc/self/clear_refs before each scene, over the particles). Measure with
+// --benchmark_min_time=2: even the largest scene (~70 ms a step) then takes ~30 steps, so that the list
+// rebuilds (one per ~14 steps at this drift) are in the average. What is measured, and how to read it:
+// docs/sph-validation-draft.md.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include "kernels/registry.hpp"
+#include "sph/fluid_solver.hpp"
+#include "sph_physics/sph_scenes.hpp"
+
+namespace demsph::benchmarks {
+namespace {
+
+namespace v = demsph::verification;
+
+constexpr double kSpacing = 1e-6;  // lattice spacing l [m]
+constexpr double kJitter = 0.05;   // lattice jitter [l]
+constexpr double kRandom = 1.0;    // random velocity per component [m/s]
+constexpr double kDrift = 5.0;     // uniform drift along x [m/s]
+constexpr double kDtFactor = 0.9;  // dt = 0.9 × the smallest limit
+
+/// A value of /proc/self/status in kB (VmHWM, VmRSS), or −1 where unavailable.
+long statusKiB(const char* key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const std::size_t n = std::strlen(key);
+  while (std::getline(in, line))
+    if (line.compare(0, n, key) == 0 && line.size() > n && line[n] == ':')
+      return std::stol(line.substr(n + 1));
+  return -1;
+}
+/// Reset the peak resident set to the current one (Linux >= 4.0: "5" to /proc/self/clear_refs).
+void resetPeakRss() {
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+}
+
+template <class Kernel, class Viscosity, class Real>
+using Solver = sph::FluidSolver<Kernel, kernels::TaitEos, Viscosity, Real>;
+
+template <class Kernel, class Real>
+sph::FluidState<Real> scene(int sites) {
+  sph::FluidState<Real> s =
+      v::latticeState<Real>(sites, sites, sites, kSpacing, v::PaperFluid::rho0, kJitter, 1);
+  v::Sampler rnd(2);
+  for (auto& vi : s.v)
+    vi = sph::Vec3T<Real>(Real(kDrift + kRandom * rnd.symmetric()), Real(kRandom * rnd.symmetric()),
+                          Real(kRandom * rnd.symmetric()));
+  return s;
+}
+
+/// FluidSolver::step with the Morris viscosity (the paper's) on sites³ particles; search: the pair path.
+template <class Kernel, class Real>
+void stepBenchmark(benchmark::State& state, sph::PairSearch search) {
+  const int sites = static_cast<int>(state.range(0));
+  resetPeakRss();
+  const long rss0 = statusKiB("VmRSS");
+  auto solver = Solver<Kernel, kernels::MorrisViscosity, Real>(
+      v::PaperFluid::params(kSpacing), {v::PaperFluid::eta}, v::periodicBox(sites, sites, sites, kSpacing),
+      scene<Kernel, Real>(sites));
+  solver.setPairSearch(search);
+  solver.computeRates();
+  const double dt = kDtFactor * solver.limits().min();
+  const std::size_t n = solver.state().size();
+  const std::size_t builds0 = solver.listBuilds();
+  double pairs = 0;
+  for (auto _ : state) {
+    solver.step(dt);
+    pairs += double(solver.pairCount());
+    benchmark::DoNotOptimize(solver.state().a.data());
+  }
+  const double steps = double(state.iterations());
+  state.counters["particles"] = double(n);
+  state.counters["particle_steps/s"] = benchmark::Counter(double(n) * steps, benchmark::Counter::kIsRate);
+  state.counters["pairs/s"] = benchmark::Counter(pairs, benchmark::Counter::kIsRate);
+  state.counters["pairs/particle"] = pairs / steps / double(n);
+  state.counters["list_builds/step"] = double(solver.listBuilds() - builds0) / steps;
+  state.counters["solver_bytes/particle"] = double(solver.memoryBytes()) / double(n);
+  const long hwm = statusKiB("VmHWM");
+  if (hwm >= 0 && rss0 >= 0)
+    state.counters["peak_rss_bytes/particle"] = 1024.0 * double(hwm - rss0) / double(n);
+  state.SetLabel(std::string(kernels::nameOf<Kernel>()) + "/" + std::string(kernels::nameOf<Real>()));
+}
+
+template <class Kernel, class Real>
+void BM_FluidStep(benchmark::State& state) {
+  stepBenchmark<Kernel, Real>(state, sph::PairSearch::verletList);
+}
+/// The reference path (the straightforward loop over CellList::forEachPair), for the speed-up.
+template <class Kernel, class Real>
+void BM_FluidStepReference(benchmark::State& state) {
+  stepBenchmark<Kernel, Real>(state, sph::PairSearch::cellList);
+}
+
+/// Accuracy against cost on the tests' shear wave (verification/sph_physics/shear_wave_test.cpp): one
+/// iteration is a whole run, from the initial state to ν k² t = 1, at `perWavelength` particles per
+/// wavelength; counter `error` is the amplitude error against the continuum exp(−ν k² t).
+template <class Kernel, class Real>
+void BM_ShearWaveDecay(benchmark::State& state) {
+  const int perWavelength = static_cast<int>(state.range(0));
+  v::ShearWaveResult r;
+  double particleSteps = 0;
+  for (auto _ : state) {
+    r = v::shearWave<Kernel, Real>(perWavelength);
+    particleSteps += double(r.particles) * r.steps;
+  }
+  state.counters["error"] = r.error();
+  state.counters["particles"] = double(r.particles);
+  state.counters["steps"] = r.steps;
+  state.counters["particle_steps/s"] = benchmark::Counter(particleSteps, benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(kernels::nameOf<Kernel>()) + "/" + std::string(kernels::nameOf<Real>()));
+}
+
+/// sites³ for ~10³ … ~10⁵ particles; the quintic spline (support 3h) needs >= 14 sites across the box.
+void sizes(benchmark::internal::Benchmark* b) {
+  for (int sites : {10, 16, 22, 32, 47}) b->Arg(sites);
+  b->Unit(benchmark::kMillisecond);
+}
+void sizesQuintic(benchmark::internal::Benchmark* b) {
+  for (int sites : {14, 22, 32, 47}) b->Arg(sites);
+  b->Unit(benchmark::kMillisecond);
+}
+
+// One line per member of the registries (kernels/registry.hpp: SmoothingKernels × Scalars).
+BENCHMARK_TEMPLATE(BM_FluidStep, kernels::CubicSpline, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(BM_FluidStep, kernels::QuinticSpline, double)->Apply(sizesQuintic);
+BENCHMARK_TEMPLATE(BM_FluidStep, kernels::WendlandC2, double)->Apply(sizes);
+BENCHMARK_TEMPLATE(BM_FluidStep, kernels::CubicSpline, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(BM_FluidStep, kernels::QuinticSpline, float)->Apply(sizesQuintic);
+BENCHMARK_TEMPLATE(BM_FluidStep, kernels::WendlandC2, float)->Apply(sizes);
+BENCHMARK_TEMPLATE(BM_ShearWaveDecay, kernels::CubicSpline, double)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(40)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ShearWaveDecay, kernels::QuinticSpline, double)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(40)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ShearWaveDecay, kernels::WendlandC2, double)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(40)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_FluidStepReference, kernels::CubicSpline, double)
+    ->Arg(10)
+    ->Arg(22)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace demsph::benchmarks
+
+BENCHMARK_MAIN();

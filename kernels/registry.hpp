@@ -1,0 +1,79 @@
+// One registry per axis of variation: a Boost.Mp11 type list plus the JSON names of its members (each type's
+// static `name`). The same lists feed the typed tests, the benchmarks and the runtime bridge: a JSON name
+// becomes a std::variant of mp_identity tags (byName), std::visit turns it into a template argument once,
+// outside any loop.
+#pragma once
+
+#include <boost/mp11.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "kernels/eos/linear.hpp"
+#include "kernels/eos/tait.hpp"
+#include "kernels/smoothing/cubic_spline.hpp"
+#include "kernels/smoothing/quintic_spline.hpp"
+#include "kernels/smoothing/wendland_c2.hpp"
+#include "kernels/viscosity/artificial_liggghts.hpp"
+#include "kernels/viscosity/morris.hpp"
+
+namespace demsph::kernels {
+
+namespace mp = boost::mp11;
+
+using SmoothingKernels = mp::mp_list<CubicSpline, QuinticSpline, WendlandC2>;
+using EquationsOfState = mp::mp_list<TaitEos, LinearEos>;
+using Viscosities = mp::mp_list<MorrisViscosity, ArtificialViscosityLiggghts>;
+
+/// Scalar types, named like the other variants.
+template <class T>
+struct ScalarName;
+template <>
+struct ScalarName<double> {
+  static constexpr std::string_view name = "double";
+};
+template <>
+struct ScalarName<float> {
+  static constexpr std::string_view name = "float";
+};
+using Scalars = mp::mp_list<double, float>;
+
+template <class T>
+constexpr std::string_view nameOf() {
+  if constexpr (requires { T::name; })
+    return T::name;
+  else
+    return ScalarName<T>::name;
+}
+
+/// JSON names of an axis, in registry order.
+template <class List>
+std::vector<std::string_view> names() {
+  std::vector<std::string_view> out;
+  mp::mp_for_each<mp::mp_transform<mp::mp_identity, List>>([&](auto tag) {
+    out.push_back(nameOf<typename decltype(tag)::type>());
+  });
+  return out;
+}
+
+/// std::variant<mp_identity<T>...> over an axis.
+template <class List>
+using Choice = mp::mp_rename<mp::mp_transform<mp::mp_identity, List>, std::variant>;
+
+/// The tag of the axis member called `name`; std::invalid_argument listing the names otherwise.
+template <class List>
+Choice<List> byName(std::string_view name) {
+  std::optional<Choice<List>> found;
+  mp::mp_for_each<mp::mp_transform<mp::mp_identity, List>>([&](auto tag) {
+    if (nameOf<typename decltype(tag)::type>() == name) found = tag;
+  });
+  if (found) return *found;
+  std::string allowed;
+  for (std::string_view n : names<List>()) allowed += (allowed.empty() ? "\"" : ", \"") + std::string(n) + "\"";
+  throw std::invalid_argument("expected one of " + allowed + ", found \"" + std::string(name) + "\"");
+}
+
+}  // namespace demsph::kernels

@@ -1,0 +1,83 @@
+#include "io/summary.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <system_error>
+
+#include "io/number_format.hpp"
+
+namespace demsph::io {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json finite(double x, const std::string& what) {
+  if (!std::isfinite(x)) throw OutputError("summary.json: " + what + " is not finite; refusing to write it");
+  return x;
+}
+
+/// A time-step limit: +inf means that limit does not apply (no viscosity, no acceleration): null.
+Json limit(double x, const std::string& what) {
+  if (x == std::numeric_limits<double>::infinity()) return nullptr;
+  return finite(x, what);
+}
+
+Json values(const std::vector<double>& v, bool scalar, const std::string& what) {
+  if (scalar) {
+    if (v.size() != 1) throw OutputError("summary.json: " + what + " should hold one value");
+    return finite(v[0], what);
+  }
+  Json out = Json::array();
+  for (double x : v) out.push_back(finite(x, what));
+  return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json summaryJson(const RunSummary& s) {
+  Json j;
+  j["case"] = s.caseName;
+  j["model"] = Json{{"kernel", s.kernel}, {"eos", s.eos}, {"viscosity", s.viscosity}, {"scalar", s.scalar}};
+  j["steps"] = s.steps;
+  j["sim_time"] = finite(s.simTime, "sim_time");
+  j["wall_seconds"] = finite(s.wallSeconds, "wall_seconds");
+  j["particles"] = Json{{"fluid", s.fluidParticles}, {"bodies", s.bodies}};
+  j["dt"] = finite(s.dt, "dt");
+  j["dt_limits"] = Json{{"acoustic", limit(s.dtAcoustic, "dt_limits.acoustic")},
+                        {"viscous", limit(s.dtViscous, "dt_limits.viscous")},
+                        {"force", limit(s.dtForce, "dt_limits.force")}};
+  j["max_mach"] = finite(s.maxMach, "max_mach");
+  j["status"] = s.status;
+  if (!s.diagnostic.empty()) j["diagnostic"] = s.diagnostic;
+  Json monitors = Json::object();
+  for (const MonitorResult& m : s.monitors) {
+    monitors[m.name] = Json{{"mean", values(m.mean, m.scalar, "monitor " + m.name + " mean")},
+                            {"final", values(m.final, m.scalar, "monitor " + m.name + " final")},
+                            {"unit", m.unit}};
+  }
+  j["monitors"] = std::move(monitors);
+  return j;
+}
+
+void writeFileAtomically(const std::filesystem::path& file, const std::string& text) {
+  std::filesystem::path tmp = file;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw OutputError(tmp.string() + ": cannot open for writing");
+    out << text;
+    out.flush();
+    if (!out) throw OutputError(tmp.string() + ": write error");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) throw OutputError(file.string() + ": cannot rename the temporary file into place: " + ec.message());
+}
+
+void writeSummary(const std::filesystem::path& file, const RunSummary& summary) {
+  writeFileAtomically(file, summaryJson(summary).dump(2) + "\n");
+}
+
+}  // namespace demsph::io

@@ -1,0 +1,48 @@
+// summary.json: what a run did and what its monitors measured (format in docs/case-format.md, "Running a
+// case"). Keys in this order: case, model, steps, sim_time, wall_seconds, particles, dt, dt_limits, max_mach,
+// status, [diagnostic], monitors.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace demsph::io {
+
+/// One monitor's result: a scalar (one value) or the components of a vector or profile.
+struct MonitorResult {
+  std::string name;
+  std::string unit;            ///< e.g. "J", "kg m/s", "kg/m^3", "-", "m/s"
+  bool scalar = true;          ///< one value: written as a number, otherwise as an array
+  std::vector<double> mean;    ///< time average over the monitor's window at the end of the run
+  std::vector<double> final;   ///< at the last good time
+};
+
+struct RunSummary {
+  std::string caseName;
+  std::string kernel, eos, viscosity, scalar;  ///< the JSON names of the instantiated variants
+  std::uint64_t steps = 0;                     ///< completed steps [-]
+  double simTime = 0.0;                        ///< simulated time reached [s]
+  double wallSeconds = 0.0;                    ///< wall-clock time of the step loop and its output [s]
+  std::uint64_t fluidParticles = 0, bodies = 0;
+  double dt = 0.0;                             ///< the last step size the scheme chose [s]
+  double dtAcoustic = 0.0, dtViscous = 0.0, dtForce = 0.0;  ///< the limits at the end [s]; +inf: written null
+  double maxMach = 0.0;                        ///< max over the run of max|v| / c [-]
+  std::string status = "ok";                   ///< "ok" or "unstable"
+  std::string diagnostic;                      ///< why the run stopped (status "unstable" only)
+  std::vector<MonitorResult> monitors;
+};
+
+/// The summary as JSON. Throws OutputError if a value is NaN or infinite (the dt limits may be +inf, meaning
+/// "no limit": they are written null).
+nlohmann::ordered_json summaryJson(const RunSummary& summary);
+
+/// Write summaryJson(summary), indented by 2, to `file` (through a temporary file, renamed into place).
+void writeSummary(const std::filesystem::path& file, const RunSummary& summary);
+
+/// Write `text` to `file` through `file`.tmp renamed into place, so a reader never sees half a file.
+void writeFileAtomically(const std::filesystem::path& file, const std::string& text);
+
+}  // namespace demsph::io

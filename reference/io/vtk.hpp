@@ -1,0 +1,58 @@
+// VTK XML output of the fluid for ParaView: one PolyData file per output (fluid_000000.vtp, ...) and a
+// collection fluid.pvd listing them with their times. ASCII, numbers written as the shortest text that reads
+// back exactly, in the solver's scalar type (Float64 for double, Float32 for float).
+//
+// Each .vtp holds the particles as Points (their positions), one vertex cell per particle (Verts, so every
+// representation of ParaView shows them), the point data velocity [m/s] (3 components), density [kg/m³] and
+// pressure [Pa], and the field data TimeValue [s].
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace demsph::io {
+
+/// The particle arrays to write, all of one length (a view: nothing is copied).
+template <class Real>
+struct ParticleArrays {
+  std::span<const Eigen::Matrix<Real, 3, 1>> position;  ///< [m]
+  std::span<const Eigen::Matrix<Real, 3, 1>> velocity;  ///< [m/s]
+  std::span<const Real> density;                        ///< [kg/m³]
+  std::span<const Real> pressure;                       ///< [Pa]
+};
+
+/// The text of one .vtp file. Throws OutputError, naming the array and the particle, if any value is not
+/// finite or the arrays differ in length.
+template <class Real>
+std::string fluidVtpText(const ParticleArrays<Real>& particles, double time);
+
+/// Write fluidVtpText(...) to `file` (through a temporary file renamed into place).
+template <class Real>
+void writeFluidVtp(const std::filesystem::path& file, const ParticleArrays<Real>& particles, double time);
+
+/// "fluid_000012.vtp" for output number 12.
+std::string fluidVtpName(std::size_t index);
+
+/// The .pvd collection: the data files and their times, rewritten whole on every add() so that it is valid
+/// while a run is going on and after it stops.
+class PvdCollection {
+ public:
+  explicit PvdCollection(std::filesystem::path file) : file_(std::move(file)) {}
+  /// Add `dataFile` (a name relative to the .pvd's folder) at `time` [s] and rewrite the collection.
+  void add(double time, const std::string& dataFile);
+  std::string text() const;
+  std::size_t size() const { return entries_.size(); }
+
+ private:
+  struct Entry {
+    double time;
+    std::string file;
+  };
+  std::filesystem::path file_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace demsph::io

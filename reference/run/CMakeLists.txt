@@ -1,0 +1,13 @@
+# Running a case: the scene built from a CaseDef, the dispatch from the model's names to one instantiation of
+# the SPH solver (run_case.cpp), the step loop with its monitors, watchdog and progress (run_model_impl.hpp,
+# instantiated for every registry combination in the two run_model_*.cpp, one per scalar type).
+add_library(demsph_run STATIC
+  scene.cpp
+  monitors.cpp
+  progress.cpp
+  run_output.cpp
+  run_case.cpp
+  run_model_double.cpp
+  run_model_float.cpp)
+target_include_directories(demsph_run PUBLIC ${PROJECT_SOURCE_DIR}/reference)
+target_link_libraries(demsph_run PUBLIC demsph_cases demsph_io demsph_kernels demsph_warnings)

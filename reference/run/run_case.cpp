@@ -1,0 +1,60 @@
+#include "run/run_case.hpp"
+
+#include <limits>
+#include <sstream>
+#include <variant>
+
+#include "cases/json_reader.hpp"
+#include "run/run_model.hpp"
+
+namespace demsph::run {
+
+namespace {
+
+std::string formatLimit(double x, const char* whyNone) {
+  if (x == std::numeric_limits<double>::infinity()) return std::string("none (") + whyNone + ")";
+  std::ostringstream out;
+  out.precision(4);
+  out << x << " s";
+  return out.str();
+}
+
+}  // namespace
+
+void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, std::ostream& log) {
+  const double limit = limits0.min();
+  const bool fixed = scene.time.dt.has_value();
+  const double dt = fixed ? *scene.time.dt : scene.time.safetyFactor * limit;
+  const double ratio = dt / limit;
+  if (!(ratio > kStepMargin)) return;
+  std::ostringstream what;
+  what.precision(4);
+  if (fixed) {
+    what << "dt = " << dt << " s is ";
+  } else {
+    what << "the automatic step safety_factor × limit = " << dt << " s is ";
+  }
+  what << ratio << " × the stability limit " << limit << " s at t = 0 (the smallest of: acoustic 0.25 h/(c + max|v|) = "
+       << formatLimit(limits0.acoustic, "no sound speed") << ", viscous 0.125 h²/ν = " << formatLimit(limits0.viscous, "no viscosity")
+       << ", force 0.25 sqrt(h/max|a|) = " << formatLimit(limits0.force, "no acceleration") << "), above the allowed margin of "
+       << kStepMargin << " ×";
+  const std::string where = scene.caseFile + (fixed ? ": /time/dt: " : ": /time/safety_factor: ");
+  if (!scene.time.allowUnstableDt) {
+    throw cases::CaseError(where + what.str() + "; lower it" + (fixed ? ", remove it for the automatic step," : "") +
+                           " or set \"allow_unstable_dt\": true to run anyway");
+  }
+  log << "demsph: warning: " << where << what.str() << "; running anyway (allow_unstable_dt)\n" << std::flush;
+}
+
+RunResult runCase(const cases::CaseDef& def, const RunOptions& options) {
+  const FluidScene scene = buildFluidScene(def);
+  // The one place the model's names become types: each Choice holds an mp_identity tag.
+  return std::visit(
+      [&](auto kernel, auto eos, auto viscosity, auto scalar) {
+        return runModel<typename decltype(kernel)::type, typename decltype(eos)::type,
+                        typename decltype(viscosity)::type, typename decltype(scalar)::type>(scene, options);
+      },
+      scene.model.kernel, scene.model.eos, scene.model.viscosity, scene.model.scalar);
+}
+
+}  // namespace demsph::run

@@ -1,0 +1,35 @@
+// `demsph run`: a case from CaseDef to its outputs. runCase builds the scene, turns the four names of the
+// case's model section into template arguments with one std::visit (the only place a name becomes a type),
+// and runs runModel<Kernel, Eos, Viscosity, Real>: the step loop, the monitors, the watchdog and the output
+// (summary.json, series.csv, fluid_NNNNNN.vtp + fluid.pvd in the output folder).
+#pragma once
+
+#include <filesystem>
+#include <iostream>
+#include <ostream>
+#include <string>
+
+#include "cases/case_def.hpp"
+#include "io/summary.hpp"
+
+namespace demsph::run {
+
+struct RunOptions {
+  std::filesystem::path outDir;    ///< created if absent; a previous run's files in it are replaced
+  bool quiet = false;              ///< no progress lines and no closing line (warnings still show)
+  double progressAfter = 2.0;      ///< wall time before the first progress line [s]
+  std::ostream* log = &std::cerr;  ///< warnings and progress
+};
+
+struct RunResult {
+  io::RunSummary summary;  ///< as written to summary.json
+  bool unstable = false;   ///< the watchdog stopped the run; summary.diagnostic says why
+  std::size_t outputs = 0; ///< output times written (rows of series.csv, .vtp files when VTK is on)
+};
+
+/// Run a fluid case. Throws cases::CaseError for what the case asks and run cannot do (bodies, no fluid,
+/// a time step refused as unstable, ...) and io::OutputError if the output cannot be written. A run the
+/// watchdog stops is not an exception: RunResult::unstable.
+RunResult runCase(const cases::CaseDef& def, const RunOptions& options);
+
+}  // namespace demsph::run

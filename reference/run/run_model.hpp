@@ -1,0 +1,23 @@
+// The step loop of one instantiation (declared here, defined in run_model_impl.hpp, instantiated for every
+// registry combination in run_model_double.cpp and run_model_float.cpp).
+#pragma once
+
+#include "run/run_case.hpp"
+#include "run/scene.hpp"
+
+namespace demsph::run {
+
+template <class Kernel, class Eos, class Viscosity, class Real>
+RunResult runModel(const FluidScene& scene, const RunOptions& options);
+
+/// Refuse (CaseError at /time/dt or /time/safety_factor) a step above 1.25 × the stability limit at t = 0,
+/// or, with allow_unstable_dt, warn on `log`. The message gives the step, the limit, its three parts and
+/// the margin.
+void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, std::ostream& log);
+
+/// A step above this multiple of the stability limit at t = 0 is refused [-].
+inline constexpr double kStepMargin = 1.25;
+/// max |v| / c above which the weakly compressible model is warned about [-].
+inline constexpr double kMachWarning = 0.1;
+
+}  // namespace demsph::run

@@ -1,0 +1,168 @@
+// The definition of runModel (run_model.hpp): one run of FluidSolver<Kernel, Eos, Viscosity, Real>.
+//
+//   t = 0: check the time step against the stability limit (refuse above 1.25 ×); sample the monitors;
+//          write output 0.
+//   every step: dt = time.dt, or safety_factor × min(acoustic, viscous, force limit) of the current state,
+//          shortened (or lengthened by at most 1e-6) to land exactly on the next output time; step; the
+//          watchdog; the Mach check; sample the monitors; at an output time write series.csv row, .vtp, .pvd.
+//   end:   summary.json (also when the watchdog stops the run: status "unstable", the outputs written so far
+//          are the last good ones and are kept).
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <type_traits>
+
+#include "kernels/registry.hpp"
+#include "run/monitors.hpp"
+#include "run/progress.hpp"
+#include "run/run_model.hpp"
+#include "run/run_output.hpp"
+#include "run/watchdog.hpp"
+#include "sph/fluid_solver.hpp"
+
+namespace demsph::run {
+
+/// The viscosity parameters of the case for one viscosity variant (an overload per registry member).
+inline kernels::MorrisViscosity::Params viscosityParams(std::type_identity<kernels::MorrisViscosity>,
+                                                        const cases::FluidDef& f) {
+  return kernels::MorrisViscosity::Params{f.viscosity.value()};
+}
+inline kernels::ArtificialViscosityLiggghts::Params viscosityParams(
+    std::type_identity<kernels::ArtificialViscosityLiggghts>, const cases::FluidDef& f) {
+  const cases::ArtificialViscosityDef& av = f.artificialViscosity.value();
+  return kernels::ArtificialViscosityLiggghts::Params{av.alpha, av.beta, av.etaArt ? *av.etaArt : -1.0};
+}
+
+template <class Real>
+sph::FluidState<Real> castState(const sph::FluidState<double>& in) {
+  sph::FluidState<Real> out;
+  out.x.reserve(in.size());
+  for (const auto& x : in.x) out.x.push_back(x.cast<Real>());
+  out.resize(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    out.v[i] = in.v[i].cast<Real>();
+    out.rho[i] = Real(in.rho[i]);
+  }
+  out.mass = Real(in.mass);
+  return out;
+}
+
+inline std::string formatSeconds(double t) {
+  std::ostringstream out;
+  out.precision(6);
+  out << t;
+  return out.str();
+}
+
+template <class Kernel, class Eos, class Viscosity, class Real>
+RunResult runModel(const FluidScene& scene, const RunOptions& options) {
+  using Solver = sph::FluidSolver<Kernel, Eos, Viscosity, Real>;
+  std::ostream& log = *options.log;
+  Progress progress(log, options.quiet, options.progressAfter, scene.time.end);
+
+  Solver solver(scene.params, viscosityParams(std::type_identity<Viscosity>{}, scene.fluid), scene.domain,
+                castState<Real>(scene.initial));
+  const auto& state = solver.state();
+  const double c = solver.soundSpeed();
+  const double rho0 = scene.fluid.density;
+  sph::TimeStepLimits limits = solver.limits();
+  checkTimeStep(scene, limits, log);
+
+  MonitorSet monitors(scene.monitors, scene.domain, c);
+  RunOutput output(options.outDir, monitors.columns(), scene.output.vtk);
+
+  RunResult result;
+  io::RunSummary& summary = result.summary;
+  summary.caseName = scene.caseName;
+  summary.kernel = kernels::nameOf<Kernel>();
+  summary.eos = kernels::nameOf<Eos>();
+  summary.viscosity = kernels::nameOf<Viscosity>();
+  summary.scalar = kernels::nameOf<Real>();
+  summary.fluidParticles = state.size();
+  summary.bodies = 0;
+
+  const double end = scene.time.end;
+  const double interval = scene.output.interval;
+  // Output k at k·interval; the last one at `end` (an interval that does not divide `end` gives a shorter
+  // last one; a time within 1e-9 end of `end` is `end`).
+  auto outputTime = [&](std::size_t k) {
+    const double tk = double(k) * interval;
+    return tk >= end * (1.0 - 1e-9) ? end : tk;
+  };
+
+  double t = 0.0;
+  std::uint64_t steps = 0;
+  bool machWarned = false;
+  double maxMach = 0.0;
+  auto checkMach = [&] {
+    const double mach = maxSpeed(state) / c;
+    maxMach = std::max(maxMach, mach);
+    if (mach > kMachWarning && !machWarned) {
+      machWarned = true;
+      std::ostringstream w;
+      w.precision(4);
+      w << "demsph: warning: Mach number max|v|/c = " << mach << " > " << kMachWarning << " at t = " << t
+        << " s (step " << steps << "): the weakly compressible model assumes Ma < " << kMachWarning
+        << " (its density error grows as Ma^2); raise B or the sound speed\n";
+      log << w.str() << std::flush;
+    }
+  };
+  checkMach();
+  monitors.sample(0.0, state);
+  output.write(0.0, state, monitors.last());
+
+  std::size_t nextOutput = 1;
+  double tOut = outputTime(nextOutput);
+  double dtChosen = scene.time.dt ? *scene.time.dt : scene.time.safetyFactor * limits.min();
+  progress.begin(t);
+  while (t < end) {
+    limits = solver.limits();
+    dtChosen = scene.time.dt ? *scene.time.dt : scene.time.safetyFactor * limits.min();
+    if (!(dtChosen > 0.0) || !std::isfinite(dtChosen)) {
+      summary.diagnostic = "step " + std::to_string(steps + 1) + " (t = " + formatSeconds(t) +
+                           " s): the automatic time step is " + formatSeconds(dtChosen) + " s";
+      break;
+    }
+    double dt = dtChosen;
+    const bool lands = tOut - t <= dtChosen * (1.0 + 1e-6);
+    if (lands) dt = tOut - t;
+    solver.step(dt);
+    const double tNew = lands ? tOut : t + dt;
+    if (const auto bad = checkState(state, rho0)) {
+      summary.diagnostic = "step " + std::to_string(steps + 1) + " (t = " + formatSeconds(tNew) + " s, dt = " +
+                           formatSeconds(dt) + " s): " + *bad;
+      break;
+    }
+    t = tNew;
+    ++steps;
+    checkMach();
+    monitors.sample(t, state);
+    if (lands) {
+      output.write(t, state, monitors.last());
+      tOut = outputTime(++nextOutput);
+    }
+    progress.update(steps, t);
+  }
+
+  result.unstable = !summary.diagnostic.empty();
+  if (!result.unstable) limits = solver.limits();  // else: the limits of the last good state
+  summary.steps = steps;
+  summary.simTime = t;
+  summary.dt = dtChosen;
+  summary.dtAcoustic = limits.acoustic;
+  summary.dtViscous = limits.viscous;
+  summary.dtForce = limits.force;
+  summary.maxMach = maxMach;
+  summary.status = result.unstable ? "unstable" : "ok";
+  summary.monitors = monitors.results();
+  for (const std::string& m : monitors.emptyBinMessages()) log << "demsph: warning: " << m << '\n';
+  summary.wallSeconds = progress.elapsed();
+  output.writeSummary(summary);
+  result.outputs = output.count();
+  if (!result.unstable) progress.finish(steps, t, output.dir().string());
+  return result;
+}
+
+}  // namespace demsph::run

@@ -1,0 +1,39 @@
+#include "run/run_output.hpp"
+
+#include <regex>
+#include <system_error>
+
+#include "io/number_format.hpp"
+
+namespace demsph::run {
+
+namespace fs = std::filesystem;
+
+fs::path RunOutput::prepare(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir)) {
+    throw io::OutputError(dir.string() + ": cannot create the output folder" +
+                          (ec ? ": " + ec.message() : std::string(": a file of that name exists")));
+  }
+  static const std::regex kOwn(R"(summary\.json|series\.csv|fluid\.pvd|fluid_[0-9]{6}\.vtp)");
+  std::vector<fs::path> stale;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    if (e.is_regular_file() && std::regex_match(e.path().filename().string(), kOwn)) stale.push_back(e.path());
+  }
+  for (const fs::path& p : stale) {
+    if (!fs::remove(p, ec) || ec) throw io::OutputError(p.string() + ": cannot remove the previous run's file");
+  }
+  return dir;
+}
+
+RunOutput::RunOutput(const fs::path& dir, std::vector<std::string> columns, bool vtk)
+    : dir_(prepare(dir)), series_(dir_ / "series.csv", std::move(columns)) {
+  if (vtk) pvd_.emplace(dir_ / "fluid.pvd");
+}
+
+void RunOutput::writeSummary(const io::RunSummary& summary) const {
+  io::writeSummary(dir_ / "summary.json", summary);
+}
+
+}  // namespace demsph::run

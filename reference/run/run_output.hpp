@@ -1,0 +1,48 @@
+// The output folder of a run: series.csv, the VTK files and their collection, summary.json.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "io/series_csv.hpp"
+#include "io/summary.hpp"
+#include "io/vtk.hpp"
+#include "sph/fluid_state.hpp"
+
+namespace demsph::run {
+
+class RunOutput {
+ public:
+  /// Create `dir` if needed and remove what a previous run left there (summary.json, series.csv, fluid.pvd
+  /// and files named fluid_NNNNNN.vtp; nothing else), then start series.csv with `columns`.
+  RunOutput(const std::filesystem::path& dir, std::vector<std::string> columns, bool vtk);
+
+  /// One output time: a series.csv row and, with VTK, fluid_<count>.vtp and its entry in fluid.pvd.
+  template <class Real>
+  void write(double t, const sph::FluidState<Real>& s, std::span<const double> monitorValues) {
+    if (pvd_) {
+      const std::string name = io::fluidVtpName(count_);
+      io::writeFluidVtp<Real>(dir_ / name, io::ParticleArrays<Real>{s.x, s.v, s.rho, s.p}, t);
+      pvd_->add(t, name);
+    }
+    series_.row(t, monitorValues);
+    ++count_;
+  }
+  void writeSummary(const io::RunSummary& summary) const;
+
+  std::size_t count() const { return count_; }
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  static std::filesystem::path prepare(const std::filesystem::path& dir);
+
+  std::filesystem::path dir_;
+  io::SeriesWriter series_;
+  std::optional<io::PvdCollection> pvd_;
+  std::size_t count_ = 0;
+};
+
+}  // namespace demsph::run

@@ -1,0 +1,282 @@
+// Implementation of CellList and VerletList (see neighbour_search.hpp).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace demsph::sph {
+
+namespace detail {
+// Half stencil: 13 of the 26 neighbour offsets, one of each pair {s, −s}.
+inline constexpr int kHalfStencil[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0}, {-1, -1, 1},
+                                            {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
+                                            {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
+
+template <class Real>
+std::array<Vec3T<Real>, 27> imageShifts(const Domain& domain) {
+  std::array<Vec3T<Real>, 27> s{};
+  for (int code = 0; code < 27; ++code) {
+    const int n[3] = {code % 3 - 1, (code / 3) % 3 - 1, code / 9 - 1};
+    for (int k = 0; k < 3; ++k)
+      // The same product minimumImage forms: Real(len) · nearbyint(d/len), with n ∈ {−1, 0, 1}.
+      s[code][k] = domain.periodic[k] ? Real(domain.hi[k] - domain.lo[k]) * Real(n[k]) : Real(0);
+  }
+  return s;
+}
+}  // namespace detail
+
+template <class Real>
+void CellList<Real>::build(const std::vector<Vec3T<Real>>& x, const Domain& domain, Real cutoff, int reach) {
+  if (!(cutoff > Real(0))) throw std::invalid_argument("CellList: cutoff must be positive");
+  if (reach < 1 || reach > 4) throw std::invalid_argument("CellList: reach must be 1 … 4");
+  if (x.size() > std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("CellList: more than 2^32 - 1 particles");
+  domain_ = domain;
+  cutoff_ = cutoff;
+  reach_ = reach;
+  const Eigen::Vector3d len = domain.length();
+  for (int k = 0; k < 3; ++k) {
+    const int n = std::max(1, static_cast<int>(std::floor(len[k] / static_cast<double>(cutoff))));
+    if (domain.periodic[k] && n < 3) {
+      throw std::invalid_argument("CellList: periodic axis " + std::string(1, "xyz"[k]) + " has length " +
+                                  std::to_string(len[k]) + " m < 3 × cutoff " + std::to_string(cutoff) +
+                                  " m; the minimum-image search needs at least 3 cells");
+    }
+    // Cells of edge >= cutoff / reach (a periodic axis then has >= 3 reach >= 2 reach + 1 of them).
+    const int sub = std::max(1, static_cast<int>(std::floor(reach * len[k] / static_cast<double>(cutoff))));
+    n_[k] = std::min(sub, 1 << 10);
+    cellSize_[k] = Real(len[k] / n_[k]);
+  }
+  stencil_.clear();
+  if (reach == 1) {
+    for (const auto& o : detail::kHalfStencil) stencil_.push_back({o[0], o[1], o[2]});
+  } else {
+    // One of each {s, −s}: the offsets after 0 in z-major lexicographic order.
+    for (int dz = 0; dz <= reach; ++dz)
+      for (int dy = (dz == 0 ? 0 : -reach); dy <= reach; ++dy)
+        for (int dx = (dz == 0 && dy == 0 ? 1 : -reach); dx <= reach; ++dx) stencil_.push_back({dx, dy, dz});
+  }
+  shifts_ = detail::imageShifts<Real>(domain);
+  const std::size_t cells = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
+  cellStart_.assign(cells + 1, 0);
+  cellOf_.resize(x.size());
+  const Vec3T<Real> lo = domain.lo.cast<Real>(), hi = domain.hi.cast<Real>();
+  bool inside = true;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    int c[3];
+    for (int k = 0; k < 3; ++k) {
+      const int ci = static_cast<int>(std::floor((x[i][k] - lo[k]) / cellSize_[k]));
+      if (domain.periodic[k]) {
+        if (x[i][k] >= lo[k] && x[i][k] < hi[k]) {
+          c[k] = std::clamp(ci, 0, n_[k] - 1);  // the rounding of the division may give n for x just below hi
+        } else {
+          inside = false;
+          c[k] = ((ci % n_[k]) + n_[k]) % n_[k];
+        }
+      } else {
+        c[k] = std::clamp(ci, 0, n_[k] - 1);
+      }
+    }
+    cellOf_[i] = static_cast<std::uint32_t>((c[2] * n_[1] + c[1]) * n_[0] + c[0]);
+    ++cellStart_[cellOf_[i] + 1];
+  }
+  inside_ = inside;
+  for (std::size_t c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
+  order_.resize(x.size());
+  // cellStart_[c] is used as the fill pointer of cell c, then shifted back by one cell.
+  for (std::size_t i = 0; i < x.size(); ++i) order_[cellStart_[cellOf_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t c = cells; c > 0; --c) cellStart_[c] = cellStart_[c - 1];
+  cellStart_[0] = 0;
+}
+
+template <class Real>
+int CellList<Real>::halfStencil(int c, int* cells, int* codes) const {
+  const int nx = n_[0], ny = n_[1];
+  const int cc[3] = {c % nx, (c / nx) % ny, c / (nx * ny)};
+  int m = 0;
+  for (const auto& s : stencil_) {
+    int q[3], code = 0, weight = 1;
+    bool skip = false;
+    for (int k = 0; k < 3; ++k) {
+      q[k] = cc[k] + s[k];
+      int image = 0;
+      if (q[k] < 0 || q[k] >= n_[k]) {
+        if (!domain_.periodic[k]) {
+          skip = true;
+          break;
+        }
+        image = q[k] < 0 ? -1 : 1;  // the neighbour lies across the face: d = x_a − x_b ≈ image · L
+        q[k] -= image * n_[k];
+      }
+      code += (image + 1) * weight;
+      weight *= 3;
+    }
+    if (skip) continue;
+    const int nc = (q[2] * ny + q[1]) * nx + q[0];
+    if (cellStart_[nc] == cellStart_[nc + 1]) continue;
+    cells[m] = nc;
+    codes[m] = code;
+    ++m;
+  }
+  return m;
+}
+
+template <class Real>
+template <class F>
+void CellList<Real>::forEachCandidate(F&& f) const {
+  std::vector<int> nbCell(stencil_.size()), nbCode(stencil_.size());
+  const int cells = n_[0] * n_[1] * n_[2];
+  for (int c = 0; c < cells; ++c) {
+    const std::uint32_t b0 = cellStart_[c], b1 = cellStart_[c + 1];
+    if (b0 == b1) continue;
+    const int m = halfStencil(c, nbCell.data(), nbCode.data());
+    for (std::uint32_t a = b0; a < b1; ++a) {
+      for (std::uint32_t b = a + 1; b < b1; ++b) f(a, b, kNoShift);
+      for (int t = 0; t < m; ++t) {
+        const std::uint32_t e0 = cellStart_[nbCell[t]], e1 = cellStart_[nbCell[t] + 1];
+        for (std::uint32_t b = e0; b < e1; ++b) f(a, b, nbCode[t]);
+      }
+    }
+  }
+}
+
+template <class Real>
+template <class F>
+void CellList<Real>::forEachPair(const std::vector<Vec3T<Real>>& x, F&& f) const {
+  const Real c2 = cutoff_ * cutoff_;
+  if (inside_) {
+    forEachCandidate([&](std::uint32_t a, std::uint32_t b, int code) {
+      const std::uint32_t i = order_[a], j = order_[b];
+      const Vec3T<Real> d = (x[i] - x[j]) - shifts_[code];
+      const Real r2 = d.squaredNorm();
+      if (r2 < c2) f(std::size_t(i), std::size_t(j), d, r2);
+    });
+  } else {
+    forEachCandidate([&](std::uint32_t a, std::uint32_t b, int) {
+      const std::uint32_t i = order_[a], j = order_[b];
+      const Vec3T<Real> d = domain_.minimumImage<Real>(x[i] - x[j]);
+      const Real r2 = d.squaredNorm();
+      if (r2 < c2) f(std::size_t(i), std::size_t(j), d, r2);
+    });
+  }
+}
+
+template <class Real>
+void VerletList<Real>::build(const std::vector<Vec>& x, const Domain& domain, Real cutoff, Real skin) {
+  if (!(cutoff > Real(0))) throw std::invalid_argument("VerletList: cutoff must be positive");
+  if (!(skin >= Real(0))) throw std::invalid_argument("VerletList: skin must be >= 0");
+  if (x.size() > kSlotMask) throw std::invalid_argument("VerletList: more than 2^27 - 1 particles");
+  const Eigen::Vector3d len = domain.length();
+  // A periodic axis needs 3 cells of edge cutoff + skin; thin the skin where the box is short (the factor
+  // 1 − 1e-6 keeps floor(len / (cutoff + skin)) at 3 despite the rounding of cutoff + skin, also in float).
+  double s = skin;
+  for (int k = 0; k < 3; ++k)
+    if (domain.periodic[k]) s = std::min(s, len[k] / 3.0 * (1.0 - 1e-6) - double(cutoff));
+  cutoff_ = cutoff;
+  skin_ = Real(std::max(0.0, s));
+  const Real half = Real(0.5) * skin_ * Real(1 - 1e-3);
+  freshLimit2_ = half * half;
+  periodic_ = domain.periodic;
+  for (int k = 0; k < 3; ++k) {
+    len_[k] = Real(len[k]);
+    halfLen_[k] = Real(0.5) * len_[k];
+    invLen_[k] = Real(1) / len_[k];
+  }
+  {
+    // The list's codes: (cell-list code + 14) mod 27: "no image" is 0, and its entries are plain slots.
+    const auto cellShifts = detail::imageShifts<Real>(domain);
+    for (int code = 0; code < 27; ++code) shifts_[(code + 14) % 27] = cellShifts[code];
+  }
+
+  // wrap() may round lo + y up to hi: such a coordinate is moved one ulp below hi (image() and the
+  // skin's margin absorb an ulp).
+  xRef_.resize(x.size());
+  const Vec lo = domain.lo.cast<Real>(), hi = domain.hi.cast<Real>();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    xRef_[i] = x[i];
+    domain.wrap<Real>(xRef_[i]);
+    for (int k = 0; k < 3; ++k) {
+      if (!domain.periodic[k]) continue;
+      if (!(xRef_[i][k] >= lo[k])) xRef_[i][k] = lo[k];
+      if (!(xRef_[i][k] < hi[k])) xRef_[i][k] = std::nextafter(hi[k], lo[k]);
+    }
+  }
+  cells_.build(xRef_, domain, cutoff_ + skin_, 2);  // throws for periodic axes shorter than 3 cutoff
+  if (!cells_.insideBox()) throw std::logic_error("VerletList: wrapped positions outside the box");
+  order_ = cells_.order();
+  {
+    std::vector<Vec> sorted(x.size());
+    for (std::size_t s2 = 0; s2 < x.size(); ++s2) sorted[s2] = xRef_[order_[s2]];
+    xRef_.swap(sorted);
+  }
+
+  const Real list2 = (cutoff_ + skin_) * (cutoff_ + skin_);
+  start_.assign(x.size() + 1, 0);
+  split_.assign(x.size(), 0);
+  if (entries_.capacity() == 0) {
+    // First build: the expected count of pairs in a uniform box, plus 20 %.
+    const double volume = len[0] * len[1] * len[2];
+    const double rl = double(cutoff_ + skin_);
+    const double perParticle = 0.5 * double(x.size()) / volume * 4.18879020478639 * rl * rl * rl;
+    entries_.reserve(std::size_t(1.2 * perParticle * double(x.size())) + 64);
+  }
+  entries_.clear();
+  maxRow_ = 0;
+  // Row by row: the candidates of the own cell and of the half-stencil cells, kept without a branch (the slot
+  // is written, the count advances if the pair is close enough); the pairs across a face go after the others.
+  const auto& cellStart = cells_.cellStart();
+  const auto& cellShifts = cells_.shifts();
+  std::vector<int> nbCell(cells_.stencilSize()), nbCode(cells_.stencilSize());
+  const std::array<int, 3>& n = cells_.cellCounts();
+  const int cells = n[0] * n[1] * n[2];
+  for (int c = 0; c < cells; ++c) {
+    const std::uint32_t b0 = cellStart[c], b1 = cellStart[c + 1];
+    if (b0 == b1) continue;
+    const int m = cells_.halfStencil(c, nbCell.data(), nbCode.data());
+    std::size_t candidates = b1 - b0;
+    for (int t = 0; t < m; ++t) candidates += cellStart[nbCell[t] + 1] - cellStart[nbCell[t]];
+    if (rowPlain_.size() < candidates) {
+      rowPlain_.resize(candidates);
+      rowAcross_.resize(candidates);
+    }
+    std::uint32_t* plain = rowPlain_.data();
+    std::uint32_t* across = rowAcross_.data();
+    for (std::uint32_t a = b0; a < b1; ++a) {
+      const Vec xa = xRef_[a];
+      std::uint32_t nPlain = 0, nAcross = 0;
+      for (std::uint32_t b = a + 1; b < b1; ++b) {
+        plain[nPlain] = b;
+        nPlain += std::uint32_t((xa - xRef_[b]).squaredNorm() < list2);
+      }
+      for (int t = 0; t < m; ++t) {
+        const std::uint32_t e0 = cellStart[nbCell[t]], e1 = cellStart[nbCell[t] + 1];
+        if (nbCode[t] == kNoShift) {
+          for (std::uint32_t b = e0; b < e1; ++b) {
+            plain[nPlain] = b;
+            nPlain += std::uint32_t((xa - xRef_[b]).squaredNorm() < list2);
+          }
+        } else {
+          const Vec xs = xa - cellShifts[nbCode[t]];
+          const std::uint32_t tag = std::uint32_t((nbCode[t] + 14) % 27) << kCodeBits;
+          for (std::uint32_t b = e0; b < e1; ++b) {
+            across[nAcross] = b | tag;
+            nAcross += std::uint32_t((xs - xRef_[b]).squaredNorm() < list2);
+          }
+        }
+      }
+      start_[a] = static_cast<std::uint32_t>(entries_.size());
+      entries_.insert(entries_.end(), plain, plain + nPlain);
+      split_[a] = static_cast<std::uint32_t>(entries_.size());
+      entries_.insert(entries_.end(), across, across + nAcross);
+      maxRow_ = std::max<std::size_t>(maxRow_, nPlain + nAcross);
+    }
+  }
+  start_[x.size()] = static_cast<std::uint32_t>(entries_.size());
+  if (entries_.size() > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("VerletList: more than 2^32 - 1 pairs");
+}
+
+}  // namespace demsph::sph
