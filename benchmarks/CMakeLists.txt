@@ -15,12 +15,12 @@ set_tests_properties(bench_geometry_smoke PROPERTIES LABELS bench TIMEOUT 120
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")
 
 # The SPH fluid solver: FluidSolver::step over the smoothing-kernel registry, double and float, 10³ … 10⁵ particles
-# (docs/benchmarks.md). The scene comes from verification/sph_physics/sph_scenes.hpp, shared with the tests.
+# (docs/sph-validation.md). The scene comes from verification/sph_physics/sph_scenes.hpp, shared with the tests.
 add_executable(demsph_bench_sph sph_bench.cpp)
 target_link_libraries(demsph_bench_sph PRIVATE demsph_kernels demsph_warnings benchmark::benchmark)
 target_include_directories(demsph_bench_sph PRIVATE ${PROJECT_SOURCE_DIR}/reference ${PROJECT_SOURCE_DIR}/verification)
 set_target_properties(demsph_bench_sph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-# Smoke run (~0.5 s): the smallest scene of the fast path for two kernels and the reference path; no timing checked.
+# Smoke run (~0.2 s): the smallest scene of the fast path for two kernels and the reference path; no timing checked.
 add_test(NAME bench_sph_smoke
          COMMAND demsph_bench_sph --benchmark_min_time=0.01
                  "--benchmark_filter=^BM_FluidStep(Reference)?<kernels::CubicSpline,.double>/10$|^BM_FluidStep<kernels::WendlandC2,.float>/10$")

@@ -12,7 +12,7 @@
 // /proc/self/status, reset through /proc/self/clear_refs before each scene, over the particles). Measure with
 // --benchmark_min_time=2: even the largest scene (~70 ms a step) then takes ~30 steps, so that the list
 // rebuilds (one per ~14 steps at this drift) are in the average. What is measured, and how to read it:
-// docs/sph-validation-draft.md.
+// docs/sph-validation.md.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>

@@ -5,6 +5,11 @@
 // integrated by Velocity Verlet in the form LIGGGHTS' fix nve/sph uses (the paper's integrator):
 //   v½ = v + ½dt a,  v_est = v + dt a,  x += dt v½,  ρ += ½dt dρ/dt;   rates from (x, v_est, ρ);
 //   v = v½ + ½dt a,  ρ += ½dt dρ/dt.
+// A step starts from the accelerations of the previous evaluation (made with v_est): for a viscous mode
+// dv/dt = −λ v that is a two-step recursion, stable for λ dt < 1 (1.34, 1.18, 2.02 × the 0.125 h²/ν limit for
+// the cubic spline, Wendland C2, the quintic spline at h = 1.5 l); undamped sound grows by ~0.3 (ω dt)² per
+// step at any dt, and the viscosity keeps it bounded (verification/sph_physics/time_step_test.cpp).
+//
 // Variants are template parameters: Kernel (kernels/smoothing), Eos (kernels/eos), Viscosity
 // (kernels/viscosity), Real (double or float). The pair terms are evaluated in one pass over the half pairs.
 //
@@ -226,15 +231,19 @@ class FluidSolver {
     listBuilt_ = true;
   }
 
-  /// Gather the positions into the slots; false if a particle moved more than skin/2 since the build.
-  bool gatherPositions() {
+  /// Gather the particles into the slots (positions as images near their build positions, v_est, 1/ρ, p/ρ²)
+  /// and clear the rates; false, and the gather incomplete, if a particle moved more than skin/2 since the
+  /// build.
+  bool gather(const std::vector<Vec>& vel) {
     const auto& order = list_.order();
     for (std::size_t s = 0; s < order.size(); ++s) {
-      const Vec xs = list_.image(s, state_.x[order[s]]);
+      const std::uint32_t i = order[s];
+      const Vec xs = list_.image(s, state_.x[i]);
       if (!list_.fresh(s, xs)) return false;
-      slots_[s].x = xs[0];
-      slots_[s].y = xs[1];
-      slots_[s].z = xs[2];
+      const Real rho = state_.rho[i];
+      slots_[s] = Slot{xs[0],     xs[1],     xs[2],         vel[i][0],
+                       vel[i][1], vel[i][2], Real(1) / rho, state_.p[i] / (rho * rho)};
+      rates_[s] = Rate{0, 0, 0, 0};
     }
     return true;
   }
@@ -244,22 +253,11 @@ class FluidSolver {
     if (!listBuilt_ || list_.size() != n) buildList();
     slots_.resize(n);
     rates_.resize(n);
-    if (!gatherPositions()) {
+    if (!gather(vel)) {
       buildList();
-      gatherPositions();
+      gather(vel);
     }
     const auto& order = list_.order();
-    for (std::size_t s = 0; s < n; ++s) {
-      const std::uint32_t i = order[s];
-      Slot& q = slots_[s];
-      q.vx = vel[i][0];
-      q.vy = vel[i][1];
-      q.vz = vel[i][2];
-      const Real rho = state_.rho[i];
-      q.invRho = Real(1) / rho;
-      q.pOverRho2 = state_.p[i] / (rho * rho);
-      rates_[s] = Rate{0, 0, 0, 0};
-    }
     pairs_ = pairLoop();
     const Vec g = params_.gravity.cast<Real>();
     for (std::size_t s = 0; s < n; ++s) {
