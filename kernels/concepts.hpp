@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "geometry/convex_polyhedron.hpp"
+#include "kernels/contact/material.hpp"
 
 namespace demsph::kernels {
 
@@ -25,6 +26,28 @@ template <class D>
 concept ContactDetector = requires(const geometry::ConvexPolyhedron& a, const geometry::ConvexPolyhedron& b) {
   { D::name } -> std::convertible_to<std::string_view>;
   { D::detect(a, b) } -> std::same_as<ContactGeometry>;
+};
+
+/// A normal force law (kernels/contact): stateless, Params mixed from the two bodies' materials, and the
+/// force magnitude Fn ≥ 0 [N] from the contact geometry and the approach rate ḋ [m/s] (positive while closing).
+/// contactTime(params, mass, radius, speed) estimates the duration of an impact, for the DEM time step.
+template <class L>
+concept NormalLaw = requires(const typename L::Params& p, const Material& m, const PairScale& s,
+                             const ContactGeometry& g, double x) {
+  { L::name } -> std::convertible_to<std::string_view>;
+  { L::mix(m, m, s) } -> std::same_as<typename L::Params>;
+  { L::force(p, g, x) } -> std::same_as<double>;
+  { L::contactTime(p, x, x, x) } -> std::same_as<double>;
+};
+
+/// A friction law (kernels/contact): the tangential force on body A [N] from the normal force Fn [N] and the
+/// tangential velocity of A relative to B at the contact point [m/s].
+template <class F>
+concept FrictionLaw = requires(const typename F::Params& p, const Material& m, double x,
+                               const geometry::Vec3& v) {
+  { F::name } -> std::convertible_to<std::string_view>;
+  { F::mix(m, m, x) } -> std::same_as<typename F::Params>;
+  { F::force(p, x, v) } -> std::same_as<geometry::Vec3>;
 };
 
 }  // namespace demsph::kernels

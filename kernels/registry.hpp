@@ -12,6 +12,12 @@
 #include <variant>
 #include <vector>
 
+#include "kernels/contact/generalized_hertz.hpp"
+#include "kernels/contact/linear_volume.hpp"
+#include "kernels/contact/smoothed_coulomb.hpp"
+#include "kernels/detectors/bounding_sphere.hpp"
+#include "kernels/detectors/halfspace_overlap.hpp"
+#include "kernels/detectors/single_plane.hpp"
 #include "kernels/eos/linear.hpp"
 #include "kernels/eos/tait.hpp"
 #include "kernels/smoothing/cubic_spline.hpp"
@@ -27,6 +33,9 @@ namespace mp = boost::mp11;
 using SmoothingKernels = mp::mp_list<CubicSpline, QuinticSpline, WendlandC2>;
 using EquationsOfState = mp::mp_list<TaitEos, LinearEos>;
 using Viscosities = mp::mp_list<MorrisViscosity, ArtificialViscosityLiggghts>;
+using ContactDetectors = mp::mp_list<HalfspaceOverlap, BoundingSphere, SinglePlane>;
+using NormalLaws = mp::mp_list<GeneralizedHertz, LinearVolume>;
+using FrictionLaws = mp::mp_list<SmoothedCoulomb, NoFriction>;
 
 /// Scalar types, named like the other variants.
 template <class T>

@@ -15,7 +15,13 @@ function(demsph_add_test name)
   endif()
   # gtest_discover_tests(PROPERTIES LABELS a b) would keep only the first label: set them on the discovered
   # list in an include file of our own, read after the discovery file.
-  gtest_discover_tests(${name} TEST_LIST ${name}_tests DISCOVERY_TIMEOUT 60)
+  # A `slow` twin of a default executable has the same gtest names: suffix them, or the labels (set by test
+  # name below) of one would land on the other and `ctest -LE slow` would skip the default copies too.
+  set(suffix "")
+  if("slow" IN_LIST labels)
+    set(suffix ".slow")
+  endif()
+  gtest_discover_tests(${name} TEST_LIST ${name}_tests TEST_SUFFIX "${suffix}" DISCOVERY_TIMEOUT 60)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake
        "foreach(t IN LISTS ${name}_tests)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels}\")\nendforeach()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
@@ -27,3 +33,4 @@ add_subdirectory(project)
 add_subdirectory(sph)
 add_subdirectory(sph_physics)
 add_subdirectory(run)
+add_subdirectory(dem)

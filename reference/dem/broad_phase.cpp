@@ -1,0 +1,142 @@
+// DEM broad phase over bounding spheres (see broad_phase.hpp).
+#include "dem/broad_phase.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace demsph::dem {
+
+Vec3 PeriodicBox::minimumImage(const Vec3& a, const Vec3& b) const {
+  Vec3 d = b - a;
+  for (int k = 0; k < 3; ++k) {
+    if (!periodic[k]) continue;
+    const double L = hi[k] - lo[k];
+    d[k] -= L * std::round(d[k] / L);
+  }
+  return d;
+}
+
+Vec3 PeriodicBox::wrap(const Vec3& x) const {
+  Vec3 w = x;
+  for (int k = 0; k < 3; ++k) {
+    if (!periodic[k]) continue;
+    const double L = hi[k] - lo[k];
+    w[k] -= L * std::floor((w[k] - lo[k]) / L);
+    if (w[k] >= hi[k]) w[k] = lo[k];  // round-off at the upper face
+  }
+  return w;
+}
+
+namespace {
+
+/// The pair test of both searches: candidate if the spheres overlap at the minimum image.
+bool testPair(std::span<const BoundingSphere> s, const PeriodicBox& box, std::uint32_t i, std::uint32_t j,
+              std::vector<CandidatePair>& out) {
+  if (!s[i].mobile && !s[j].mobile) return false;
+  const std::uint32_t a = std::min(i, j), b = std::max(i, j);
+  const Vec3 d = box.minimumImage(s[a].centre, s[b].centre);
+  const double r = s[a].radius + s[b].radius;
+  if (d.squaredNorm() >= r * r) return false;
+  out.push_back(CandidatePair{a, b, Vec3(s[a].centre + d - s[b].centre)});
+  return true;
+}
+
+void sortPairs(std::vector<CandidatePair>& pairs) {
+  std::sort(pairs.begin(), pairs.end(),
+            [](const CandidatePair& x, const CandidatePair& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+}
+
+}  // namespace
+
+std::vector<CandidatePair> candidatePairsBruteForce(std::span<const BoundingSphere> spheres, const PeriodicBox& box) {
+  std::vector<CandidatePair> out;
+  const auto n = static_cast<std::uint32_t>(spheres.size());
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j) testPair(spheres, box, i, j, out);
+  sortPairs(out);
+  return out;
+}
+
+std::vector<CandidatePair> candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box) {
+  const auto n = static_cast<std::uint32_t>(spheres.size());
+  if (n < 2) return {};
+  std::vector<double> radii(n);
+  for (std::uint32_t i = 0; i < n; ++i) radii[i] = spheres[i].radius;
+  std::nth_element(radii.begin(), radii.begin() + n / 2, radii.end());
+  const double largeRadius = kLargeBodyFactor * radii[n / 2];
+  std::vector<std::uint32_t> regular, large;
+  double rmax = 0.0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (spheres[i].radius > largeRadius) {
+      large.push_back(i);
+    } else {
+      regular.push_back(i);
+      rmax = std::max(rmax, spheres[i].radius);
+    }
+  }
+  std::vector<CandidatePair> out;
+  // Large bodies against everything (each pair once: a large–large pair from the lower index).
+  for (std::uint32_t i : large)
+    for (std::uint32_t j = 0; j < n; ++j)
+      if (j != i && (spheres[j].radius <= largeRadius || j > i)) testPair(spheres, box, i, j, out);
+
+  // Regular bodies in a grid of cells of edge ≥ 2 rmax over their centres' bounding box (the periodic box
+  // along periodic axes). An axis with fewer than 3 cells is one cell wide with all neighbours in it.
+  const double cell = 2.0 * rmax;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (std::uint32_t i : regular) {
+    const Vec3 c = box.wrap(spheres[i].centre);
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  std::array<long, 3> dims{};
+  std::array<double, 3> width{};
+  for (int k = 0; k < 3; ++k) {
+    const double extent = box.periodic[k] ? box.hi[k] - box.lo[k] : hi[k] - lo[k];
+    if (box.periodic[k]) lo[k] = box.lo[k];
+    long m = cell > 0.0 ? static_cast<long>(std::floor(extent / cell)) : 1;
+    // Non-periodic: one more cell so the top centre falls inside; periodic: cells of at least `cell`.
+    if (!box.periodic[k]) m = std::max(1L, m + 1);
+    m = std::clamp(m, 1L, 1024L);
+    if (box.periodic[k] && m < 3) m = 1;
+    dims[k] = m;
+    width[k] = box.periodic[k] ? extent / double(m) : std::max(cell, 1e-300);
+  }
+  auto cellOf = [&](const Vec3& c) {
+    std::array<long, 3> ix{};
+    for (int k = 0; k < 3; ++k)
+      ix[k] = dims[k] == 1 ? 0 : std::clamp(static_cast<long>(std::floor((c[k] - lo[k]) / width[k])), 0L, dims[k] - 1);
+    return ix;
+  };
+  auto key = [&](const std::array<long, 3>& ix) { return (ix[2] * dims[1] + ix[1]) * dims[0] + ix[0]; };
+  std::unordered_map<long, std::vector<std::uint32_t>> cells;
+  for (std::uint32_t i : regular) cells[key(cellOf(box.wrap(spheres[i].centre)))].push_back(i);
+  for (std::uint32_t i : regular) {
+    const std::array<long, 3> ci = cellOf(box.wrap(spheres[i].centre));
+    std::array<long, 3> from{}, to{};
+    for (int k = 0; k < 3; ++k) {
+      from[k] = dims[k] == 1 ? 0 : -1;
+      to[k] = dims[k] == 1 ? 0 : 1;
+    }
+    for (long dz = from[2]; dz <= to[2]; ++dz)
+      for (long dy = from[1]; dy <= to[1]; ++dy)
+        for (long dx = from[0]; dx <= to[0]; ++dx) {
+          std::array<long, 3> cj{ci[0] + dx, ci[1] + dy, ci[2] + dz};
+          bool inside = true;
+          for (int k = 0; k < 3; ++k) {
+            if (box.periodic[k] && dims[k] > 1) cj[k] = (cj[k] + dims[k]) % dims[k];
+            else if (cj[k] < 0 || cj[k] >= dims[k]) inside = false;
+          }
+          if (!inside) continue;
+          const auto it = cells.find(key(cj));
+          if (it == cells.end()) continue;
+          for (std::uint32_t j : it->second)
+            if (j > i) testPair(spheres, box, i, j, out);
+        }
+  }
+  sortPairs(out);
+  return out;
+}
+
+}  // namespace demsph::dem

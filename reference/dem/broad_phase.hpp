@@ -1,0 +1,59 @@
+// DEM broad phase: which pairs of bodies may touch, from their bounding spheres (the paper's spherical dummies,
+// Nassauer, Liedke & Kuna 2016, §2), in a uniform cell grid, periodic in any subset of axes (minimum image:
+// a body meets one image of each other body, so a periodic length must exceed the largest sum of two bounding
+// diameters; the scene checks it). candidatePairsBruteForce is the all-pairs oracle: both return the same
+// sorted list (verification/dem/broad_phase_test.cpp).
+//
+// Cell size: twice the largest radius among the "regular" bodies; a body whose radius exceeds
+// kLargeBodyFactor × the median radius (a wall, a plate) is "large" and tested against every body directly,
+// so one big body does not turn the grid into a single cell. Pairs of two immobile bodies (fixed or
+// prescribed) are never candidates.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "geometry/types.hpp"
+
+namespace demsph::dem {
+
+using geometry::Vec3;
+
+struct BoundingSphere {
+  Vec3 centre = Vec3::Zero();  ///< [m]
+  double radius = 0.0;         ///< [m]
+  bool mobile = true;          ///< false for fixed and prescribed bodies
+};
+
+/// The periodic box; axes that are not periodic are unbounded for the broad phase.
+struct PeriodicBox {
+  Vec3 lo = Vec3::Zero();                     ///< [m]
+  Vec3 hi = Vec3::Zero();                     ///< [m]
+  std::array<bool, 3> periodic{false, false, false};
+
+  /// The minimum-image displacement from a to b [m].
+  Vec3 minimumImage(const Vec3& a, const Vec3& b) const;
+  /// x wrapped into [lo, hi) along the periodic axes.
+  Vec3 wrap(const Vec3& x) const;
+};
+
+/// A candidate pair a < b: body b is met at its position + shift (a periodic image; zero otherwise).
+struct CandidatePair {
+  std::uint32_t a = 0;
+  std::uint32_t b = 0;
+  Vec3 shift = Vec3::Zero();  ///< [m]
+  friend bool operator==(const CandidatePair&, const CandidatePair&) = default;
+};
+
+/// A body whose radius exceeds this multiple of the median radius is tested against all bodies [-].
+inline constexpr double kLargeBodyFactor = 4.0;
+
+/// Pairs with |c_b + shift − c_a| < r_a + r_b and at least one mobile body, sorted by (a, b).
+std::vector<CandidatePair> candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box);
+
+/// The same by testing every pair (the oracle).
+std::vector<CandidatePair> candidatePairsBruteForce(std::span<const BoundingSphere> spheres, const PeriodicBox& box);
+
+}  // namespace demsph::dem

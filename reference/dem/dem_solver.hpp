@@ -1,0 +1,186 @@
+// The DEM of polyhedral bodies (Nassauer, Liedke & Kuna 2016, §2; doi 10.1007/s40571-015-0097-9):
+// DemSolver<Detector, NormalLaw, Friction> owns the bodies and runs one contact loop, written once:
+//
+//   broad phase (bounding spheres in a cell grid, broad_phase.hpp)
+//   → Detector::detect(A, B): Vo, Co, n (A into B), d          (kernels/detectors)
+//   → ḋ = (v_A(Co) − v_B(Co))·n, positive while closing
+//   → Fn = NormalLaw::force(params, geometry, ḋ) ≥ 0          (kernels/contact)
+//   → F_t = Friction::force(params, Fn, v_t) on A, v_t the tangential part of v_A(Co) − v_B(Co)
+//   → on B: +Fn n − F_t, on A: −Fn n + F_t, both at Co, with the torques (Co − x)×F about each centroid.
+//
+// Time integration (rigid_body.hpp): Velocity Verlet for translation, the symmetric free-rotor splitting for
+// rotation, as kick–drift–kick so that it shares one step with the SPH solver:
+//   kickDrift(dt): v += ½dt F/m, L += ½dt T; x += dt v, rotate;    computeForces();    kick(dt): the second half.
+// Pair parameters (Law::Params, Friction::Params) are mixed from the two bodies' materials for every contact
+// (a few flops; no per-pair state: the laws are history-free).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dem/broad_phase.hpp"
+#include "dem/rigid_body.hpp"
+#include "geometry/convex_polyhedron.hpp"
+#include "kernels/concepts.hpp"
+#include "kernels/contact/smoothed_coulomb.hpp"
+
+namespace demsph::dem {
+
+/// One DEM body: its rigid-body state, its shape in its principal frame, its material.
+struct DemBody {
+  std::string name;
+  RigidBody body;
+  geometry::ConvexPolyhedron local;  ///< centroid at the origin, axes principal
+  kernels::Material material;
+};
+
+struct DemParams {
+  Vec3 gravity = Vec3::Zero();           ///< body force per unit mass on free bodies [m/s²]
+  PeriodicBox box;                       ///< periodic axes (others unbounded)
+  double frictionRegularization = 1e-3;  ///< v_r of the smoothed Coulomb law [m/s]
+};
+
+/// One contact of the last force evaluation.
+struct Contact {
+  std::uint32_t a = 0, b = 0;      ///< body indices, a < b
+  Vec3 point = Vec3::Zero();       ///< Co, in the frame of body a's image [m]
+  Vec3 normal = Vec3::Zero();      ///< unit, from a into b [-]
+  double volume = 0.0;             ///< Vo [m³]
+  double depth = 0.0;              ///< d [m]
+  double approachRate = 0.0;       ///< ḋ [m/s]
+  double normalForce = 0.0;        ///< Fn [N] (on b along +normal)
+  Vec3 tangentialForce = Vec3::Zero();  ///< friction force on a [N]
+};
+
+/// Impacts are resolved by this many steps in the automatic DEM step (dt = t_c / kStepsPerContact) [-].
+inline constexpr double kStepsPerContact = 50.0;
+
+template <kernels::ContactDetector Detector, kernels::NormalLaw Law, kernels::FrictionLaw Friction>
+class DemSolver {
+ public:
+  DemSolver(std::vector<DemBody> bodies, DemParams params) : bodies_(std::move(bodies)), params_(params) {
+    world_.resize(bodies_.size());
+    spheres_.resize(bodies_.size());
+    updateWorldShapes();
+    computeForces();
+  }
+
+  /// The first half kick with the current forces, then the drift over dt; periodic positions are wrapped.
+  void kickDrift(double dt) {
+    for (DemBody& b : bodies_) {
+      dem::kick(b.body, 0.5 * dt);
+      dem::drift(b.body, dt);
+      b.body.x = params_.box.wrap(b.body.x);
+    }
+    updateWorldShapes();
+  }
+
+  /// The second half kick with the forces of computeForces().
+  void kick(double dt) {
+    for (DemBody& b : bodies_) dem::kick(b.body, 0.5 * dt);
+  }
+
+  /// One full step: kickDrift, computeForces, kick.
+  void step(double dt) {
+    kickDrift(dt);
+    computeForces();
+    kick(dt);
+  }
+
+  /// Gravity and the contact forces at the current positions (replacing the previous forces).
+  void computeForces() {
+    for (DemBody& b : bodies_) {
+      b.body.force = b.body.motion == Motion::Free ? Vec3(b.body.mass * params_.gravity) : Vec3::Zero();
+      b.body.torque = Vec3::Zero();
+    }
+    contacts_.clear();
+    pairs_ = candidatePairs(spheres_, params_.box);
+    for (const CandidatePair& pair : pairs_) contact(pair);
+  }
+
+  /// Add an external force [N] at a world point [m] to body i (for the coupling).
+  void addForce(std::size_t i, const Vec3& force, const Vec3& point) {
+    RigidBody& b = bodies_[i].body;
+    b.force += force;
+    b.torque += (point - b.x).cross(force);
+  }
+
+  /// The automatic step: min over the free bodies of t_c / kStepsPerContact, t_c the law's impact duration
+  /// at `speed` [m/s] of the body (mass m/2, radius r/2: two equal bodies' reduced values; a conservative
+  /// bound for a body on a wall) against every material present. Infinite if no body is free.
+  double contactTimeStep(double speed) const {
+    double dt = std::numeric_limits<double>::infinity();
+    for (const DemBody& a : bodies_) {
+      if (a.body.motion != Motion::Free) continue;
+      const double r = 0.5 * a.local.boundingRadius(), m = 0.5 * a.body.mass;
+      for (const DemBody& b : bodies_) {
+        if (&b != &a && b.material.E == a.material.E && b.material.nu == a.material.nu) continue;
+        const typename Law::Params p = Law::mix(a.material, b.material, kernels::PairScale{r, r});
+        dt = std::min(dt, Law::contactTime(p, m, r, speed) / kStepsPerContact);
+      }
+    }
+    return dt;
+  }
+
+  std::span<const DemBody> bodies() const { return bodies_; }
+  std::span<DemBody> bodies() { return bodies_; }
+  /// Body i's shape placed in the world at its current pose.
+  const geometry::ConvexPolyhedron& worldShape(std::size_t i) const { return world_[i]; }
+  const std::vector<Contact>& contacts() const { return contacts_; }
+  /// Broad-phase candidate pairs of the last force evaluation.
+  std::size_t candidateCount() const { return pairs_.size(); }
+  const DemParams& params() const { return params_; }
+
+  /// Total kinetic energy [J], linear momentum [kg m/s] and angular momentum about the origin [kg m²/s] of
+  /// the free bodies.
+  double kineticEnergy() const {
+    double e = 0.0;
+    for (const DemBody& b : bodies_) e += b.body.motion == Motion::Free ? b.body.kineticEnergy() : 0.0;
+    return e;
+  }
+
+ private:
+  void updateWorldShapes() {
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      world_[i] = bodies_[i].local.transformed(bodies_[i].body.pose());
+      spheres_[i] = dem::BoundingSphere{bodies_[i].body.x, bodies_[i].local.boundingRadius(),
+                                        bodies_[i].body.motion == Motion::Free};
+    }
+  }
+
+  void contact(const CandidatePair& pair) {
+    DemBody& A = bodies_[pair.a];
+    DemBody& B = bodies_[pair.b];
+    const bool shifted = pair.shift.squaredNorm() > 0.0;
+    geometry::ConvexPolyhedron image;
+    if (shifted) image = world_[pair.b].transformed(geometry::Pose{pair.shift, geometry::Quat::Identity()});
+    const geometry::ConvexPolyhedron& wb = shifted ? image : world_[pair.b];
+    const kernels::ContactGeometry g = Detector::detect(world_[pair.a], wb);
+    if (!g.touching) return;
+    const Vec3 vrel = A.body.velocityAt(g.point) - B.body.velocityAt(g.point - pair.shift);
+    const double rate = vrel.dot(g.normal);
+    const kernels::PairScale scale{A.local.boundingRadius(), B.local.boundingRadius()};
+    const double Fn = Law::force(Law::mix(A.material, B.material, scale), g, rate);
+    Vec3 Ft = Vec3::Zero();
+    if constexpr (!std::is_same_v<Friction, kernels::NoFriction>) {
+      const Vec3 vt = vrel - rate * g.normal;
+      Ft = Friction::force(Friction::mix(A.material, B.material, params_.frictionRegularization), Fn, vt);
+    }
+    const Vec3 onB = Fn * g.normal - Ft;
+    addForce(pair.b, onB, g.point - pair.shift);
+    addForce(pair.a, Vec3(-onB), g.point);
+    contacts_.push_back(Contact{pair.a, pair.b, g.point, g.normal, g.volume, g.depth, rate, Fn, Ft});
+  }
+
+  std::vector<DemBody> bodies_;
+  DemParams params_;
+  std::vector<geometry::ConvexPolyhedron> world_;
+  std::vector<dem::BoundingSphere> spheres_;
+  std::vector<CandidatePair> pairs_;
+  std::vector<Contact> contacts_;
+};
+
+}  // namespace demsph::dem

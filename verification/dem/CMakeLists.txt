@@ -1,0 +1,21 @@
+# DEM verification (reference/dem): statements of rigid-body physics against independent values — closed-form
+# mass properties, conservation laws of the torque-free rotor, the Jacobi-elliptic solution of Euler's
+# equations, the symmetric top's regular precession. Each file gives a default executable (seconds in Release;
+# small enough for a Debug + ASan build) and a *_slow one (label `slow`, DEMSPH_DEM_SLOW=1) with longer runs.
+function(demsph_dem_test name source)
+  demsph_add_test(${name} SOURCES ${source})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/reference)
+  demsph_add_test(${name}_slow SOURCES ${source} LABELS slow)
+  target_include_directories(${name}_slow PRIVATE ${PROJECT_SOURCE_DIR}/reference)
+  target_compile_definitions(${name}_slow PRIVATE DEMSPH_DEM_SLOW=1)
+endfunction()
+
+demsph_dem_test(dem_rigid_body_test rigid_body_test.cpp)
+
+# Contact variants and the contact loop (kernels/contact, kernels/detectors, reference/dem/dem_solver.hpp).
+demsph_dem_test(dem_contact_law_test contact_law_test.cpp)
+demsph_dem_test(dem_contact_test dem_contact_test.cpp)
+foreach(t dem_contact_law_test dem_contact_test)
+  target_link_libraries(${t} PRIVATE demsph_dem)
+  target_link_libraries(${t}_slow PRIVATE demsph_dem)
+endforeach()

@@ -1,0 +1,222 @@
+// DEM contact variants of kernels/ (normal laws, friction, detectors) against independent values:
+//   * the laws' closed forms: the generalised Hertz law on an exact spherical cap is (4/3) E* sqrt(R) d^1.5
+//     sqrt(1 − d/(3R)) (method.md §2); F(0) = 0; Fn ≥ 0 under any damping;
+//   * the laws' impact durations against a quadrature of the energy integral t = 2 ∫ dd / sqrt(v² − 2U(d)/m);
+//   * the smoothed Coulomb law's limits and the exact creep speed;
+//   * the bounding-sphere detector's lens volume against a quadrature of the cross-section areas;
+//   * the single-plane detector against the exact overlap: never smaller (its cap holds the overlap), equal for
+//     a face contact, touching wherever the exact overlap is (random grain pairs, a representative sample).
+#include <gtest/gtest.h>
+
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/quadrature/tanh_sinh.hpp>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "geometry/geometry_oracles.hpp"
+#include "geometry/overlap.hpp"
+#include "geometry/shapes.hpp"
+#include "kernels/registry.hpp"
+
+namespace demsph::verification {
+namespace {
+
+namespace g = demsph::geometry;
+namespace k = demsph::kernels;
+using g::Vec3;
+
+constexpr double kPi = std::numbers::pi;
+
+k::Material steel() { return k::Material{2.1e11, 0.29, 0.0, 0.0}; }
+
+TEST(ContactMaterial, ContactModulusCombinesBothBodies) {
+  const k::Material a{2e11, 0.3, 0, 0}, b{7e10, 0.25, 0, 0};
+  // 1/E* = (1 − ν1²)/E1 + (1 − ν2²)/E2 by hand: 4.55e-12 + 1.3392857e-11 = 1.7942857e-11.
+  EXPECT_NEAR(k::contactModulus(a, b), 1.0 / 1.7942857142857143e-11, 1e-9 * 5.6e10);
+  // Equal bodies: E/(2(1 − ν²)).
+  EXPECT_NEAR(k::contactModulus(a, a), 2e11 / (2.0 * 0.91), 1e-4);
+}
+
+TEST(GeneralizedHertz, SphericalCapGivesHertzWithTheCapCorrection) {
+  // A cap of an exact sphere: Vo = π d² (R − d/3); Eq. 2 gives (4/3) E* sqrt(R) d^1.5 sqrt(1 − d/(3R))
+  // (method.md §2). Round-off only: 1e-13 relative.
+  const k::GeneralizedHertz::Params p{1e9, 0.0};
+  const double R = 2e-6;
+  for (double d : {1e-9, 1e-8, 1e-7, 4e-7}) {
+    k::ContactGeometry cg{true, closed_form::capVolume(R, d), Vec3::Zero(), Vec3::UnitZ(), d};
+    const double expected = 4.0 / 3.0 * 1e9 * std::sqrt(R) * std::pow(d, 1.5) * std::sqrt(1.0 - d / (3.0 * R));
+    EXPECT_NEAR(k::GeneralizedHertz::force(p, cg, 0.0), expected, 1e-13 * expected) << "d = " << d;
+  }
+  EXPECT_NEAR(k::GeneralizedHertz::k, 0.752253, 5e-7);  // 4/(3 sqrt π), method.md §2
+}
+
+template <class Law>
+class NormalLawProperties : public ::testing::Test {};
+using Laws = ::testing::Types<k::GeneralizedHertz, k::LinearVolume>;
+TYPED_TEST_SUITE(NormalLawProperties, Laws);
+
+TYPED_TEST(NormalLawProperties, ZeroOverlapGivesZeroForceAndDampingNeverPulls) {
+  using Law = TypeParam;
+  k::Material m = steel();
+  m.damping = 0.5;  // s/m
+  const typename Law::Params p = Law::mix(m, m, k::PairScale{1e-6, 1e-6});
+  const k::ContactGeometry none{true, 0.0, Vec3::Zero(), Vec3::UnitZ(), 0.0};
+  EXPECT_EQ(Law::force(p, none, 3.0), 0.0);
+  const k::ContactGeometry some{true, 1e-21, Vec3::Zero(), Vec3::UnitZ(), 1e-8};
+  const double elastic = Law::force(p, some, 0.0);
+  EXPECT_GT(elastic, 0.0);
+  // Closing at ḋ adds the factor (1 + c ḋ) exactly; opening fast enough clips at zero (Fn ≥ 0).
+  EXPECT_NEAR(Law::force(p, some, 1.0), elastic * 1.5, 1e-14 * elastic);
+  EXPECT_NEAR(Law::force(p, some, -1.0), elastic * 0.5, 1e-14 * elastic);
+  EXPECT_EQ(Law::force(p, some, -10.0), 0.0);
+}
+
+/// t = 2 ∫₀^dmax dd / sqrt(v² − 2 U(d)/m) for a sphere of radius R (Vo = π d² R, the law's small-d limit).
+template <class Law>
+double impactDurationByQuadrature(const typename Law::Params& p, double m, double R, double v) {
+  auto force = [&](double d) {
+    const k::ContactGeometry cg{true, kPi * d * d * R, Vec3::Zero(), Vec3::UnitZ(), d};
+    return Law::force(p, cg, 0.0);
+  };
+  auto energy = [&](double d) {
+    return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(force, 0.0, d, 0, 1e-14);
+  };
+  // d_max: U(d_max) = ½ m v², by bisection.
+  double lo = 0.0, hi = R;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (energy(mid) < 0.5 * m * v * v ? lo : hi) = mid;
+  }
+  const double dmax = 0.5 * (lo + hi);
+  // Substitute d = dmax (1 − s²) to take the 1/sqrt singularity at dmax out: dd = −2 dmax s ds.
+  auto integrand = [&](double s) {
+    const double d = dmax * (1.0 - s * s);
+    const double rest = v * v - 2.0 * energy(d) / m;
+    return rest > 0.0 ? 2.0 * dmax * s / std::sqrt(rest) : 0.0;
+  };
+  return 2.0 * boost::math::quadrature::gauss_kronrod<double, 61>::integrate(integrand, 0.0, 1.0, 8, 1e-10);
+}
+
+TYPED_TEST(NormalLawProperties, ContactTimeMatchesTheEnergyIntegral) {
+  // The law's closed-form impact duration (used for the DEM time step) against a quadrature of the energy
+  // integral with the law's own force on a sphere-sized cap Vo = π R d². The quadrature is good to ~1e-6; the
+  // closed forms carry 5-digit constants (2.8683, 1.4021821): 2e-4 relative.
+  using Law = TypeParam;
+  const k::Material m = steel();
+  const double R = 1e-4, mass = 7800.0 * 4.0 / 3.0 * kPi * R * R * R;
+  const typename Law::Params p = Law::mix(m, m, k::PairScale{2 * R, 2 * R});  // R* = R
+  for (double v : {0.1, 1.0, 10.0}) {
+    const double expected = impactDurationByQuadrature<Law>(p, mass, R, v);
+    EXPECT_NEAR(Law::contactTime(p, mass, R, v), expected, 2e-4 * expected) << "v = " << v;
+  }
+}
+
+TEST(SmoothedCoulomb, ReachesCoulombAndIsLinearBelowTheRegularisation) {
+  const k::SmoothedCoulomb::Params p{0.4, 1e-3};
+  const double Fn = 2.0;
+  // |F| = μ Fn s / sqrt(1 + s²), s = |v_t|/v_r, opposite to v_t: closed form to round-off.
+  for (double s : {1e-3, 0.5, 1.0, 7.0, 1e3}) {
+    const Vec3 vt = s * 1e-3 * Vec3(0.6, -0.8, 0.0);
+    const Vec3 F = k::SmoothedCoulomb::force(p, Fn, vt);
+    EXPECT_NEAR(F.norm(), 0.4 * Fn * s / std::sqrt(1 + s * s), 1e-14);
+    EXPECT_NEAR(F.normalized().dot(vt.normalized()), -1.0, 1e-14);
+  }
+  EXPECT_EQ(k::SmoothedCoulomb::force(p, Fn, Vec3::Zero()), Vec3::Zero());
+  EXPECT_EQ(k::NoFriction::force({}, Fn, Vec3(1, 0, 0)), Vec3::Zero());
+}
+
+TEST(SmoothedCoulomb, CreepSpeedOnAnInclineBalancesGravity) {
+  // Below the friction angle the law holds a block only while it creeps: μ g cos θ s/sqrt(1+s²) = g sin θ
+  // at v = v_r tan θ / sqrt(μ² − tan² θ) (the formula of kernels/contact/smoothed_coulomb.hpp). Round-off.
+  const double mu = 0.5, vr = 1e-3, gmag = 9.81, mass = 2.0;
+  for (double theta : {0.1, 0.3, 0.45}) {
+    const double t = std::tan(theta);
+    const double creep = vr * t / std::sqrt(mu * mu - t * t);
+    const Vec3 F = k::SmoothedCoulomb::force({mu, vr}, mass * gmag * std::cos(theta), Vec3(creep, 0, 0));
+    EXPECT_NEAR(-F.x(), mass * gmag * std::sin(theta), 1e-12 * mass * gmag) << "theta = " << theta;
+  }
+}
+
+// ---- detectors ---------------------------------------------------------------------------------------------
+
+TEST(BoundingSphereDetector, LensVolumeMatchesCrossSectionQuadrature) {
+  // Two dummy spheres at distance D: the lens volume as ∫ π min(ρ_A², ρ_B²) dz along the centre line
+  // (Gauss–Kronrod with the kink at the radical plane as a break point): 1e-10 relative.
+  const g::ConvexPolyhedron a = g::shapes::icosahedron(1.0), b = g::shapes::cube(1.2);
+  const double ra = a.boundingRadius(), rb = b.boundingRadius();
+  for (double D : {0.2, 0.9, 1.3, 1.5, 1.8}) {
+    const Vec3 dir = Vec3(1, 2, 2).normalized();
+    const g::ConvexPolyhedron bb = b.transformed(g::Pose{D * dir, g::Quat::Identity()});
+    const k::ContactGeometry cg = k::BoundingSphere::detect(a, bb);
+    ASSERT_TRUE(cg.touching);
+    auto area = [&](double z) {
+      const double qa = ra * ra - z * z, qb = rb * rb - (z - D) * (z - D);
+      return kPi * std::max(0.0, std::min(qa, qb));
+    };
+    const double zr = (D * D + ra * ra - rb * rb) / (2 * D);  // radical plane
+    const double lo = std::max(-ra, D - rb), hi = std::min(ra, D + rb);
+    using GK = boost::math::quadrature::gauss_kronrod<double, 61>;
+    double v = 0.0;
+    if (zr > lo && zr < hi)
+      v = GK::integrate(area, lo, zr, 10, 1e-13) + GK::integrate(area, zr, hi, 10, 1e-13);
+    else
+      v = GK::integrate(area, lo, hi, 10, 1e-13);
+    EXPECT_NEAR(cg.volume, v, 1e-10 * v) << "D = " << D;
+    EXPECT_NEAR(cg.depth, ra + rb - D, 1e-14);
+    EXPECT_NEAR(cg.normal.dot(dir), 1.0, 1e-14);
+  }
+  const g::ConvexPolyhedron far = b.transformed(g::Pose{Vec3(ra + rb + 1e-9, 0, 0), g::Quat::Identity()});
+  EXPECT_FALSE(k::BoundingSphere::detect(a, far).touching);
+}
+
+TEST(SinglePlaneDetector, FaceContactIsExact) {
+  // A geodesic sphere (320 faces) pressed into a large box face: the overlap is bounded by one face of the
+  // box, so the single clip is the exact overlap (volume, centroid, normal, depth) to round-off (1e-12).
+  const g::ConvexPolyhedron ball = g::shapes::geodesicSphere(1.0, 2);
+  const g::ConvexPolyhedron floor = g::shapes::box(Vec3(20, 20, 2)).transformed(g::Pose{Vec3(0, 0, -1), {}});
+  for (double d : {0.01, 0.05, 0.2}) {
+    const g::ConvexPolyhedron b = ball.transformed(g::Pose{Vec3(0.1, -0.2, 1.0 - d), g::Quat::Identity()});
+    const g::OverlapResult exact = g::overlap(b, floor);
+    const k::ContactGeometry cg = k::SinglePlane::detect(b, floor);
+    ASSERT_TRUE(cg.touching && exact.overlapping);
+    EXPECT_NEAR(cg.volume, exact.volume, 1e-12 * exact.volume);
+    EXPECT_NEAR((cg.point - exact.centroid).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(cg.normal.dot(exact.normal), 1.0, 1e-12);
+    EXPECT_NEAR(cg.depth, exact.depth, 1e-12);
+  }
+}
+
+TEST(SinglePlaneDetector, NeverUnderestimatesTheExactOverlapOfRandomGrains) {
+  // Its cap (one body ∩ one half-space of the other) contains the exact overlap: V_single ≥ V_exact for every
+  // pair (to the clip tolerance, 1e-9 relative), and every exactly overlapping pair is seen. The sample must be
+  // representative: 30–70 % of the pairs overlap.
+  Rng rng(20261216);
+  int overlapping = 0, pairs = 300, falsePositives = 0;
+  std::vector<double> ratios;
+  for (int i = 0; i < pairs; ++i) {
+    const g::ConvexPolyhedron a = g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1.0, 0.7});
+    const g::ConvexPolyhedron b0 = g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1.0, 0.7});
+    const g::ConvexPolyhedron b = b0.transformed(g::Pose{rng.uniform(1.4, 2.4) * rng.unitVector(), rng.rotation()});
+    const g::OverlapResult exact = g::overlap(a, b);
+    const k::ContactGeometry cg = k::SinglePlane::detect(a, b);
+    if (exact.overlapping) {
+      ++overlapping;
+      ASSERT_TRUE(cg.touching) << "pair " << i;
+      EXPECT_GE(cg.volume, exact.volume * (1.0 - 1e-9)) << "pair " << i;
+      ratios.push_back(cg.volume / exact.volume);
+    } else if (cg.touching) {
+      ++falsePositives;
+    }
+  }
+  EXPECT_GE(overlapping, 0.3 * pairs);
+  EXPECT_LE(overlapping, 0.7 * pairs);
+  std::sort(ratios.begin(), ratios.end());
+  const auto within = std::count_if(ratios.begin(), ratios.end(), [](double r) { return r < 1.1; });
+  std::cout << "single_plane: " << overlapping << " overlapping pairs, V_single/V_exact median "
+            << ratios[ratios.size() / 2] << ", 90th percentile " << ratios[ratios.size() * 9 / 10] << ", "
+            << within << " within 10 %; " << falsePositives << " touching without exact overlap\n";
+}
+
+}  // namespace
+}  // namespace demsph::verification
