@@ -26,3 +26,15 @@ add_test(NAME bench_sph_smoke
                  "--benchmark_filter=^BM_FluidStep(Reference)?<kernels::CubicSpline,.double>/10$|^BM_FluidStep<kernels::WendlandC2,.float>/10$")
 set_tests_properties(bench_sph_smoke PROPERTIES LABELS bench TIMEOUT 120
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")
+
+# The DEM: narrow phase per detector (pairs/s) and a bed of 10³ grains (body-steps/s, contacts/s); scenes from
+# verification/dem/dem_scenes.hpp (docs/benchmarks.md).
+add_executable(demsph_bench_dem dem_bench.cpp)
+target_link_libraries(demsph_bench_dem PRIVATE demsph_dem demsph_warnings benchmark::benchmark)
+target_include_directories(demsph_bench_dem PRIVATE ${PROJECT_SOURCE_DIR}/verification)
+set_target_properties(demsph_bench_dem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# Smoke run (< 1 s): every detector once on both pair scenes and the small bed; no timing checked.
+add_test(NAME bench_dem_smoke
+         COMMAND demsph_bench_dem --benchmark_min_time=0.01 "--benchmark_filter=BM_Detect|BM_DemBed<.*>/n:4$")
+set_tests_properties(bench_dem_smoke PROPERTIES LABELS bench TIMEOUT 120
+                     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")

@@ -46,7 +46,7 @@ struct DemParams {
 /// One contact of the last force evaluation.
 struct Contact {
   std::uint32_t a = 0, b = 0;      ///< body indices, a < b
-  Vec3 point = Vec3::Zero();       ///< Co, in the frame of body a's image [m]
+  Vec3 point = Vec3::Zero();       ///< Co [m], next to body a (b's periodic image is met there)
   Vec3 normal = Vec3::Zero();      ///< unit, from a into b [-]
   double volume = 0.0;             ///< Vo [m³]
   double depth = 0.0;              ///< d [m]
@@ -97,6 +97,8 @@ class DemSolver {
       b.body.torque = Vec3::Zero();
     }
     contacts_.clear();
+    omega_.resize(bodies_.size());
+    for (std::size_t i = 0; i < bodies_.size(); ++i) omega_[i] = bodies_[i].body.omega();
     pairs_ = candidatePairs(spheres_, params_.box);
     for (const CandidatePair& pair : pairs_) contact(pair);
   }
@@ -145,7 +147,7 @@ class DemSolver {
  private:
   void updateWorldShapes() {
     for (std::size_t i = 0; i < bodies_.size(); ++i) {
-      world_[i] = bodies_[i].local.transformed(bodies_[i].body.pose());
+      world_[i].assignTransformed(bodies_[i].local, bodies_[i].body.pose());
       spheres_[i] = dem::BoundingSphere{bodies_[i].body.x, bodies_[i].local.boundingRadius(),
                                         bodies_[i].body.motion == Motion::Free};
     }
@@ -155,12 +157,13 @@ class DemSolver {
     DemBody& A = bodies_[pair.a];
     DemBody& B = bodies_[pair.b];
     const bool shifted = pair.shift.squaredNorm() > 0.0;
-    geometry::ConvexPolyhedron image;
-    if (shifted) image = world_[pair.b].transformed(geometry::Pose{pair.shift, geometry::Quat::Identity()});
-    const geometry::ConvexPolyhedron& wb = shifted ? image : world_[pair.b];
+    if (shifted) image_.assignTransformed(world_[pair.b], geometry::Pose{pair.shift, geometry::Quat::Identity()});
+    const geometry::ConvexPolyhedron& wb = shifted ? image_ : world_[pair.b];
     const kernels::ContactGeometry g = Detector::detect(world_[pair.a], wb);
     if (!g.touching) return;
-    const Vec3 vrel = A.body.velocityAt(g.point) - B.body.velocityAt(g.point - pair.shift);
+    const Vec3 vA = A.body.v + omega_[pair.a].cross(g.point - A.body.x);
+    const Vec3 vB = B.body.v + omega_[pair.b].cross(g.point - pair.shift - B.body.x);
+    const Vec3 vrel = vA - vB;
     const double rate = vrel.dot(g.normal);
     const kernels::PairScale scale{A.local.boundingRadius(), B.local.boundingRadius()};
     const double Fn = Law::force(Law::mix(A.material, B.material, scale), g, rate);
@@ -181,6 +184,8 @@ class DemSolver {
   std::vector<dem::BoundingSphere> spheres_;
   std::vector<CandidatePair> pairs_;
   std::vector<Contact> contacts_;
+  geometry::ConvexPolyhedron image_;  ///< scratch: a periodic image of body b
+  std::vector<Vec3> omega_;  ///< world angular velocities at the force evaluation [rad/s]
 };
 
 }  // namespace demsph::dem

@@ -389,15 +389,20 @@ void ConvexPolyhedron::finalize(std::string_view name) {
 }
 
 ConvexPolyhedron ConvexPolyhedron::transformed(const Pose& pose) const {
-  ConvexPolyhedron out = *this;
+  ConvexPolyhedron out;
+  out.assignTransformed(*this, pose);
+  return out;
+}
+
+void ConvexPolyhedron::assignTransformed(const ConvexPolyhedron& src, const Pose& pose) {
+  *this = src;  // copy assignment: reuses this body's vectors (and the faces' loops) when the sizes allow
   const Mat3 r = pose.orientation.normalized().toRotationMatrix();
-  for (Vec3& v : out.vertices_) v = pose.position + r * v;
-  for (Face& f : out.faces_) {
+  for (Vec3& v : vertices_) v = pose.position + r * v;
+  for (Face& f : faces_) {
     f.plane.normal = r * f.plane.normal;
     f.plane.offset += f.plane.normal.dot(pose.position);
   }
-  out.centroid_ = pose.position + r * centroid_;
-  return out;
+  centroid_ = pose.position + r * src.centroid_;
 }
 
 Vec3 faceVectorArea(const ConvexPolyhedron& poly, const Face& face) {

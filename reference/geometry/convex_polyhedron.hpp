@@ -73,6 +73,9 @@ class ConvexPolyhedron {
 
   /// The same body placed by `pose` (world-frame vertices and planes; topology unchanged).
   ConvexPolyhedron transformed(const Pose& pose) const;
+  /// *this = src.transformed(pose), reusing this body's storage (no allocation when the topology sizes fit:
+  /// the DEM re-places every body every step).
+  void assignTransformed(const ConvexPolyhedron& src, const Pose& pose);
 
   /// This ∩ {plane}: the face created by the cut gets (owner, source). Returns std::nullopt when nothing of
   /// positive volume is left (touching counts as empty). Does not merge vertices or rebuild edges: the result
