@@ -116,12 +116,27 @@ class FluidSolver {
       vEst_[i] = state_.v[i] + dtr * state_.a[i];
       state_.x[i] += dtr * vHalf_[i];
       if (outsideBox(state_.x[i])) domain_.wrap<Real>(state_.x[i]);
-      state_.rho[i] += half * state_.drho[i];
+      addDensity(i, half * state_.drho[i]);
     }
     computeRates(vEst_);
     for (std::size_t i = 0; i < n; ++i) {
       state_.v[i] = vHalf_[i] + half * state_.a[i];
-      state_.rho[i] += half * state_.drho[i];
+      addDensity(i, half * state_.drho[i]);
+    }
+  }
+
+  /// ρ_i += increment. In float, the half-step increments of a slow flow fall below half an ulp of ρ ≈ ρ0
+  /// (6e-5 kg/m³ at 1130) and would be lost: the sum is compensated (Kahan), the lost low part carried in
+  /// rhoCarry_ and added back when it has grown. Double adds plainly (its ulp is 2e-13 kg/m³ at 1130).
+  void addDensity(std::size_t i, Real increment) {
+    if constexpr (std::is_same_v<Real, float>) {
+      if (rhoCarry_.size() != state_.size()) rhoCarry_.assign(state_.size(), Real(0));
+      const Real y = increment - rhoCarry_[i];
+      const Real t = state_.rho[i] + y;
+      rhoCarry_[i] = (t - state_.rho[i]) - y;
+      state_.rho[i] = t;
+    } else {
+      state_.rho[i] += increment;
     }
   }
 
@@ -150,7 +165,8 @@ class FluidSolver {
     const auto& s = state_;
     return sizeof(Vec) *
                (s.x.capacity() + s.v.capacity() + s.a.capacity() + vHalf_.capacity() + vEst_.capacity()) +
-           sizeof(Real) * (s.rho.capacity() + s.drho.capacity() + s.p.capacity() + rowColumns_.capacity()) +
+           sizeof(Real) * (s.rho.capacity() + s.drho.capacity() + s.p.capacity() + rowColumns_.capacity() +
+                           rhoCarry_.capacity()) +
            sizeof(Slot) * slots_.capacity() + sizeof(Rate) * rates_.capacity() +
            sizeof(std::uint32_t) * rowSlots_.capacity() + cells_.memoryBytes() + list_.memoryBytes();
   }
@@ -469,6 +485,7 @@ class FluidSolver {
   std::vector<Real> rowColumns_;  // pairLoopMorris: kColumns columns of one row
   std::vector<std::uint32_t> rowSlots_;
   std::vector<Vec> vHalf_, vEst_;
+  std::vector<Real> rhoCarry_;  ///< float only: the compensation of the density sums (addDensity) [kg/m³]
   std::size_t pairs_ = 0;
 };
 

@@ -15,3 +15,6 @@ demsph_sph_physics_test(sph_conservation_test conservation_test.cpp)
 demsph_sph_physics_test(sph_time_step_test time_step_test.cpp)
 demsph_sph_physics_test(sph_compressed_lattice_test compressed_lattice_test.cpp)
 demsph_sph_physics_test(sph_fast_path_test fast_path_test.cpp)
+# No slow twin: one short run is the whole check.
+demsph_add_test(sph_float_density_test SOURCES float_density_test.cpp)
+target_include_directories(sph_float_density_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
