@@ -78,7 +78,7 @@ BENCHMARK_TEMPLATE(BM_Detect, k::BoundingSphere)->ArgName("overlapping")->Arg(1)
 BENCHMARK_TEMPLATE(BM_Detect, k::SinglePlane)->ArgName("overlapping")->Arg(1)->Arg(0);
 
 /// n³ grains (radius 1 mm) on a lattice of pitch 1.8 mm in a periodic box, random orientations and speeds of
-/// 0.1 m/s: a dense bed with ~3–5 contacts per grain.
+/// 0.1 m/s: a dense bed with ~3 exact contacts per grain.
 template <class Detector>
 dem::DemSolver<Detector, k::GeneralizedHertz, k::SmoothedCoulomb> makeBed(int n) {
   Rng rng(2027);
@@ -102,10 +102,12 @@ template <class Detector>
 void BM_DemBed(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   auto solver = makeBed<Detector>(n);
-  const double dt = solver.contactTimeStep(1.0);
+  // A full step (kick, drift, re-placing every body, broad phase, contacts, kick) with dt = 0: the bed stays as
+  // built, so every detector and every repetition times the same configuration (with dt > 0 the approximate
+  // detectors' stiffer contacts make the bed evolve differently, and the bounding-sphere one blows it apart).
   std::size_t steps = 0, contacts = 0;
   for (auto _ : state) {
-    solver.step(dt);
+    solver.step(0.0);
     ++steps;
     contacts += solver.contacts().size();
   }
