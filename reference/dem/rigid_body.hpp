@@ -99,6 +99,11 @@ inline RigidBody makeRigidBody(const geometry::ConvexPolyhedron& shapeInShapeFra
   if (!(density > 0.0) || !std::isfinite(density))
     throw std::invalid_argument("makeRigidBody: density must be positive and finite, got " +
                                 std::to_string(density));
+  // A Pose written as Pose{p, {}} value-initialises Eigen's quaternion, whose default constructor leaves it
+  // uninitialised (it is not Pose's Identity default): refuse anything that is not a unit quaternion.
+  if (!(std::abs(shapePose.orientation.norm() - 1.0) < 1e-6))
+    throw std::invalid_argument("makeRigidBody: the pose's orientation is not a unit quaternion (|q| = " +
+                                std::to_string(shapePose.orientation.norm()) + ")");
   const geometry::MassProperties mp = geometry::massProperties(shapeInShapeFrame, density);
   for (int i = 0; i < 3; ++i)
     if (!(mp.principalMoments[i] > 0.0) || !std::isfinite(mp.principalMoments[i]))

@@ -174,7 +174,7 @@ TEST(SinglePlaneDetector, FaceContactIsExact) {
   // A geodesic sphere (320 faces) pressed into a large box face: the overlap is bounded by one face of the
   // box, so the single clip is the exact overlap (volume, centroid, normal, depth) to round-off (1e-12).
   const g::ConvexPolyhedron ball = g::shapes::geodesicSphere(1.0, 2);
-  const g::ConvexPolyhedron floor = g::shapes::box(Vec3(20, 20, 2)).transformed(g::Pose{Vec3(0, 0, -1), {}});
+  const g::ConvexPolyhedron floor = g::shapes::box(Vec3(20, 20, 2)).transformed(g::Pose{Vec3(0, 0, -1), g::Quat::Identity()});
   for (double d : {0.01, 0.05, 0.2}) {
     const g::ConvexPolyhedron b = ball.transformed(g::Pose{Vec3(0.1, -0.2, 1.0 - d), g::Quat::Identity()});
     const g::OverlapResult exact = g::overlap(b, floor);
