@@ -23,6 +23,9 @@ struct Plane {
 };
 
 /// Rigid placement of a body frame in the world: x_world = position + orientation * x_body.
+/// Write Pose{p} or Pose{p, Quat::Identity()}, never Pose{p, {}}: the `{}` value-initialises Eigen's quaternion,
+/// whose default constructor leaves it uninitialised (the Identity default below only applies to an omitted
+/// member).
 struct Pose {
   Vec3 position = Vec3::Zero();          ///< origin of the body frame in the world [m]
   Quat orientation = Quat::Identity();   ///< unit quaternion, body → world
