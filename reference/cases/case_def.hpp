@@ -1,10 +1,9 @@
 // The definition of a case as read from its JSON file: plain aggregates with defaults, SI units throughout.
 // The format (every key, unit, default and allowed value) is documented in docs/case-format.md.
 //
-// Sections: name, description, bodies (rigid bodies and their shapes), model (the variant chosen on each axis
-// of kernels/registry.hpp), fluid, domain, gravity, time, output and monitors. Per-body sections (velocity,
-// material, motion) will be new members of BodyDef, each with its own aggregate and its own key whitelist in
-// case_reader.cpp.
+// Sections: name, description, bodies (rigid bodies: shape, pose, density, initial velocities, contact
+// material, motion), model (the variant chosen on each axis of kernels/registry.hpp), dem (the DEM's own
+// parameters), fluid, domain, gravity, time, output and monitors.
 #pragma once
 
 #include <array>
@@ -12,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -107,6 +107,24 @@ struct ShapeDef {
   std::string source;       ///< the optional "source" text: how the shape was made
 };
 
+// ---- body motion: one aggregate per JSON value ----------------------------------------------------------
+
+/// Moved by gravity and the contact forces (the default).
+struct FreeMotion {
+  static constexpr const char* kType = "free";
+};
+/// Never moves; contacts push the other body only.
+struct FixedMotion {
+  static constexpr const char* kType = "fixed";
+};
+/// Moves with constant velocities whatever the forces (dem::Motion::Prescribed).
+struct PrescribedMotion {
+  static constexpr const char* kType = "prescribed";
+  Vec3 velocity = Vec3::Zero();         ///< centroid velocity, world [m/s]
+  Vec3 angularVelocity = Vec3::Zero();  ///< world [rad/s]
+};
+using MotionDef = std::variant<FreeMotion, FixedMotion, PrescribedMotion>;
+
 struct BodyDef {
   std::string name;  ///< unique, non-empty
   ShapeDef shape;
@@ -114,17 +132,45 @@ struct BodyDef {
   Quat orientation = Quat::Identity();  ///< body → world rotation, unit [-]
   double density = 1.0;                 ///< [kg/m³]; 1 gives the geometric moments
   bool hasDensity = false;              ///< whether the file gave "density"
+  Vec3 velocity = Vec3::Zero();         ///< initial velocity of the centroid, world [m/s] (free bodies)
+  Vec3 angularVelocity = Vec3::Zero();  ///< initial angular velocity, world [rad/s] (free bodies)
+  /// Contact material: E [Pa] > 0, ν [-] in [0, 0.5), damping c [s/m] >= 0, friction μ [-] >= 0. Required by
+  /// `run`; `inspect` reports the contact force only when both bodies of a pair have one.
+  std::optional<kernels::Material> material;
+  MotionDef motion = FreeMotion{};
 };
+
+/// The JSON "motion" name of a body ("free", "fixed", "prescribed").
+inline const char* motionName(const MotionDef& motion) {
+  return std::visit([](const auto& m) { return std::decay_t<decltype(m)>::kType; }, motion);
+}
 
 // ---- model: one variant per axis of kernels/registry.hpp, chosen by its JSON name ------------------------
 
 /// The compile-time variants a case selects. Each member is a registry Choice (a std::variant of mp_identity
-/// tags): `run` turns the four of them into template arguments with one std::visit.
+/// tags): `run` turns the fluid's four (kernel, eos, viscosity, scalar) or the DEM's three (detector,
+/// normal_law, friction) into template arguments with one std::visit.
 struct ModelDef {
   kernels::Choice<kernels::SmoothingKernels> kernel = kernels::byName<kernels::SmoothingKernels>("cubic_spline");
   kernels::Choice<kernels::EquationsOfState> eos = kernels::byName<kernels::EquationsOfState>("tait");
   kernels::Choice<kernels::Viscosities> viscosity = kernels::byName<kernels::Viscosities>("morris");
   kernels::Choice<kernels::Scalars> scalar = kernels::byName<kernels::Scalars>("double");
+  kernels::Choice<kernels::ContactDetectors> detector =
+      kernels::byName<kernels::ContactDetectors>("halfspace_overlap");
+  kernels::Choice<kernels::NormalLaws> normalLaw = kernels::byName<kernels::NormalLaws>("generalized_hertz");
+  kernels::Choice<kernels::FrictionLaws> friction =
+      kernels::byName<kernels::FrictionLaws>("smoothed_coulomb");
+};
+
+// ---- dem --------------------------------------------------------------------------------------------------
+
+/// The DEM's parameters (the "dem" section).
+struct DemDef {
+  double frictionRegularization = 1e-3;  ///< v_r of the smoothed Coulomb law [m/s], > 0
+  /// The speed the automatic DEM step resolves an impact at [m/s], > 0; absent: from the initial state (the
+  /// largest body speed |v| + |ω| r, prescribed speed, and sqrt(2 |g| H), H the extent of the bodies'
+  /// bounding spheres along g).
+  std::optional<double> impactSpeed;
 };
 
 /// The JSON name of the variant held by a registry Choice ("cubic_spline", "float", ...).
@@ -234,8 +280,34 @@ struct VelocityProfileMonitor {
   Axis component = 0;  ///< [-]
   int bins = 10;       ///< [-]
 };
-using MonitorKind = std::variant<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor,
-                                 MaxMachMonitor, VelocityProfileMonitor>;
+// DEM monitors: one body's vector quantity (three columns), named by the body's "name".
+struct BodyPositionMonitor {
+  static constexpr const char* kType = "body_position";  ///< centroid, world [m]
+  std::string body;
+};
+struct BodyVelocityMonitor {
+  static constexpr const char* kType = "body_velocity";  ///< centroid velocity, world [m/s]
+  std::string body;
+};
+struct BodyAngularVelocityMonitor {
+  static constexpr const char* kType = "body_angular_velocity";  ///< world [rad/s]
+  std::string body;
+};
+struct BodyForceMonitor {
+  static constexpr const char* kType = "body_force";  ///< contact force + gravity of the last evaluation [N]
+  std::string body;
+};
+struct BodyTorqueMonitor {
+  static constexpr const char* kType = "body_torque";  ///< contact torque about the centroid, world [N m]
+  std::string body;
+};
+struct ContactCountMonitor {
+  static constexpr const char* kType = "contact_count";  ///< contacts of the last force evaluation [-]
+};
+using MonitorKind =
+    std::variant<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor, MaxMachMonitor,
+                 VelocityProfileMonitor, BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
+                 BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor>;
 
 struct MonitorDef {
   std::string name;     ///< the key in "monitors": letters, digits, '_'
@@ -250,9 +322,10 @@ struct CaseDef {
   std::string file;             ///< the case file's name as given (prefix of error messages)
   std::vector<BodyDef> bodies;  ///< in file order (contacts name the earlier body A); empty when absent
   ModelDef model;
+  DemDef dem;
   std::optional<FluidDef> fluid;    ///< present: `domain` and `time` are too
   std::optional<DomainDef> domain;
-  Vec3 gravity = Vec3::Zero();      ///< body force per unit mass [m/s²]
+  Vec3 gravity = Vec3::Zero();  ///< body force per unit mass, on the fluid and the free bodies [m/s²]
   std::optional<TimeDef> time;
   OutputDef output;
   std::vector<MonitorDef> monitors;  ///< in the order of their names (JSON objects are read sorted)

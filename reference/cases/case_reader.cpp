@@ -131,8 +131,52 @@ ShapeDef loadShapeFile(const JsonView& v, const fs::path& baseDir) {
   }
 }
 
+/// A number >= 0 at `key` of `v`, or `fallback` when absent.
+double optionalNonNegative(const JsonView& v, std::string_view key, double fallback, std::string_view what) {
+  const auto x = v.find(key);
+  if (!x) return fallback;
+  const double value = x->asDouble();
+  if (!(value >= 0.0)) x->expected(what);
+  return value;
+}
+
+kernels::Material parseMaterial(const JsonView& v) {
+  if (!v.json().is_object())
+    v.expected("a material object {\"E\": [Pa], \"nu\": [-], \"damping\": [s/m], \"friction\": [-]}");
+  v.checkObject({"E", "nu", "damping", "friction"});
+  kernels::Material m;
+  m.E = v.requirePositive("E");
+  const JsonView nu = v.at("nu");
+  m.nu = nu.asDouble();
+  if (!(m.nu >= 0.0 && m.nu < 0.5)) nu.expected("a Poisson's ratio in [0, 0.5)");
+  m.damping = optionalNonNegative(v, "damping", 0.0, "a damping coefficient c >= 0 [s/m]");
+  m.friction = optionalNonNegative(v, "friction", 0.0, "a friction coefficient >= 0");
+  return m;
+}
+
+MotionDef parseMotion(const JsonView& v) {
+  constexpr std::string_view kExpected =
+      "\"free\", \"fixed\" or {\"type\": \"prescribed\", \"velocity\": [vx,vy,vz], \"angular_velocity\": "
+      "[wx,wy,wz]}";
+  if (v.json().is_string()) {
+    const std::string name = v.asString();
+    if (name == FreeMotion::kType) return FreeMotion{};
+    if (name == FixedMotion::kType) return FixedMotion{};
+    v.expected(kExpected);
+  }
+  if (!v.json().is_object()) v.expected(kExpected);
+  const JsonView typeView = v.at("type");
+  if (!typeView.json().is_string() || typeView.asString() != PrescribedMotion::kType) {
+    typeView.expected("\"prescribed\" (a free or fixed body is written \"motion\": \"free\" or \"fixed\")");
+  }
+  v.checkObject({"type", "velocity", "angular_velocity"});
+  return PrescribedMotion{v.optionalVec3("velocity", Vec3::Zero()),
+                          v.optionalVec3("angular_velocity", Vec3::Zero())};
+}
+
 BodyDef parseBody(const JsonView& v, const fs::path& baseDir) {
-  v.checkObject({"name", "shape", "position", "orientation", "density"});
+  v.checkObject({"name", "shape", "position", "orientation", "density", "velocity", "angular_velocity",
+                 "material", "motion"});
   BodyDef body;
   body.name = v.at("name").asNonEmptyString();
   body.shape = parseShape(v.at("shape"), baseDir);
@@ -141,6 +185,24 @@ BodyDef parseBody(const JsonView& v, const fs::path& baseDir) {
   if (const auto d = v.find("density")) {
     body.density = d->asPositive();
     body.hasDensity = true;
+  }
+  body.velocity = v.optionalVec3("velocity", Vec3::Zero());
+  body.angularVelocity = v.optionalVec3("angular_velocity", Vec3::Zero());
+  if (const auto m = v.find("material")) body.material = parseMaterial(*m);
+  if (const auto m = v.find("motion")) body.motion = parseMotion(*m);
+  if (!std::holds_alternative<FreeMotion>(body.motion)) {
+    // A fixed body does not move and a prescribed one moves as its motion says: an initial velocity would be
+    // silently ignored.
+    for (const char* key : {"velocity", "angular_velocity"}) {
+      if (const auto x = v.find(key)) {
+        x->fail(
+            std::string("a ") + motionName(body.motion) + " body takes no initial \"" + key + "\"" +
+            (std::holds_alternative<PrescribedMotion>(body.motion)
+                 ? " (give it in \"motion\": {\"type\": \"prescribed\", \"" + std::string(key) + "\": ...})"
+                 : std::string(" (it never moves)")) +
+            ", found " + describeJson(x->json()));
+      }
+    }
   }
   return body;
 }
@@ -176,13 +238,24 @@ kernels::Choice<List> parseChoice(const JsonView& v) {
 }
 
 ModelDef parseModel(const JsonView& v) {
-  v.checkObject({"kernel", "eos", "viscosity", "scalar"});
+  v.checkObject({"kernel", "eos", "viscosity", "scalar", "detector", "normal_law", "friction"});
   ModelDef model;
   if (const auto k = v.find("kernel")) model.kernel = parseChoice<kernels::SmoothingKernels>(*k);
   if (const auto e = v.find("eos")) model.eos = parseChoice<kernels::EquationsOfState>(*e);
   if (const auto m = v.find("viscosity")) model.viscosity = parseChoice<kernels::Viscosities>(*m);
   if (const auto s = v.find("scalar")) model.scalar = parseChoice<kernels::Scalars>(*s);
+  if (const auto d = v.find("detector")) model.detector = parseChoice<kernels::ContactDetectors>(*d);
+  if (const auto n = v.find("normal_law")) model.normalLaw = parseChoice<kernels::NormalLaws>(*n);
+  if (const auto f = v.find("friction")) model.friction = parseChoice<kernels::FrictionLaws>(*f);
   return model;
+}
+
+DemDef parseDem(const JsonView& v) {
+  v.checkObject({"friction_regularization", "impact_speed"});
+  DemDef dem;
+  dem.frictionRegularization = v.optionalPositive("friction_regularization", 1e-3);
+  if (v.has("impact_speed")) dem.impactSpeed = v.requirePositive("impact_speed");
+  return dem;
 }
 
 DomainDef parseDomain(const JsonView& v) {
@@ -417,31 +490,97 @@ FluidDef parseFluid(const JsonView& v, const ModelDef& model, const DomainDef& d
   return fluid;
 }
 
-MonitorDef parseMonitor(const std::string& name, const JsonView& v) {
+/// What the monitors of a case may measure: the fluid, the bodies (by name), or both.
+struct MonitorContext {
+  bool fluid = false;
+  std::vector<std::string> bodyNames;
+};
+
+template <class... Kinds>
+std::string quotedTypes() {
+  std::string names;
+  ((names += std::string(names.empty() ? "\"" : ", \"") + Kinds::kType + "\""), ...);
+  return names;
+}
+
+/// The body named at `v` (a string naming a body of the case).
+std::string parseBodyName(const JsonView& v, const MonitorContext& context) {
+  const std::string name = v.json().is_string() ? v.asString() : std::string();
+  if (std::find(context.bodyNames.begin(), context.bodyNames.end(), name) == context.bodyNames.end()) {
+    std::string names;
+    for (const std::string& n : context.bodyNames) names += (names.empty() ? "\"" : ", \"") + n + "\"";
+    v.expected("the name of a body, one of " + names);
+  }
+  return name;
+}
+
+MonitorDef parseMonitor(const std::string& name, const JsonView& v, const MonitorContext& context) {
   if (!v.json().is_object()) v.expected("a monitor object {\"type\": ..., ...}");
   const JsonView typeView = v.at("type");
   const std::string type = typeView.asString();
   MonitorDef monitor;
   monitor.name = name;
   monitor.path = v.path();
+  const bool bodies = !context.bodyNames.empty();
+  const std::string fluidTypes = quotedTypes<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor,
+                                             MaxMachMonitor, VelocityProfileMonitor>();
+  const std::string demTypes =
+      quotedTypes<KineticEnergyMonitor, BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
+                  BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor>();
+  auto needFluid = [&] {
+    if (!context.fluid) {
+      typeView.expected("a DEM monitor type (this case has bodies and no \"fluid\"), one of " + demTypes);
+    }
+  };
+  auto needBodies = [&] {
+    if (!bodies) typeView.expected("a fluid monitor type (this case has no bodies), one of " + fluidTypes);
+  };
+  auto bodyMonitor = [&]<class Kind>(std::type_identity<Kind>) {
+    needBodies();
+    v.checkObject({"type", "window", "body"});
+    monitor.kind = Kind{parseBodyName(v.at("body"), context)};
+  };
   if (type == VelocityProfileMonitor::kType) {
+    needFluid();
     v.checkObject({"type", "window", "axis", "component", "bins"});
     monitor.kind = VelocityProfileMonitor{parseAxis(v.at("axis")), parseAxis(v.at("component")),
                                           v.requireInt("bins", 1, 100000)};
+  } else if (type == BodyPositionMonitor::kType) {
+    bodyMonitor(std::type_identity<BodyPositionMonitor>{});
+  } else if (type == BodyVelocityMonitor::kType) {
+    bodyMonitor(std::type_identity<BodyVelocityMonitor>{});
+  } else if (type == BodyAngularVelocityMonitor::kType) {
+    bodyMonitor(std::type_identity<BodyAngularVelocityMonitor>{});
+  } else if (type == BodyForceMonitor::kType) {
+    bodyMonitor(std::type_identity<BodyForceMonitor>{});
+  } else if (type == BodyTorqueMonitor::kType) {
+    bodyMonitor(std::type_identity<BodyTorqueMonitor>{});
   } else {
     v.checkObject({"type", "window"});
     if (type == KineticEnergyMonitor::kType) {
       monitor.kind = KineticEnergyMonitor{};
     } else if (type == TotalMomentumMonitor::kType) {
+      needFluid();
       monitor.kind = TotalMomentumMonitor{};
     } else if (type == DensityRangeMonitor::kType) {
+      needFluid();
       monitor.kind = DensityRangeMonitor{};
     } else if (type == MaxMachMonitor::kType) {
+      needFluid();
       monitor.kind = MaxMachMonitor{};
+    } else if (type == ContactCountMonitor::kType) {
+      needBodies();
+      monitor.kind = ContactCountMonitor{};
+    } else if (!bodies) {
+      typeView.expected("a monitor type, one of " + fluidTypes);
+    } else if (!context.fluid) {
+      typeView.expected("a DEM monitor type, one of " + demTypes);
     } else {
-      typeView.expected(std::string("a monitor type, one of \"") + KineticEnergyMonitor::kType + "\", \"" +
-                        TotalMomentumMonitor::kType + "\", \"" + DensityRangeMonitor::kType + "\", \"" +
-                        MaxMachMonitor::kType + "\", \"" + VelocityProfileMonitor::kType + "\"");
+      typeView.expected("a monitor type, one of " +
+                        quotedTypes<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor,
+                                    MaxMachMonitor, VelocityProfileMonitor, BodyPositionMonitor,
+                                    BodyVelocityMonitor, BodyAngularVelocityMonitor, BodyForceMonitor,
+                                    BodyTorqueMonitor, ContactCountMonitor>());
     }
   }
   if (const auto w = v.find("window")) {
@@ -451,7 +590,7 @@ MonitorDef parseMonitor(const std::string& name, const JsonView& v) {
   return monitor;
 }
 
-std::vector<MonitorDef> parseMonitors(const JsonView& v) {
+std::vector<MonitorDef> parseMonitors(const JsonView& v, const MonitorContext& context) {
   if (!v.json().is_object()) v.expected("an object of monitors {NAME: {\"type\": ...}, ...}");
   std::vector<MonitorDef> monitors;
   std::map<std::string, std::string> columnOwner{{"time", "the time column"}};
@@ -461,7 +600,7 @@ std::vector<MonitorDef> parseMonitors(const JsonView& v) {
       return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
     });
     if (!valid) m.fail("a monitor name (a series.csv column) must be letters, digits and '_', found \"" + name + "\"");
-    MonitorDef monitor = parseMonitor(name, m);
+    MonitorDef monitor = parseMonitor(name, m, context);
     for (const std::string& column : monitorColumns(monitor)) {
       const auto [it, inserted] = columnOwner.emplace(column, m.path());
       if (!inserted) m.fail("its series.csv column \"" + column + "\" is already " + it->second);
@@ -562,8 +701,8 @@ geometry::ConvexPolyhedron buildShape(const ShapeDef& shape, const std::string& 
 
 CaseDef parseCase(const nlohmann::json& document, const std::string& fileName, const fs::path& baseDir) {
   const JsonView root(document, fileName);
-  root.checkObject({"name", "description", "bodies", "model", "fluid", "domain", "gravity", "time", "output",
-                    "monitors"});
+  root.checkObject({"name", "description", "bodies", "model", "dem", "fluid", "domain", "gravity", "time",
+                    "output", "monitors"});
   CaseDef def;
   def.file = fileName;
   def.name = root.at("name").asNonEmptyString();
@@ -581,6 +720,7 @@ CaseDef parseCase(const nlohmann::json& document, const std::string& fileName, c
   }
 
   if (const auto m = root.find("model")) def.model = parseModel(*m);
+  if (const auto d = root.find("dem")) def.dem = parseDem(*d);
   def.gravity = root.optionalVec3("gravity", Vec3::Zero());
   const auto fluidView = root.find("fluid");
   auto requiredWithFluid = [&](std::string_view key) {
@@ -603,8 +743,15 @@ CaseDef parseCase(const nlohmann::json& document, const std::string& fileName, c
     checkFluidFitsDomain(*def.fluid, *def.domain, def.model, *fluidView, *root.find("domain"));
   }
   if (const auto mon = root.find("monitors")) {
-    if (!def.fluid) mon->fail("the monitors measure the fluid, and this case has no \"fluid\"");
-    def.monitors = parseMonitors(*mon);
+    if (!def.fluid && def.bodies.empty()) {
+      mon->fail(
+          "the monitors measure the fluid or the bodies, and this case has neither a \"fluid\" nor "
+          "\"bodies\"");
+    }
+    MonitorContext context;
+    context.fluid = def.fluid.has_value();
+    for (const BodyDef& b : def.bodies) context.bodyNames.push_back(b.name);
+    def.monitors = parseMonitors(*mon, context);
   }
   return def;
 }
@@ -613,7 +760,11 @@ std::vector<std::string> monitorColumns(const MonitorDef& monitor) {
   const std::string& n = monitor.name;
   return std::visit(
       [&]<class Kind>(const Kind& kind) -> std::vector<std::string> {
-        if constexpr (std::is_same_v<Kind, TotalMomentumMonitor>) {
+        if constexpr (std::is_same_v<Kind, TotalMomentumMonitor> ||
+                      std::is_same_v<Kind, BodyPositionMonitor> ||
+                      std::is_same_v<Kind, BodyVelocityMonitor> ||
+                      std::is_same_v<Kind, BodyAngularVelocityMonitor> ||
+                      std::is_same_v<Kind, BodyForceMonitor> || std::is_same_v<Kind, BodyTorqueMonitor>) {
           return {n + "_x", n + "_y", n + "_z"};
         } else if constexpr (std::is_same_v<Kind, DensityRangeMonitor>) {
           return {n + "_min", n + "_max"};
@@ -626,6 +777,20 @@ std::vector<std::string> monitorColumns(const MonitorDef& monitor) {
         }
       },
       monitor.kind);
+}
+
+BodyVelocities initialVelocities(const BodyDef& body) {
+  return std::visit(
+      [&]<class Motion>(const Motion& m) -> BodyVelocities {
+        if constexpr (std::is_same_v<Motion, FreeMotion>) {
+          return {body.velocity, body.angularVelocity};
+        } else if constexpr (std::is_same_v<Motion, FixedMotion>) {
+          return {Vec3::Zero(), Vec3::Zero()};
+        } else {
+          return {m.velocity, m.angularVelocity};
+        }
+      },
+      body.motion);
 }
 
 const char* axisName(Axis axis) {

@@ -32,6 +32,14 @@ const char* shapeTypeName(const ShapeDef& shape);
 /// "<name>_min", "<name>_max" for a density range, "<name>_0" … "<name>_<bins−1>" for a velocity profile.
 std::vector<std::string> monitorColumns(const MonitorDef& monitor);
 
+/// A body's velocities at t = 0: its "velocity" and "angular_velocity" when free, zero when fixed, the
+/// motion's when prescribed.
+struct BodyVelocities {
+  Vec3 velocity = Vec3::Zero();         ///< of the centroid, world [m/s]
+  Vec3 angularVelocity = Vec3::Zero();  ///< world [rad/s]
+};
+BodyVelocities initialVelocities(const BodyDef& body);
+
 /// "x", "y" or "z".
 const char* axisName(Axis axis);
 

@@ -39,6 +39,40 @@ class FiniteWriter {
   const std::string& caseFile_;
 };
 
+/// What a body contributes to a contact's normal force: its material and its velocity field at t = 0.
+struct BodyState {
+  const BodyDef* def = nullptr;
+  Vec3 centroid = Vec3::Zero();  ///< world [m]
+  BodyVelocities velocities;
+
+  Vec3 velocityAt(const Vec3& point) const {
+    return velocities.velocity + velocities.angularVelocity.cross(point - centroid);
+  }
+};
+
+struct NormalForce {
+  double force = 0.0;         ///< Fn [N]
+  double approachRate = 0.0;  ///< ḋ [m/s]
+};
+
+/// Fn of the model's normal law on the model's detector's contact geometry of two world-placed bodies, with
+/// ḋ = (v_A(Co) − v_B(Co))·n (the contact loop's formula, reference/dem/dem_solver.hpp).
+NormalForce normalForce(const ModelDef& model, const geometry::ConvexPolyhedron& a,
+                        const geometry::ConvexPolyhedron& b, const BodyState& sa, const BodyState& sb) {
+  return std::visit(
+      [&](auto detectorTag, auto lawTag) {
+        using Detector = typename decltype(detectorTag)::type;
+        using Law = typename decltype(lawTag)::type;
+        const kernels::ContactGeometry g = Detector::detect(a, b);
+        if (!g.touching) return NormalForce{};
+        const double rate = (sa.velocityAt(g.point) - sb.velocityAt(g.point)).dot(g.normal);
+        const kernels::PairScale scale{a.boundingRadius(), b.boundingRadius()};
+        const auto params = Law::mix(*sa.def->material, *sb.def->material, scale);
+        return NormalForce{Law::force(params, g, rate), rate};
+      },
+      model.detector, model.normalLaw);
+}
+
 }  // namespace
 
 nlohmann::ordered_json inspectReport(const CaseDef& def) {
@@ -46,6 +80,8 @@ nlohmann::ordered_json inspectReport(const CaseDef& def) {
   std::vector<geometry::ConvexPolyhedron> world;
   world.reserve(def.bodies.size());
 
+  std::vector<BodyState> states;
+  states.reserve(def.bodies.size());
   Json bodies = Json::array();
   for (const BodyDef& body : def.bodies) {
     const geometry::Pose pose{body.position, body.orientation};
@@ -57,6 +93,7 @@ nlohmann::ordered_json inspectReport(const CaseDef& def) {
     const geometry::Mat3 r = body.orientation.normalized().toRotationMatrix();
     mp.centroid = pose.toWorld(mp.centroid);
     mp.inertia = (r * mp.inertia * r.transpose()).eval();
+    states.push_back(BodyState{&body, mp.centroid, initialVelocities(body)});
     const std::string of = "body \"" + body.name + "\": ";
     Json b;
     b["name"] = body.name;
@@ -86,6 +123,17 @@ nlohmann::ordered_json inspectReport(const CaseDef& def) {
       c["normal"] = w.vector(o.normal, of + "normal");
       c["depth"] = w.number(o.depth, of + "depth");
       c["normal_from_faces"] = o.normalFromFaces;
+      const BodyDef* without = !def.bodies[i].material   ? &def.bodies[i]
+                               : !def.bodies[j].material ? &def.bodies[j]
+                                                         : nullptr;
+      if (without) {
+        c["normal_force"] = nullptr;
+        c["normal_force_reason"] = "body \"" + without->name + "\" has no \"material\"";
+      } else {
+        const NormalForce f = normalForce(def.model, world[i], world[j], states[i], states[j]);
+        c["normal_force"] = w.number(f.force, of + "normal force");
+        c["approach_rate"] = w.number(f.approachRate, of + "approach rate");
+      }
       contacts.push_back(std::move(c));
     }
   }

@@ -39,16 +39,33 @@ Json values(const std::vector<double>& v, bool scalar, const std::string& what) 
 nlohmann::ordered_json summaryJson(const RunSummary& s) {
   Json j;
   j["case"] = s.caseName;
-  j["model"] = Json{{"kernel", s.kernel}, {"eos", s.eos}, {"viscosity", s.viscosity}, {"scalar", s.scalar}};
+  // A DEM run names a detector; every other summary is a fluid run's.
+  const bool dem = !s.detector.empty(), fluid = !s.kernel.empty() || !dem;
+  Json model = Json::object();
+  if (fluid)
+    model.update(
+        Json{{"kernel", s.kernel}, {"eos", s.eos}, {"viscosity", s.viscosity}, {"scalar", s.scalar}});
+  if (dem)
+    model.update(Json{{"detector", s.detector}, {"normal_law", s.normalLaw}, {"friction", s.friction}});
+  j["model"] = std::move(model);
   j["steps"] = s.steps;
   j["sim_time"] = finite(s.simTime, "sim_time");
   j["wall_seconds"] = finite(s.wallSeconds, "wall_seconds");
   j["particles"] = Json{{"fluid", s.fluidParticles}, {"bodies", s.bodies}};
   j["dt"] = finite(s.dt, "dt");
-  j["dt_limits"] = Json{{"acoustic", limit(s.dtAcoustic, "dt_limits.acoustic")},
-                        {"viscous", limit(s.dtViscous, "dt_limits.viscous")},
-                        {"force", limit(s.dtForce, "dt_limits.force")}};
-  j["max_mach"] = finite(s.maxMach, "max_mach");
+  Json limits = Json::object();
+  if (fluid) {
+    limits.update(Json{{"acoustic", limit(s.dtAcoustic, "dt_limits.acoustic")},
+                       {"viscous", limit(s.dtViscous, "dt_limits.viscous")},
+                       {"force", limit(s.dtForce, "dt_limits.force")}});
+  }
+  if (dem) limits["contact"] = limit(s.dtContact, "dt_limits.contact");
+  j["dt_limits"] = std::move(limits);
+  if (fluid) j["max_mach"] = finite(s.maxMach, "max_mach");
+  if (dem) {
+    j["impact_speed"] = finite(s.impactSpeed, "impact_speed");
+    j["contacts_max"] = s.contactsMax;
+  }
   j["status"] = s.status;
   if (!s.diagnostic.empty()) j["diagnostic"] = s.diagnostic;
   Json monitors = Json::object();

@@ -1,6 +1,8 @@
 // summary.json: what a run did and what its monitors measured (format in docs/case-format.md, "Running a
-// case"). Keys in this order: case, model, steps, sim_time, wall_seconds, particles, dt, dt_limits, max_mach,
-// status, [diagnostic], monitors.
+// case"). Keys in this order: case, model, steps, sim_time, wall_seconds, particles, dt, dt_limits,
+// [max_mach: fluid runs], [impact_speed, contacts_max: DEM runs], status, [diagnostic], monitors. The model
+// holds the axes of the run: kernel, eos, viscosity, scalar for a fluid; detector, normal_law, friction for
+// the DEM.
 #pragma once
 
 #include <cstdint>
@@ -22,14 +24,20 @@ struct MonitorResult {
 
 struct RunSummary {
   std::string caseName;
-  std::string kernel, eos, viscosity, scalar;  ///< the JSON names of the instantiated variants
+  std::string kernel, eos, viscosity,
+      scalar;  ///< the JSON names of the instantiated fluid variants ("": no fluid)
+  std::string detector, normalLaw,
+      friction;  ///< the JSON names of the instantiated DEM variants ("": no DEM)
   std::uint64_t steps = 0;                     ///< completed steps [-]
   double simTime = 0.0;                        ///< simulated time reached [s]
   double wallSeconds = 0.0;                    ///< wall-clock time of the step loop and its output [s]
   std::uint64_t fluidParticles = 0, bodies = 0;
   double dt = 0.0;                             ///< the last step size the scheme chose [s]
   double dtAcoustic = 0.0, dtViscous = 0.0, dtForce = 0.0;  ///< the limits at the end [s]; +inf: written null
-  double maxMach = 0.0;                        ///< max over the run of max|v| / c [-]
+  double maxMach = 0.0;                                     ///< max over the run of max|v| / c [-] (fluid)
+  double dtContact = 0.0;         ///< the DEM contact limit t_c / 50 at the impact speed, t = 0 [s]
+  double impactSpeed = 0.0;       ///< the impact speed the DEM step resolves [m/s]
+  std::uint64_t contactsMax = 0;  ///< most DEM contacts in one force evaluation [-]
   std::string status = "ok";                   ///< "ok" or "unstable"
   std::string diagnostic;                      ///< why the run stopped (status "unstable" only)
   std::vector<MonitorResult> monitors;

@@ -17,21 +17,22 @@ constexpr const char* vtkType() {
 }
 
 template <class Real>
-void checkFinite(Real x, const char* array, std::size_t particle) {
+void checkFinite(Real x, const char* array, std::size_t particle, const char* entity = "particle") {
   if (!std::isfinite(x)) {
-    throw OutputError(std::string("VTK output: ") + array + " of particle " + std::to_string(particle) +
+    throw OutputError(std::string("VTK output: ") + array + " of " + entity + " " + std::to_string(particle) +
                       " is not finite; refusing to write it");
   }
 }
 
 template <class Real>
-void appendVectors(std::string& out, const char* name, std::span<const Eigen::Matrix<Real, 3, 1>> v) {
+void appendVectors(std::string& out, const char* name, std::span<const Eigen::Matrix<Real, 3, 1>> v,
+                   const char* entity = "particle") {
   out += std::string("        <DataArray type=\"") + vtkType<Real>() + "\" Name=\"" + name +
          "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < v.size(); ++i) {
     out += "          ";
     for (int k = 0; k < 3; ++k) {
-      checkFinite(v[i][k], name, i);
+      checkFinite(v[i][k], name, i, entity);
       if (k > 0) out += ' ';
       out += formatNumber(v[i][k]);
     }
@@ -58,6 +59,17 @@ void appendIndices(std::string& out, const char* name, std::size_t n, std::size_
     out += (i % 16 == 0) ? "          " : " ";
     out += std::to_string(i + first);
     if (i % 16 == 15 || i + 1 == n) out += '\n';
+  }
+  out += "        </DataArray>\n";
+}
+
+/// Integers as they are, 16 to a line.
+void appendIntegers(std::string& out, const char* name, const std::vector<std::int64_t>& v) {
+  out += std::string("        <DataArray type=\"Int64\" Name=\"") + name + "\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    out += (i % 16 == 0) ? "          " : " ";
+    out += std::to_string(v[i]);
+    if (i % 16 == 15 || i + 1 == v.size()) out += '\n';
   }
   out += "        </DataArray>\n";
 }
@@ -129,6 +141,58 @@ template void writeFluidVtp<float>(const std::filesystem::path&, const ParticleA
 std::string fluidVtpName(std::size_t index) {
   char name[32];
   std::snprintf(name, sizeof name, "fluid_%06zu.vtp", index);
+  return name;
+}
+
+std::string bodiesVtpText(const SurfaceMesh& m, double time) {
+  const std::size_t n = m.points.size(), polys = m.offsets.size();
+  if (m.velocity.size() != n || m.bodyId.size() != polys ||
+      (polys > 0 && m.offsets.back() != std::int64_t(m.connectivity.size()))) {
+    throw OutputError("VTK output: internal: the body surface arrays do not fit together");
+  }
+  for (std::int64_t index : m.connectivity) {
+    if (index < 0 || index >= std::int64_t(n))
+      throw OutputError("VTK output: internal: a polygon names a missing point");
+  }
+  if (!std::isfinite(time)) throw OutputError("VTK output: the time is not finite; refusing to write it");
+  std::string out;
+  out.reserve(n * 120 + m.connectivity.size() * 8 + 1024);
+  out += "<?xml version=\"1.0\"?>\n";
+  out += "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n";
+  out += "  <PolyData>\n";
+  out += "    <FieldData>\n";
+  out += "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">\n";
+  out += "        " + formatNumber(time) + "\n";
+  out += "      </DataArray>\n";
+  out += "    </FieldData>\n";
+  out += "    <Piece NumberOfPoints=\"" + std::to_string(n) + "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" " +
+         "NumberOfStrips=\"0\" NumberOfPolys=\"" + std::to_string(polys) + "\">\n";
+  out += "      <PointData Vectors=\"velocity\">\n";
+  appendVectors<double>(out, "velocity", m.velocity, "point");
+  out += "      </PointData>\n";
+  out += "      <CellData Scalars=\"body_id\">\n";
+  appendIntegers(out, "body_id", m.bodyId);
+  out += "      </CellData>\n";
+  out += "      <Points>\n";
+  appendVectors<double>(out, "position", m.points, "point");
+  out += "      </Points>\n";
+  out += "      <Polys>\n";
+  appendIntegers(out, "connectivity", m.connectivity);
+  appendIntegers(out, "offsets", m.offsets);
+  out += "      </Polys>\n";
+  out += "    </Piece>\n";
+  out += "  </PolyData>\n";
+  out += "</VTKFile>\n";
+  return out;
+}
+
+void writeBodiesVtp(const std::filesystem::path& file, const SurfaceMesh& mesh, double time) {
+  writeFileAtomically(file, bodiesVtpText(mesh, time));
+}
+
+std::string bodiesVtpName(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "bodies_%06zu.vtp", index);
   return name;
 }
 

@@ -1,13 +1,18 @@
-// VTK XML output of the fluid for ParaView: one PolyData file per output (fluid_000000.vtp, ...) and a
-// collection fluid.pvd listing them with their times. ASCII, numbers written as the shortest text that reads
-// back exactly, in the solver's scalar type (Float64 for double, Float32 for float).
+// VTK XML output for ParaView: one PolyData file per output (fluid_000000.vtp, ... or bodies_000000.vtp, ...)
+// and a collection (fluid.pvd, bodies.pvd) listing them with their times. ASCII, numbers written as the
+// shortest text that reads back exactly, in the solver's scalar type (Float64 for double, Float32 for float).
 //
-// Each .vtp holds the particles as Points (their positions), one vertex cell per particle (Verts, so every
+// A fluid .vtp holds the particles as Points (their positions), one vertex cell per particle (Verts, so every
 // representation of ParaView shows them), the point data velocity [m/s] (3 components), density [kg/m³] and
 // pressure [Pa], and the field data TimeValue [s].
+//
+// A bodies .vtp holds the surfaces of the DEM bodies as polygons (Polys: every face of every body, one body
+// after another), the point data velocity [m/s] (of the material point at each vertex), the cell data body_id
+// (the body's index in the case) and the field data TimeValue [s]. Float64.
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string>
@@ -35,6 +40,25 @@ void writeFluidVtp(const std::filesystem::path& file, const ParticleArrays<Real>
 
 /// "fluid_000012.vtp" for output number 12.
 std::string fluidVtpName(std::size_t index);
+
+/// The surfaces of the bodies as polygons over shared points (each body's vertices once).
+struct SurfaceMesh {
+  std::vector<Eigen::Vector3d> points;     ///< [m]
+  std::vector<Eigen::Vector3d> velocity;   ///< of the material point at each point [m/s]
+  std::vector<std::int64_t> connectivity;  ///< the polygons' point indices, one polygon after another
+  std::vector<std::int64_t> offsets;       ///< one past the last index of each polygon in connectivity
+  std::vector<std::int64_t> bodyId;        ///< per polygon: the index of its body in the case [-]
+};
+
+/// The text of one bodies .vtp file. Throws OutputError, naming the array and the entry, if a value is not
+/// finite or the arrays do not fit together.
+std::string bodiesVtpText(const SurfaceMesh& mesh, double time);
+
+/// Write bodiesVtpText(...) to `file` (through a temporary file renamed into place).
+void writeBodiesVtp(const std::filesystem::path& file, const SurfaceMesh& mesh, double time);
+
+/// "bodies_000012.vtp" for output number 12.
+std::string bodiesVtpName(std::size_t index);
 
 /// The .pvd collection: the data files and their times, rewritten whole on every add() so that it is valid
 /// while a run is going on and after it stops.

@@ -1,6 +1,7 @@
 # Running a case: the scene built from a CaseDef, the dispatch from the model's names to one instantiation of
-# the SPH solver (run_case.cpp), the step loop with its monitors, watchdog and progress (run_model_impl.hpp,
-# instantiated for every registry combination in the two run_model_*.cpp, one per scalar type).
+# the SPH solver or of the DEM (run_case.cpp), the step loops with their monitors, watchdog and progress
+# (run_model_impl.hpp, instantiated for every fluid registry combination in the two run_model_*.cpp, one per
+# scalar type; run_dem_impl.hpp, instantiated for every DEM combination in run_dem.cpp).
 add_library(demsph_run STATIC
   scene.cpp
   monitors.cpp
@@ -8,6 +9,7 @@ add_library(demsph_run STATIC
   run_output.cpp
   run_case.cpp
   run_model_double.cpp
-  run_model_float.cpp)
+  run_model_float.cpp
+  run_dem.cpp)
 target_include_directories(demsph_run PUBLIC ${PROJECT_SOURCE_DIR}/reference)
-target_link_libraries(demsph_run PUBLIC demsph_cases demsph_io demsph_kernels demsph_warnings)
+target_link_libraries(demsph_run PUBLIC demsph_cases demsph_dem demsph_io demsph_kernels demsph_warnings)

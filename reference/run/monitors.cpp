@@ -1,10 +1,13 @@
 #include "run/monitors.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "cases/case_reader.hpp"
 
 namespace demsph::run {
+
+using geometry::Vec3;
 
 namespace {
 
@@ -16,32 +19,114 @@ const char* unitOf(const cases::MonitorKind& kind) {
         if constexpr (std::is_same_v<Kind, cases::DensityRangeMonitor>) return "kg/m^3";
         if constexpr (std::is_same_v<Kind, cases::MaxMachMonitor>) return "-";
         if constexpr (std::is_same_v<Kind, cases::VelocityProfileMonitor>) return "m/s";
+        if constexpr (std::is_same_v<Kind, cases::BodyPositionMonitor>) return "m";
+        if constexpr (std::is_same_v<Kind, cases::BodyVelocityMonitor>) return "m/s";
+        if constexpr (std::is_same_v<Kind, cases::BodyAngularVelocityMonitor>) return "rad/s";
+        if constexpr (std::is_same_v<Kind, cases::BodyForceMonitor>) return "N";
+        if constexpr (std::is_same_v<Kind, cases::BodyTorqueMonitor>) return "N m";
+        if constexpr (std::is_same_v<Kind, cases::ContactCountMonitor>) return "-";
       },
       kind);
 }
 
 bool isScalar(const cases::MonitorKind& kind) {
   return std::holds_alternative<cases::KineticEnergyMonitor>(kind) ||
-         std::holds_alternative<cases::MaxMachMonitor>(kind);
+         std::holds_alternative<cases::MaxMachMonitor>(kind) ||
+         std::holds_alternative<cases::ContactCountMonitor>(kind);
+}
+
+/// The body a body monitor names, or nullptr for any other monitor.
+const std::string* monitoredBody(const cases::MonitorKind& kind) {
+  return std::visit(
+      []<class Kind>(const Kind& k) -> const std::string* {
+        if constexpr (requires { k.body; }) {
+          return &k.body;
+        } else {
+          return nullptr;
+        }
+      },
+      kind);
 }
 
 }  // namespace
 
-MonitorSet::MonitorSet(std::vector<cases::MonitorDef> monitors, const sph::Domain& domain, double soundSpeed)
-    : monitors_(std::move(monitors)), domain_(domain), soundSpeed_(soundSpeed), warnedEmpty_(monitors_.size()) {
+MonitorSeries::MonitorSeries(std::vector<cases::MonitorDef> monitors) : monitors_(std::move(monitors)) {
   for (const cases::MonitorDef& m : monitors_) {
     offsets_.push_back(columns_.size());
     for (std::string& c : cases::monitorColumns(m)) columns_.push_back(std::move(c));
   }
 }
 
-std::span<const double> MonitorSet::last() const {
+double* MonitorSeries::newRow(double t) {
+  const std::size_t row = values_.size();
+  values_.resize(row + columns_.size());
+  times_.push_back(t);
+  return values_.data() + row;
+}
+
+std::span<const double> MonitorSeries::last() const {
   if (times_.empty()) return {};
   return std::span<const double>(values_).subspan(values_.size() - columns_.size(), columns_.size());
 }
 
-std::vector<io::MonitorResult> MonitorSet::results() const {
-  if (times_.empty()) throw std::logic_error("MonitorSet::results: no sample taken");
+MonitorSet::MonitorSet(std::vector<cases::MonitorDef> monitors, const sph::Domain& domain, double soundSpeed)
+    : MonitorSeries(std::move(monitors)),
+      domain_(domain),
+      soundSpeed_(soundSpeed),
+      warnedEmpty_(monitors_.size()) {}
+
+DemMonitorSet::DemMonitorSet(std::vector<cases::MonitorDef> monitors,
+                             const std::vector<std::string>& bodyNames)
+    : MonitorSeries(std::move(monitors)), body_(monitors_.size(), 0) {
+  for (std::size_t i = 0; i < monitors_.size(); ++i) {
+    const std::string* name = monitoredBody(monitors_[i].kind);
+    if (!name) continue;
+    const auto it = std::find(bodyNames.begin(), bodyNames.end(), *name);
+    if (it == bodyNames.end())
+      throw std::invalid_argument("monitor \"" + monitors_[i].name + "\": no body \"" + *name + "\"");
+    body_[i] = static_cast<std::size_t>(it - bodyNames.begin());
+  }
+}
+
+void DemMonitorSet::sample(double t, std::span<const dem::DemBody> bodies, std::size_t contacts) {
+  double* row = newRow(t);
+  for (std::size_t i = 0; i < monitors_.size(); ++i) {
+    double* out = row + offsets_[i];
+    const dem::RigidBody* b = monitoredBody(monitors_[i].kind) ? &bodies[body_[i]].body : nullptr;
+    auto put = [&](const Vec3& x) {
+      for (int k = 0; k < 3; ++k) out[k] = x[k];
+    };
+    std::visit(
+        [&]<class Kind>(const Kind&) {
+          if constexpr (std::is_same_v<Kind, cases::KineticEnergyMonitor>) {
+            double e = 0.0;
+            for (const dem::DemBody& d : bodies)
+              e += d.body.motion == dem::Motion::Free ? d.body.kineticEnergy() : 0.0;
+            out[0] = e;
+          } else if constexpr (std::is_same_v<Kind, cases::ContactCountMonitor>) {
+            out[0] = double(contacts);
+          } else if constexpr (std::is_same_v<Kind, cases::BodyPositionMonitor>) {
+            put(b->x);
+          } else if constexpr (std::is_same_v<Kind, cases::BodyVelocityMonitor>) {
+            put(b->v);
+          } else if constexpr (std::is_same_v<Kind, cases::BodyAngularVelocityMonitor>) {
+            put(b->omega());
+          } else if constexpr (std::is_same_v<Kind, cases::BodyForceMonitor>) {
+            put(b->force);
+          } else if constexpr (std::is_same_v<Kind, cases::BodyTorqueMonitor>) {
+            put(b->torque);
+          } else {
+            // A fluid monitor: the case reader refuses it in a case without a fluid.
+            throw std::logic_error("monitor \"" + monitors_[i].name +
+                                   "\" measures the fluid and cannot sample DEM bodies");
+          }
+        },
+        monitors_[i].kind);
+  }
+}
+
+std::vector<io::MonitorResult> MonitorSeries::results() const {
+  if (times_.empty()) throw std::logic_error("MonitorSeries::results: no sample taken");
   const std::size_t nc = columns_.size();
   const std::size_t last = times_.size() - 1;
   const double tEnd = times_[last];

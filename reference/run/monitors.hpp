@@ -1,19 +1,22 @@
-// The monitors of a case (docs/case-format.md, "monitors"): quantities of the fluid sampled after every step.
-// The samples give series.csv (the rows at the output times) and, in summary.json, each monitor's final
-// value and its time average over the last `window` fraction of the run (trapezoidal rule over the steps).
+// The monitors of a case (docs/case-format.md, "monitors"): quantities of the fluid (MonitorSet) or of the
+// DEM bodies (DemMonitorSet) sampled after every step. The samples (MonitorSeries) give series.csv (the rows
+// at the output times) and, in summary.json, each monitor's final value and its time average over the last
+// `window` fraction of the run (trapezoidal rule over the steps).
 //
-// Sums run in particle order in double precision whatever the solver's scalar type, so the same state gives
-// the same numbers.
+// Sums run in particle (body) order in double precision whatever the solver's scalar type, so the same state
+// gives the same numbers.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 #include "cases/case_def.hpp"
+#include "dem/dem_solver.hpp"
 #include "io/summary.hpp"
 #include "sph/fluid_state.hpp"
 
@@ -27,23 +30,43 @@ double maxSpeed(const sph::FluidState<Real>& s) {
   return vmax;
 }
 
-class MonitorSet {
+/// The samples of a case's monitors: one row per sample (its time and one value per column), and from them
+/// each monitor's final value and window mean. MonitorSet and DemMonitorSet fill the rows.
+class MonitorSeries {
  public:
-  /// `soundSpeed` c [m/s] (for max_mach).
-  MonitorSet(std::vector<cases::MonitorDef> monitors, const sph::Domain& domain, double soundSpeed);
+  explicit MonitorSeries(std::vector<cases::MonitorDef> monitors);
 
   /// The series.csv columns after `time`, in monitor order.
   const std::vector<std::string>& columns() const { return columns_; }
-
-  /// Evaluate every monitor on `state` at time t [s] and record the sample.
-  template <class Real>
-  void sample(double t, const sph::FluidState<Real>& state);
 
   /// The values of the last sample, one per column.
   std::span<const double> last() const;
 
   /// Final value and window mean of each monitor (at least one sample must have been taken).
   std::vector<io::MonitorResult> results() const;
+
+ protected:
+  /// Start the sample at time t [s]: the row to fill, columns().size() values (monitor i from offsets_[i]).
+  double* newRow(double t);
+
+  std::vector<cases::MonitorDef> monitors_;
+  std::vector<std::size_t> offsets_;  ///< first column of each monitor
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<double> times_;
+  std::vector<double> values_;  ///< samples × columns, row-major
+};
+
+/// The monitors of a fluid run.
+class MonitorSet : public MonitorSeries {
+ public:
+  /// `soundSpeed` c [m/s] (for max_mach).
+  MonitorSet(std::vector<cases::MonitorDef> monitors, const sph::Domain& domain, double soundSpeed);
+
+  /// Evaluate every monitor on `state` at time t [s] and record the sample.
+  template <class Real>
+  void sample(double t, const sph::FluidState<Real>& state);
 
   /// Bins of velocity profiles that were empty in some sample (their mean is written 0): one message each.
   const std::vector<std::string>& emptyBinMessages() const { return emptyBins_; }
@@ -52,25 +75,34 @@ class MonitorSet {
   template <class Real>
   void evaluate(const cases::MonitorDef& m, const sph::FluidState<Real>& s, double* out);
 
-  std::vector<cases::MonitorDef> monitors_;
   sph::Domain domain_;
   double soundSpeed_;
-  std::vector<std::string> columns_;
-  std::vector<std::size_t> offsets_;  ///< first column of each monitor
-  std::vector<double> times_;
-  std::vector<double> values_;        ///< samples × columns, row-major
   std::vector<std::string> emptyBins_;
   std::vector<bool> warnedEmpty_;
   std::vector<double> binSum_;
   std::vector<std::size_t> binCount_;
 };
 
+/// The monitors of a DEM run: body_position, body_velocity, body_angular_velocity, body_force, body_torque
+/// (of the body a monitor names), contact_count, and kinetic_energy (Σ over the free bodies of ½ m v² + ½
+/// L·ω).
+class DemMonitorSet : public MonitorSeries {
+ public:
+  /// `bodyNames` in body order: a body monitor's "body" is looked up here (std::invalid_argument if absent:
+  /// the case reader has checked the names).
+  DemMonitorSet(std::vector<cases::MonitorDef> monitors, const std::vector<std::string>& bodyNames);
+
+  /// Evaluate every monitor on the bodies and the contact count of the last force evaluation at time t [s].
+  void sample(double t, std::span<const dem::DemBody> bodies, std::size_t contacts);
+
+ private:
+  std::vector<std::size_t> body_;  ///< per monitor: the body index (body monitors only)
+};
+
 template <class Real>
 void MonitorSet::sample(double t, const sph::FluidState<Real>& state) {
-  const std::size_t row = values_.size();
-  values_.resize(row + columns_.size());
-  times_.push_back(t);
-  for (std::size_t i = 0; i < monitors_.size(); ++i) evaluate(monitors_[i], state, values_.data() + row + offsets_[i]);
+  double* row = newRow(t);
+  for (std::size_t i = 0; i < monitors_.size(); ++i) evaluate(monitors_[i], state, row + offsets_[i]);
 }
 
 template <class Real>
@@ -97,8 +129,7 @@ void MonitorSet::evaluate(const cases::MonitorDef& m, const sph::FluidState<Real
           out[1] = hi;
         } else if constexpr (std::is_same_v<Kind, cases::MaxMachMonitor>) {
           out[0] = maxSpeed(s) / soundSpeed_;
-        } else {
-          static_assert(std::is_same_v<Kind, cases::VelocityProfileMonitor>);
+        } else if constexpr (std::is_same_v<Kind, cases::VelocityProfileMonitor>) {
           const auto bins = static_cast<std::size_t>(kind.bins);
           const double lo = domain_.lo[kind.axis];
           const double width = (domain_.hi[kind.axis] - lo) / kind.bins;
@@ -122,6 +153,10 @@ void MonitorSet::evaluate(const cases::MonitorDef& m, const sph::FluidState<Real
               }
             }
           }
+        } else {
+          // A DEM monitor: the case reader refuses it in a case without bodies, and `run` runs a case with
+          // bodies by runDem.
+          throw std::logic_error("monitor \"" + m.name + "\" measures DEM bodies and cannot sample a fluid");
         }
       },
       m.kind);

@@ -6,9 +6,18 @@
 #include <chrono>
 #include <cstdint>
 #include <ostream>
+#include <sstream>
 #include <string>
 
 namespace demsph::run {
+
+/// A time for a diagnostic, 6 significant digits [s].
+inline std::string formatSeconds(double t) {
+  std::ostringstream out;
+  out.precision(6);
+  out << t;
+  return out.str();
+}
 
 class Progress {
  public:

@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "cases/json_reader.hpp"
+#include "run/run_dem.hpp"
 #include "run/run_model.hpp"
 
 namespace demsph::run {
@@ -47,8 +48,18 @@ void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, 
 }
 
 RunResult runCase(const cases::CaseDef& def, const RunOptions& options) {
+  // The one place the model's names become types: each Choice holds an mp_identity tag. A case with bodies
+  // and no fluid is a DEM run (a case with both is refused by the scene: coupling is not supported yet).
+  if (!def.bodies.empty() && !def.fluid) {
+    const DemScene scene = buildDemScene(def);
+    return std::visit(
+        [&](auto detector, auto law, auto friction) {
+          return runDem<typename decltype(detector)::type, typename decltype(law)::type,
+                        typename decltype(friction)::type>(scene, options);
+        },
+        scene.model.detector, scene.model.normalLaw, scene.model.friction);
+  }
   const FluidScene scene = buildFluidScene(def);
-  // The one place the model's names become types: each Choice holds an mp_identity tag.
   return std::visit(
       [&](auto kernel, auto eos, auto viscosity, auto scalar) {
         return runModel<typename decltype(kernel)::type, typename decltype(eos)::type,

@@ -1,7 +1,9 @@
-// `demsph run`: a case from CaseDef to its outputs. runCase builds the scene, turns the four names of the
-// case's model section into template arguments with one std::visit (the only place a name becomes a type),
-// and runs runModel<Kernel, Eos, Viscosity, Real>: the step loop, the monitors, the watchdog and the output
-// (summary.json, series.csv, fluid_NNNNNN.vtp + fluid.pvd in the output folder).
+// `demsph run`: a case from CaseDef to its outputs. runCase builds the scene and turns the names of the
+// case's model section into template arguments with one std::visit (the only place a name becomes a type):
+// for a fluid case the four fluid axes, running runModel<Kernel, Eos, Viscosity, Real>; for a DEM case
+// (bodies, no fluid) the three DEM axes, running runDem<Detector, NormalLaw, Friction>. Each is a step loop
+// with its monitors, watchdog and output (summary.json, series.csv, fluid_NNNNNN.vtp + fluid.pvd or
+// bodies_NNNNNN.vtp + bodies.pvd in the output folder). A case with a fluid and bodies is refused (coupling).
 #pragma once
 
 #include <filesystem>
@@ -27,9 +29,9 @@ struct RunResult {
   std::size_t outputs = 0; ///< output times written (rows of series.csv, .vtp files when VTK is on)
 };
 
-/// Run a fluid case. Throws cases::CaseError for what the case asks and run cannot do (bodies, no fluid,
-/// a time step refused as unstable, ...) and io::OutputError if the output cannot be written. A run the
-/// watchdog stops is not an exception: RunResult::unstable.
+/// Run a fluid case or a DEM case. Throws cases::CaseError for what the case asks and run cannot do (a fluid
+/// and bodies, neither, a body without a material, a time step refused as unstable, ...) and io::OutputError
+/// if the output cannot be written. A run the watchdog stops is not an exception: RunResult::unstable.
 RunResult runCase(const cases::CaseDef& def, const RunOptions& options);
 
 }  // namespace demsph::run

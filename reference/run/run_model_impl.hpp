@@ -49,13 +49,6 @@ sph::FluidState<Real> castState(const sph::FluidState<double>& in) {
   return out;
 }
 
-inline std::string formatSeconds(double t) {
-  std::ostringstream out;
-  out.precision(6);
-  out << t;
-  return out.str();
-}
-
 template <class Kernel, class Eos, class Viscosity, class Real>
 RunResult runModel(const FluidScene& scene, const RunOptions& options) {
   using Solver = sph::FluidSolver<Kernel, Eos, Viscosity, Real>;

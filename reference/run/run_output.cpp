@@ -16,7 +16,8 @@ fs::path RunOutput::prepare(const fs::path& dir) {
     throw io::OutputError(dir.string() + ": cannot create the output folder" +
                           (ec ? ": " + ec.message() : std::string(": a file of that name exists")));
   }
-  static const std::regex kOwn(R"(summary\.json|series\.csv|fluid\.pvd|fluid_[0-9]{6}\.vtp)");
+  static const std::regex kOwn(
+      R"(summary\.json|series\.csv|(fluid|bodies)\.pvd|(fluid|bodies)_[0-9]{6}\.vtp)");
   std::vector<fs::path> stale;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     if (e.is_regular_file() && std::regex_match(e.path().filename().string(), kOwn)) stale.push_back(e.path());
@@ -27,9 +28,9 @@ fs::path RunOutput::prepare(const fs::path& dir) {
   return dir;
 }
 
-RunOutput::RunOutput(const fs::path& dir, std::vector<std::string> columns, bool vtk)
+RunOutput::RunOutput(const fs::path& dir, std::vector<std::string> columns, bool vtk, Vtk what)
     : dir_(prepare(dir)), series_(dir_ / "series.csv", std::move(columns)) {
-  if (vtk) pvd_.emplace(dir_ / "fluid.pvd");
+  if (vtk) pvd_.emplace(dir_ / (what == Vtk::Fluid ? "fluid.pvd" : "bodies.pvd"));
 }
 
 void RunOutput::writeSummary(const io::RunSummary& summary) const {

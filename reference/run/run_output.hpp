@@ -16,9 +16,15 @@ namespace demsph::run {
 
 class RunOutput {
  public:
-  /// Create `dir` if needed and remove what a previous run left there (summary.json, series.csv, fluid.pvd
-  /// and files named fluid_NNNNNN.vtp; nothing else), then start series.csv with `columns`.
-  RunOutput(const std::filesystem::path& dir, std::vector<std::string> columns, bool vtk);
+  /// What the VTK files show: the fluid particles (fluid_NNNNNN.vtp, fluid.pvd) or the DEM bodies' surfaces
+  /// (bodies_NNNNNN.vtp, bodies.pvd).
+  enum class Vtk { Fluid, Bodies };
+
+  /// Create `dir` if needed and remove what a previous run left there (summary.json, series.csv, fluid.pvd,
+  /// bodies.pvd and files named fluid_NNNNNN.vtp or bodies_NNNNNN.vtp; nothing else), then start series.csv
+  /// with `columns`.
+  RunOutput(const std::filesystem::path& dir, std::vector<std::string> columns, bool vtk,
+            Vtk what = Vtk::Fluid);
 
   /// One output time: a series.csv row and, with VTK, fluid_<count>.vtp and its entry in fluid.pvd.
   template <class Real>
@@ -26,6 +32,18 @@ class RunOutput {
     if (pvd_) {
       const std::string name = io::fluidVtpName(count_);
       io::writeFluidVtp<Real>(dir_ / name, io::ParticleArrays<Real>{s.x, s.v, s.rho, s.p}, t);
+      pvd_->add(t, name);
+    }
+    series_.row(t, monitorValues);
+    ++count_;
+  }
+  /// One output time of a DEM run: a series.csv row and, with VTK, bodies_<count>.vtp (the io::SurfaceMesh
+  /// that `mesh()` returns, called only then) and its entry in bodies.pvd.
+  template <class MakeMesh>
+  void writeBodies(double t, MakeMesh&& mesh, std::span<const double> monitorValues) {
+    if (pvd_) {
+      const std::string name = io::bodiesVtpName(count_);
+      io::writeBodiesVtp(dir_ / name, mesh(), t);
       pvd_->add(t, name);
     }
     series_.row(t, monitorValues);

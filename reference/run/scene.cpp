@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <sstream>
 #include <type_traits>
 
 #include "cases/case_reader.hpp"
@@ -30,6 +32,13 @@ std::vector<Eigen::Vector3d> latticePositions(const cases::BoxRegion& region, do
 
 namespace {
 
+std::string formatNumber(double x) {
+  std::ostringstream out;
+  out.precision(4);
+  out << x;
+  return out.str();
+}
+
 Eigen::Vector3d initialVelocity(const cases::InitialVelocity& iv, const Eigen::Vector3d& x,
                                 const sph::Domain& domain) {
   return std::visit(
@@ -49,14 +58,21 @@ Eigen::Vector3d initialVelocity(const cases::InitialVelocity& iv, const Eigen::V
       iv);
 }
 
+void refuseCoupled(const cases::CaseDef& def) {
+  if (def.fluid && !def.bodies.empty()) {
+    throw CaseError(def.file +
+                    ": /bodies: coupled DEM–SPH runs are not supported yet (issue: coupling); this case " +
+                    "has a fluid and " + std::to_string(def.bodies.size()) + " bod" +
+                    (def.bodies.size() == 1 ? "y" : "ies") + " (`demsph inspect` reads them)");
+  }
+}
+
 }  // namespace
 
 FluidScene buildFluidScene(const cases::CaseDef& def) {
-  if (!def.bodies.empty()) {
-    throw CaseError(def.file + ": /bodies: DEM bodies are not supported by `run` yet (issue: polyhedral DEM); " +
-                    "this case has " + std::to_string(def.bodies.size()) + " (`demsph inspect` reads them)");
-  }
-  if (!def.fluid) throw CaseError(def.file + ": /fluid: missing (`run` needs a fluid: there is nothing to run)");
+  refuseCoupled(def);
+  if (!def.fluid)
+    throw CaseError(def.file + ": /fluid: missing (`run` needs a fluid or bodies: there is nothing to run)");
   const cases::FluidDef& f = *def.fluid;
 
   FluidScene scene;
@@ -104,6 +120,153 @@ FluidScene buildFluidScene(const cases::CaseDef& def) {
                         " holds no particle at t = 0 (the fluid has " + std::to_string(scene.layers[axis]) +
                         " layers along " + cases::axisName(axis) + "); use fewer bins");
       }
+    }
+  }
+  return scene;
+}
+
+std::vector<std::string> DemScene::bodyNames() const {
+  std::vector<std::string> names;
+  for (const dem::DemBody& b : bodies) names.push_back(b.name);
+  return names;
+}
+
+DemScene buildDemScene(const cases::CaseDef& def) {
+  refuseCoupled(def);
+  if (def.bodies.empty()) throw CaseError(def.file + ": /bodies: missing (a DEM run needs bodies)");
+  if (!def.time) {
+    throw CaseError(def.file +
+                    ": /time: missing (required by `run`: \"end\" [s] is the simulated time to reach)");
+  }
+  DemScene scene;
+  scene.caseName = def.name;
+  scene.caseFile = def.file;
+  scene.model = def.model;
+  scene.time = *def.time;
+  scene.output = def.output;
+  scene.monitors = def.monitors;
+  scene.params.gravity = def.gravity;
+  scene.params.frictionRegularization = def.dem.frictionRegularization;
+  if (def.domain) {
+    scene.params.box = dem::PeriodicBox{def.domain->lo, def.domain->hi, def.domain->periodic};
+  }
+
+  for (std::size_t i = 0; i < def.bodies.size(); ++i) {
+    const cases::BodyDef& d = def.bodies[i];
+    const std::string at = def.file + ": /bodies/" + std::to_string(i);
+    if (!d.material) {
+      throw CaseError(
+          at + "/material: missing (required by `run`: the contact law needs the body's \"E\" [Pa] and " +
+          "\"nu\" [-])");
+    }
+    const geometry::ConvexPolyhedron shape = cases::buildShape(d.shape, d.name);
+    dem::DemBody b;
+    b.name = d.name;
+    b.material = *d.material;
+    try {
+      b.body = dem::makeRigidBody(shape, d.density, geometry::Pose{d.position, d.orientation}, &b.local);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(at + ": body \"" + d.name + "\": " + e.what());
+    }
+    b.body.x = scene.params.box.wrap(b.body.x);  // the same configuration, with every centroid in the box
+    const cases::BodyVelocities v = cases::initialVelocities(d);
+    std::visit(
+        [&]<class Motion>(const Motion& m) {
+          if constexpr (std::is_same_v<Motion, cases::FreeMotion>) {
+            b.body.motion = dem::Motion::Free;
+          } else if constexpr (std::is_same_v<Motion, cases::FixedMotion>) {
+            b.body.motion = dem::Motion::Fixed;
+          } else {
+            b.body.motion = dem::Motion::Prescribed;
+            b.body.prescribedV = m.velocity;
+            b.body.prescribedOmega = m.angularVelocity;
+          }
+        },
+        d.motion);
+    b.body.v = v.velocity;
+    b.body.setOmega(v.angularVelocity);
+    scene.bodies.push_back(std::move(b));
+  }
+
+  // Minimum image: a body meets one image of each other body when every periodic length is at least the sum
+  // of the two bounding diameters (broad_phase.hpp); twice that is required, for a margin.
+  if (def.domain) {
+    double largest = 0.0;
+    std::size_t ia = 0, ib = 0;
+    auto consider = [&](std::size_t i, std::size_t j) {
+      if (scene.bodies[i].body.motion != dem::Motion::Free &&
+          scene.bodies[j].body.motion != dem::Motion::Free)
+        return;
+      const double sum =
+          2.0 * (scene.bodies[i].local.boundingRadius() + scene.bodies[j].local.boundingRadius());
+      if (sum > largest) {
+        largest = sum;
+        ia = i;
+        ib = j;
+      }
+    };
+    // Pairs of two bodies first, so that a tie names two bodies; then each body with its own image.
+    for (std::size_t i = 0; i < scene.bodies.size(); ++i)
+      for (std::size_t j = i + 1; j < scene.bodies.size(); ++j) consider(i, j);
+    for (std::size_t i = 0; i < scene.bodies.size(); ++i) consider(i, i);
+    for (int k = 0; k < 3; ++k) {
+      const double length = def.domain->hi[k] - def.domain->lo[k];
+      if (!def.domain->periodic[k] || length >= 2.0 * largest) continue;
+      const std::string pair =
+          ia == ib ? "body \"" + scene.bodies[ia].name + "\" and its own image"
+                   : "bodies \"" + scene.bodies[ia].name + "\" and \"" + scene.bodies[ib].name + "\"";
+      throw CaseError(def.file + ": /domain/box: along the periodic axis " + cases::axisName(k) +
+                      " the domain is " + formatNumber(length) +
+                      " m long, shorter than 2 × the largest sum of two bounding diameters (" + pair +
+                      ": 2 × " + formatNumber(largest) + " m = " + formatNumber(2.0 * largest) +
+                      " m) that the minimum-image contact search needs; make the box longer");
+    }
+  }
+
+  // The impact speed of the automatic step.
+  if (def.dem.impactSpeed) {
+    scene.impactSpeed = *def.dem.impactSpeed;
+    scene.impactSpeedSource = "dem.impact_speed";
+  } else {
+    for (const dem::DemBody& b : scene.bodies) {
+      if (b.body.motion == dem::Motion::Fixed) continue;
+      const double v = surfaceSpeed(b);
+      if (v > scene.impactSpeed) {
+        scene.impactSpeed = v;
+        scene.impactSpeedSource = "body \"" + b.name + "\": |v| + |ω| r_bounding";
+      }
+    }
+    const double g = def.gravity.norm();
+    if (g > 0.0) {
+      const Eigen::Vector3d down = def.gravity / g;
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const dem::DemBody& b : scene.bodies) {
+        const double r = b.local.boundingRadius(), h = down.dot(b.body.x);
+        lo = std::min(lo, h - r);
+        hi = std::max(hi, h + r);
+      }
+      const double v = std::sqrt(2.0 * g * (hi - lo));
+      if (v > scene.impactSpeed) {
+        scene.impactSpeed = v;
+        scene.impactSpeedSource = "gravity: sqrt(2 |g| H), H = " + formatNumber(hi - lo) +
+                                  " m the extent of the bounding spheres along g";
+      }
+    }
+  }
+  if (!scene.time.dt) {
+    const bool anyFree = std::any_of(scene.bodies.begin(), scene.bodies.end(), [](const dem::DemBody& b) {
+      return b.body.motion == dem::Motion::Free;
+    });
+    if (!anyFree) {
+      throw CaseError(def.file +
+                      ": /time/dt: missing (the automatic DEM step resolves the impacts of the free " +
+                      "bodies, and this case has none: give \"dt\" [s])");
+    }
+    if (!(scene.impactSpeed > 0.0)) {
+      throw CaseError(
+          def.file + ": /time/dt: missing (the automatic DEM step resolves an impact at the impact " +
+          "speed, and it is 0 here: every body is at rest, nothing is prescribed to move and there is no " +
+          "gravity; give \"dt\" [s], or \"dem\": {\"impact_speed\": [m/s]})");
     }
   }
   return scene;

@@ -1,6 +1,8 @@
-// Building what a run needs from a CaseDef: the fluid's parameters, the domain and the initial particles
-// (a simple cubic lattice filling the case's region, paper §3: mass ρ0 l³, density ρ0), in double precision;
-// the solver casts them to its scalar type.
+// Building what a run needs from a CaseDef. A fluid run (FluidScene): the fluid's parameters, the domain and
+// the initial particles (a simple cubic lattice filling the case's region, paper §3: mass ρ0 l³, density ρ0),
+// in double precision; the solver casts them to its scalar type. A DEM run (DemScene): the rigid bodies
+// (shape in the principal frame, mass properties from the density, pose, velocities, material, motion), the
+// periodic box, gravity, and the impact speed that sets the automatic step.
 #pragma once
 
 #include <cstddef>
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "cases/case_def.hpp"
+#include "dem/dem_solver.hpp"
 #include "sph/fluid_solver.hpp"
 
 namespace demsph::run {
@@ -30,8 +33,33 @@ struct FluidScene {
 std::vector<Eigen::Vector3d> latticePositions(const cases::BoxRegion& region, double spacing,
                                               std::array<std::size_t, 3>& layers);
 
-/// The scene of a fluid-only case. Throws CaseError if the case has bodies (DEM is not supported by run
+/// The scene of a fluid-only case. Throws CaseError if the case has bodies (a coupled case: not supported
 /// yet), has no fluid, or a velocity profile has a bin without any particle at t = 0.
 FluidScene buildFluidScene(const cases::CaseDef& def);
+
+struct DemScene {
+  std::string caseName;
+  std::string caseFile;
+  cases::ModelDef model;
+  cases::TimeDef time;
+  cases::OutputDef output;
+  std::vector<cases::MonitorDef> monitors;
+  std::vector<dem::DemBody> bodies;  ///< in case order (body_id of the VTK output = index here)
+  dem::DemParams params;             ///< gravity, periodic box, friction regularisation
+  double impactSpeed = 0.0;          ///< the speed the automatic step resolves an impact at [m/s]
+  std::string impactSpeedSource;  ///< where it comes from, for messages ("dem.impact_speed", "body ...", ...)
+
+  std::vector<std::string> bodyNames() const;
+};
+
+/// |v| + |ω| r_bounding of a body [m/s]: a bound on the speed of its surface points.
+inline double surfaceSpeed(const dem::DemBody& b) {
+  return b.body.v.norm() + b.body.omega().norm() * b.local.boundingRadius();
+}
+
+/// The scene of a DEM-only case (bodies, no fluid). Throws CaseError for a body without a material, a case
+/// without "time", a periodic axis shorter than 2 × the largest sum of two bounding diameters, or a case
+/// whose automatic step is undefined (no free body, or an impact speed of 0) and that gives no time.dt.
+DemScene buildDemScene(const cases::CaseDef& def);
 
 }  // namespace demsph::run

@@ -129,14 +129,15 @@ TEST(CaseErrors, UnknownKeyNamesItsPathAndTheAllowedKeys) {
   EXPECT_TRUE(
       contains(badCase("unknown_key.json"),
                "unknown_key.json: /bodies/1/colour: unknown key; allowed keys here are \"name\", \"shape\", "
-               "\"position\", \"orientation\", \"density\""));
+               "\"position\", \"orientation\", \"density\", \"velocity\", \"angular_velocity\", \"material\", "
+               "\"motion\""));
 }
 
 TEST(CaseErrors, UnknownTopLevelSectionListsTheSectionsOfThisVersion) {
   EXPECT_TRUE(contains(
       badCase("unknown_section.json"),
       "unknown_section.json: /thermal: unknown key; allowed keys here are \"name\", \"description\", "
-      "\"bodies\", \"model\", \"fluid\", \"domain\", \"gravity\", \"time\", \"output\", \"monitors\""));
+      "\"bodies\", \"model\", \"dem\", \"fluid\", \"domain\", \"gravity\", \"time\", \"output\", \"monitors\""));
 }
 
 TEST(CaseErrors, WrongTypeSaysWhatWasExpected) {

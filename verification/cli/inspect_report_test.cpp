@@ -1,5 +1,6 @@
 // The inspect report against independent values: closed forms of the regular solids and the box, inertia
-// rotated by hand (I_world = R I_body Rᵀ), and the overlap of two boxes worked out by hand.
+// rotated by hand (I_world = R I_body Rᵀ), the overlap of two boxes worked out by hand, and the normal force of
+// the model's law on that overlap (Fn = E* k sqrt(Vo d)(1 + c ḋ) for the generalised Hertz law, Eqs. 2–3).
 #include "cases/inspect_report.hpp"
 
 #include <gtest/gtest.h>
@@ -153,6 +154,71 @@ TEST(InspectTwoBoxes, SwappingTheBodiesFlipsTheNormal) {
   EXPECT_EQ(c["bodies"], Json::array({"B", "A"}));  // A of the contact is the earlier body in the case
   EXPECT_LE((vec3(c["normal"]) + Vec3::UnitX()).norm(), kExactTol);
   EXPECT_NEAR(c["overlap_volume"].get<double>(), 0.25, kExactTol * 0.25);
+}
+
+/// two_boxes.json (A = [-1, 1]³, B = [0.75, 1.75] × [-0.5, 0.5]²: a slab of Vo = 0.25 m³, d = 0.25 m) with a
+/// material on both bodies (and B's velocity, if given).
+CaseDef twoBoxesWithMaterial(const kernels::Material& m, const Vec3& velocityB = Vec3::Zero()) {
+  CaseDef def = readCase(dataPath("cases/two_boxes.json"));
+  for (BodyDef& b : def.bodies) b.material = m;
+  def.bodies[1].velocity = velocityB;
+  return def;
+}
+
+TEST(InspectTwoBoxes, NormalForceIsTheGeneralisedHertzLawOfTheOverlap) {
+  // E* = E / (2 (1 − ν²)) for two equal materials; k = 4 / (3 sqrt π); Vo = d = 0.25 exactly (dyadic), so the
+  // only round-off is in E* k and the square root: a few ulp, 1e-14 relative.
+  const kernels::Material m{1e9, 0.25, 0.0, 0.0};
+  const double Estar = 1e9 / (2.0 * (1.0 - 0.25 * 0.25));
+  const double k = 4.0 / (3.0 * std::sqrt(std::numbers::pi));
+  const double expected = Estar * k * std::sqrt(0.25 * 0.25);
+  const Json report = inspectReport(twoBoxesWithMaterial(m));
+  ASSERT_EQ(report["contacts"].size(), 1u);
+  const Json& c = report["contacts"][0];
+  EXPECT_NEAR(c["normal_force"].get<double>(), expected, kExactTol * expected);
+  EXPECT_EQ(c["approach_rate"].get<double>(), 0.0);  // both at rest
+  EXPECT_FALSE(c.contains("normal_force_reason"));
+}
+
+TEST(InspectTwoBoxes, NormalForceIsDampedByTheApproachRateOfTheVelocities) {
+  // B moves at −2 m/s along x, towards A: ḋ = (v_A − v_B)·n = 2 m/s with n = +x; c = 0.1 s/m on both (pair
+  // mean 0.1): Fn = E* k sqrt(Vo d)(1 + 0.1 · 2). B spinning about x does not change ḋ (ω × r ⟂ n there).
+  const kernels::Material m{1e9, 0.25, 0.1, 0.0};
+  CaseDef def = twoBoxesWithMaterial(m, Vec3(-2.0, 0.0, 0.0));
+  def.bodies[1].angularVelocity = Vec3(5.0, 0.0, 0.0);
+  const double Estar = 1e9 / (2.0 * (1.0 - 0.25 * 0.25));
+  const double k = 4.0 / (3.0 * std::sqrt(std::numbers::pi));
+  const double expected = Estar * k * 0.25 * (1.0 + 0.1 * 2.0);
+  const Json c = inspectReport(def)["contacts"][0];
+  EXPECT_NEAR(c["approach_rate"].get<double>(), 2.0, kExactTol * 2.0);
+  EXPECT_NEAR(c["normal_force"].get<double>(), expected, kExactTol * expected);
+  // A fixed B does not move, whatever its velocity field would have been: ḋ = 0.
+  def.bodies[1].velocity = Vec3::Zero();
+  def.bodies[1].angularVelocity = Vec3::Zero();
+  def.bodies[1].motion = FixedMotion{};
+  EXPECT_EQ(inspectReport(def)["contacts"][0]["approach_rate"].get<double>(), 0.0);
+}
+
+TEST(InspectTwoBoxes, NormalForceFollowsTheModelsLaw) {
+  // linear_volume: Fn = (E*/R*) Vo, R* = rA rB/(rA + rB) from the bounding radii sqrt(3) (the 2 m cube) and
+  // sqrt(3)/2 (the 1 m cube): R* = 1/sqrt(3).
+  CaseDef def = twoBoxesWithMaterial(kernels::Material{1e9, 0.25, 0.0, 0.0});
+  def.model.normalLaw = kernels::byName<kernels::NormalLaws>("linear_volume");
+  const double Estar = 1e9 / (2.0 * (1.0 - 0.25 * 0.25));
+  const double expected = Estar * std::sqrt(3.0) * 0.25;
+  const Json c = inspectReport(def)["contacts"][0];
+  EXPECT_NEAR(c["normal_force"].get<double>(), expected, 1e-12 * expected);  // bounding radii: ~1e-15 round-off
+}
+
+TEST(InspectTwoBoxes, NormalForceIsNullWithAReasonWithoutAMaterial) {
+  CaseDef def = twoBoxesWithMaterial(kernels::Material{1e9, 0.25, 0.0, 0.0});
+  def.bodies[1].material.reset();
+  const Json c = inspectReport(def)["contacts"][0];
+  EXPECT_TRUE(c["normal_force"].is_null());
+  EXPECT_EQ(c["normal_force_reason"], "body \"B\" has no \"material\"");
+  EXPECT_FALSE(c.contains("approach_rate"));
+  // two_boxes.json itself has no materials at all.
+  EXPECT_TRUE(reportOf("two_boxes.json")["contacts"][0]["normal_force"].is_null());
 }
 
 TEST(InspectTwoBoxes, TouchingBodiesAreNotContacts) {

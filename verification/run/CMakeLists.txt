@@ -53,7 +53,7 @@ demsph_add_run_cli_test(cli_run_quiet_silences_progress
   ARGS run ${sph}/fast_flow.json --out @OUT@ --progress-after 0 --quiet EXIT_CODE 0
   STDERR_NOT_REGEX "demsph: (step|done)" STDERR_REGEX "warning: Mach number")
 demsph_add_run_cli_test(cli_run_bodies_refused ARGS run ${sph}/fluid_with_body.json --out @OUT@ EXIT_CODE 1
-  STDERR_REGEX "fluid_with_body\\.json: /bodies: DEM bodies are not supported by `run` yet \\(issue: polyhedral DEM\\)")
+  STDERR_REGEX "fluid_with_body\\.json: /bodies: coupled DEM–SPH runs are not supported yet \\(issue: coupling\\)")
 demsph_add_run_cli_test(cli_run_inspect_fluid_case ARGS inspect ${sph}/fluid_with_body.json EXIT_CODE 0
   STDOUT_REGEX "\"name\": \"cube\"")
 demsph_add_run_cli_test(cli_run_unknown_kernel ARGS run ${sph}/bad_unknown_kernel.json --out @OUT@ EXIT_CODE 1
@@ -65,3 +65,56 @@ demsph_add_run_cli_test(cli_run_missing_case ARGS run ${sph}/no_such_case.json -
 demsph_add_run_cli_test(cli_run_bad_option ARGS run ${sph}/shear_wave.json --out @OUT@ --fast EXIT_CODE 2
   STDERR_REGEX "run: unknown option '--fast'")
 demsph_add_run_cli_test(cli_run_help ARGS --help EXIT_CODE 0 STDOUT_REGEX "run CASE\\.json --out DIR \\[--quiet\\]")
+
+# DEM runs (reference/run/run_dem_impl.hpp): the DEM keys of the case format, runCase on DEM cases, and the
+# command line on the shipped DEM cases.
+demsph_add_test(run_dem_case_format_test SOURCES dem_case_reader_test.cpp)
+target_link_libraries(run_dem_case_format_test PRIVATE demsph_cases)
+demsph_add_test(run_dem_test SOURCES dem_run_test.cpp)
+target_link_libraries(run_dem_test PRIVATE demsph_run)
+demsph_add_test(run_dem_cli_test SOURCES dem_cli_test.cpp)
+target_compile_definitions(run_dem_cli_test PRIVATE DEMSPH_EXE="$<TARGET_FILE:demsph>")
+add_dependencies(run_dem_cli_test demsph)
+
+set(dem ${PROJECT_SOURCE_DIR}/data/cases/dem)
+# The shipped Hertz impact: without damping the ball rebounds at the impact speed, +1 m/s. Verlet's energy error
+# at 50 steps per contact is ~1e-4 (verification/dem HertzContact tests); the 1280-face ball turns a little of
+# the impulse sideways: ±1e-3 on v_z, 1e-3 on v_x and v_y (measured: 0.9999996 m/s and 1e-17).
+demsph_add_run_cli_test(cli_run_dem_hertz_impact ARGS run ${dem}/hertz_impact.json --out @OUT@ --quiet EXIT_CODE 0
+  STDERR_NOT_REGEX "." NO_NONFINITE
+  FILES summary.json series.csv bodies.pvd bodies_000000.vtp bodies_000015.vtp
+  SUMMARY "case=hertz_impact" "status=ok" "model/detector=halfspace_overlap" "model/normal_law=generalized_hertz"
+          "model/friction=none" "particles/fluid=0" "particles/bodies=2" "sim_time>2.9999999e-04" "sim_time<3.0000001e-04"
+          "monitors/ball_velocity/final/2>0.999" "monitors/ball_velocity/final/2<1.001"
+          "monitors/ball_velocity/final/0>-0.001" "monitors/ball_velocity/final/0<0.001"
+          "monitors/ball_velocity/final/1>-0.001" "monitors/ball_velocity/final/1<0.001"
+          "monitors/ball_velocity/unit=m/s" "monitors/contacts/final<0.5" "contacts_max=1" "impact_speed=1.0"
+          "monitors/ball_force/unit=N")
+demsph_add_run_cli_test(cli_run_dem_unstable_exit_3 ARGS run ${dem}/unstable_dt.json --out @OUT@ EXIT_CODE 3
+  STDERR_REGEX "demsph: unstable: step 2 \\(t = [^)]+\\): body \"ball\": speed \\|v\\| \\+ \\|ω\\| r = [0-9.]+ m/s exceeds 100 × the impact speed 1 m/s"
+  NO_NONFINITE FILES summary.json series.csv bodies.pvd bodies_000000.vtp bodies_000001.vtp SUMMARY "status=unstable" "steps=1")
+# Each bad DEM case fails with its own message (exit 1): at read time (inspect fails too) or in `run`.
+function(demsph_add_dem_bad_case name regex)
+  demsph_add_run_cli_test(cli_run_dem_bad_${name} ARGS run ${dem}/bad/${name}.json --out @OUT@ EXIT_CODE 1
+    STDERR_REGEX "demsph: error: [^\n]*bad/${name}\\.json: ${regex}")
+endfunction()
+demsph_add_dem_bad_case(nu_out_of_range "/bodies/0/material/nu: expected a Poisson's ratio in \\[0, 0\\.5\\), found 0\\.5")
+demsph_add_dem_bad_case(missing_material "/bodies/1/material: missing \\(required by `run`")
+demsph_add_dem_bad_case(unknown_monitor_body "/monitors/v/body: expected the name of a body, one of \"ball\", \"floor\", found \"bal\"")
+demsph_add_dem_bad_case(fluid_monitor "/monitors/rho/type: expected a DEM monitor type \\(this case has bodies and no \"fluid\"\\)")
+demsph_add_dem_bad_case(unknown_motion "/bodies/1/motion: expected \"free\", \"fixed\" or")
+demsph_add_dem_bad_case(velocity_of_fixed_body "/bodies/1/velocity: a fixed body takes no initial \"velocity\"")
+demsph_add_dem_bad_case(short_periodic_axis "/domain/box: along the periodic axis x the domain is 0\\.006 m long, shorter than 2 × the largest sum of two bounding diameters")
+demsph_add_dem_bad_case(refused_dt "/time/dt: dt = 1\\.624e-05 s is 10 × the DEM contact limit 1\\.624e-06 s at t = 0")
+demsph_add_dem_bad_case(at_rest_without_dt "/time/dt: missing \\(the automatic DEM step resolves an impact at the impact speed, and it is 0 here")
+demsph_add_dem_bad_case(no_free_body "/time/dt: missing \\(the automatic DEM step resolves the impacts of the free bodies, and this case has none")
+demsph_add_dem_bad_case(missing_time "/time: missing \\(required by `run`")
+demsph_add_dem_bad_case(unknown_detector "/model/detector: expected one of \"halfspace_overlap\", \"bounding_sphere\", \"single_plane\", found \"gjk\"")
+# What run refuses, inspect still reads (a case without materials or time): inspect_pressed_boxes.json is
+# two_boxes.json (a slab Vo = d = 0.25 m) with materials on A and B (E 1e9 Pa, ν 0.25) and a third box C, without
+# one, overlapping A alike: Fn(A, B) = E* k sqrt(Vo d) = 1e9/(2 · 0.9375) · 4/(3 sqrt π) · 0.25 = 1.00300370e8 N
+# (the regular expression checks 9 digits), Fn(A, C) null with its reason.
+demsph_add_run_cli_test(cli_run_dem_inspect_normal_force ARGS inspect ${dem}/inspect_pressed_boxes.json EXIT_CODE 0
+  STDOUT_REGEX "\"bodies\": \\[\n +\"A\",\n +\"B\"\n +\\],[^}]*\"normal_force\": 100300370[0-9.]*,\n +\"approach_rate\": 0\\.0\n.*\"bodies\": \\[\n +\"A\",\n +\"C\"\n +\\],[^}]*\"normal_force\": null,\n +\"normal_force_reason\": \"body \\\\\"C\\\\\" has no \\\\\"material\\\\\"\"")
+demsph_add_run_cli_test(cli_run_dem_run_refuses_without_material ARGS run ${dem}/inspect_pressed_boxes.json --out @OUT@
+  EXIT_CODE 1 STDERR_REGEX "inspect_pressed_boxes\\.json: /bodies/2/material: missing")

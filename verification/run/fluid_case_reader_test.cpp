@@ -234,7 +234,7 @@ TEST(FluidCaseErrors, UnknownKeysNameTheirPathAndTheAllowedKeys) {
   doc = base();
   doc["walls"] = json::array();
   expectError(doc, "inline.json: /walls: unknown key; allowed keys here are \"name\", \"description\", \"bodies\", "
-                   "\"model\", \"fluid\", \"domain\", \"gravity\", \"time\", \"output\", \"monitors\"");
+                   "\"model\", \"dem\", \"fluid\", \"domain\", \"gravity\", \"time\", \"output\", \"monitors\"");
   for (const char* section : {"model", "domain", "time", "output"}) {
     doc = base();
     doc[section]["extra"] = 1;
@@ -442,7 +442,7 @@ TEST(FluidCaseErrors, MonitorsAreChecked) {
   doc["monitors"] = json::array();
   expectError(doc, "/monitors: expected an object of monitors {NAME: {\"type\": ...}, ...}, found []");
   const json noFluid = {{"name", "b"}, {"monitors", {{"e", {{"type", "kinetic_energy"}}}}}};
-  expectError(noFluid, "/monitors: the monitors measure the fluid, and this case has no \"fluid\"");
+  expectError(noFluid, "/monitors: the monitors measure the fluid or the bodies, and this case has neither");
 }
 
 }  // namespace

@@ -245,15 +245,15 @@ TEST(RunProgress, ProgressLinesGoToTheLogAndQuietSilencesThem) {
   EXPECT_EQ(quiet.str(), "");
 }
 
-TEST(RunRefuses, CasesWithBodiesUntilTheDemLands) {
+TEST(RunRefuses, CasesWithAFluidAndBodiesUntilTheCouplingLands) {
   const cases::CaseDef def = cases::readCase(sourcePath("data/cases/sph/fluid_with_body.json"));
   std::ostringstream log;
   try {
     runQuiet(def, freshDir(), log);
     FAIL() << "expected a CaseError";
   } catch (const cases::CaseError& e) {
-    EXPECT_TRUE(contains(e.what(), "fluid_with_body.json: /bodies: DEM bodies are not supported by `run` yet "
-                                   "(issue: polyhedral DEM)"))
+    EXPECT_TRUE(contains(e.what(), "fluid_with_body.json: /bodies: coupled DEM–SPH runs are not supported yet "
+                                   "(issue: coupling)"))
         << e.what();
   }
 }

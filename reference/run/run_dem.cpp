@@ -1,0 +1,63 @@
+// runDem for every combination of the DEM registries (kernels/registry.hpp): 3 detectors × 2 normal laws ×
+// 2 friction laws = 12. The dispatch in run_case.cpp visits every combination, so a registry member missing
+// here is a link error; the static_assert says so at compile time first. Also the DEM time-step check.
+#include <limits>
+#include <sstream>
+
+#include "cases/json_reader.hpp"
+#include "run/run_dem_impl.hpp"
+
+namespace demsph::run {
+
+void checkDemTimeStep(const DemScene& scene, double limit, std::string_view law, std::ostream& log) {
+  if (!(limit < std::numeric_limits<double>::infinity())) return;  // no free body: nothing to resolve
+  const bool fixed = scene.time.dt.has_value();
+  const double dt = fixed ? *scene.time.dt : scene.time.safetyFactor * limit;
+  const double ratio = dt / limit;
+  if (!(ratio > kStepMargin)) return;
+  std::ostringstream what;
+  what.precision(4);
+  if (fixed) {
+    what << "dt = " << dt << " s is ";
+  } else {
+    what << "the automatic step safety_factor × limit = " << dt << " s is ";
+  }
+  what << ratio << " × the DEM contact limit " << limit << " s at t = 0 (t_c/" << dem::kStepsPerContact
+       << ", t_c the duration of an impact under the " << law << " law at the impact speed "
+       << scene.impactSpeed << " m/s, from " << scene.impactSpeedSource << "), above the allowed margin of "
+       << kStepMargin << " ×";
+  const std::string where = scene.caseFile + (fixed ? ": /time/dt: " : ": /time/safety_factor: ");
+  if (!scene.time.allowUnstableDt) {
+    throw cases::CaseError(where + what.str() + "; lower it" +
+                           (fixed ? ", remove it for the automatic step," : "") +
+                           " or set \"allow_unstable_dt\": true to run anyway");
+  }
+  log << "demsph: warning: " << where << what.str() << "; running anyway (allow_unstable_dt)\n" << std::flush;
+}
+
+namespace detail {
+namespace mp = boost::mp11;
+static_assert(mp::mp_size<kernels::ContactDetectors>::value == 3 &&
+                  mp::mp_size<kernels::NormalLaws>::value == 2 &&
+                  mp::mp_size<kernels::FrictionLaws>::value == 2,
+              "a DEM registry changed: list its new member in DEMSPH_INSTANTIATE_RUN_DEM (run_dem.cpp)");
+}  // namespace detail
+
+}  // namespace demsph::run
+
+#define DEMSPH_RUN_DEM_ONE(D, L, F)                                                \
+  template demsph::run::RunResult                                                  \
+  demsph::run::runDem<demsph::kernels::D, demsph::kernels::L, demsph::kernels::F>( \
+      const demsph::run::DemScene&, const demsph::run::RunOptions&);
+#define DEMSPH_RUN_DEM_FRICTION(D, L)       \
+  DEMSPH_RUN_DEM_ONE(D, L, SmoothedCoulomb) \
+  DEMSPH_RUN_DEM_ONE(D, L, NoFriction)
+#define DEMSPH_RUN_DEM_LAW(D)                  \
+  DEMSPH_RUN_DEM_FRICTION(D, GeneralizedHertz) \
+  DEMSPH_RUN_DEM_FRICTION(D, LinearVolume)
+#define DEMSPH_INSTANTIATE_RUN_DEM()   \
+  DEMSPH_RUN_DEM_LAW(HalfspaceOverlap) \
+  DEMSPH_RUN_DEM_LAW(BoundingSphere)   \
+  DEMSPH_RUN_DEM_LAW(SinglePlane)
+
+DEMSPH_INSTANTIATE_RUN_DEM()

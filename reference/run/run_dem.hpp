@@ -1,0 +1,22 @@
+// The step loop of a DEM-only run (declared here, defined in run_dem_impl.hpp, instantiated for every
+// combination of the three DEM registries, detector × normal law × friction, in run_dem.cpp).
+#pragma once
+
+#include <ostream>
+#include <string_view>
+
+#include "run/run_case.hpp"
+#include "run/scene.hpp"
+
+namespace demsph::run {
+
+template <class Detector, class Law, class Friction>
+RunResult runDem(const DemScene& scene, const RunOptions& options);
+
+/// Refuse (CaseError at /time/dt or /time/safety_factor) a DEM step above kStepMargin (1.25) × the contact
+/// limit `limit` [s] (dem::DemSolver::contactTimeStep at the impact speed, t = 0), or, with
+/// allow_unstable_dt, warn on `log`. `law` names the normal law in the message. An infinite limit (no free
+/// body) accepts any step.
+void checkDemTimeStep(const DemScene& scene, double limit, std::string_view law, std::ostream& log);
+
+}  // namespace demsph::run
