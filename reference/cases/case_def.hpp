@@ -251,7 +251,7 @@ struct TimeDef {
   double end = 0.0;              ///< simulated time [s]
   std::optional<double> dt;      ///< fixed time step [s]; absent: automatic
   double safetyFactor = 1.0;     ///< automatic step = safetyFactor × the stability limit [-]
-  bool allowUnstableDt = false;  ///< a step above 1.25 × the limit at t = 0 only warns
+  bool allowUnstableDt = false;  ///< a step above kStepMargin (1.1) × the limit at t = 0 only warns
 };
 
 struct OutputDef {

@@ -2,7 +2,7 @@
 // (reference/dem/dem_solver.hpp), the DEM twin of runModel (run_model_impl.hpp):
 //
 //   t = 0: the contact limit t_c/50 at the impact speed (DemSolver::contactTimeStep, computed once); check
-//          the step against it (refuse above 1.25 ×); sample the monitors; write output 0.
+//          the step against it (refuse above kStepMargin = 1.1 ×); sample the monitors; write output 0.
 //   every step: dt = time.dt, or safety_factor × the limit, shortened (or lengthened by at most 1e-6) to land
 //          exactly on the next output time; step; the watchdog (checkBodies); sample the monitors; at an
 //          output time write the series.csv row and, with VTK, bodies_NNNNNN.vtp + bodies.pvd.

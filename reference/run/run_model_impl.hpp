@@ -1,6 +1,6 @@
 // The definition of runModel (run_model.hpp): one run of FluidSolver<Kernel, Eos, Viscosity, Real>.
 //
-//   t = 0: check the time step against the stability limit (refuse above 1.25 ×); sample the monitors;
+//   t = 0: check the time step against the stability limit (refuse above kStepMargin = 1.1 ×); sample the monitors;
 //          write output 0.
 //   every step: dt = time.dt, or safety_factor × min(acoustic, viscous, force limit) of the current state,
 //          shortened (or lengthened by at most 1e-6) to land exactly on the next output time; step; the

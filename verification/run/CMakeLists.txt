@@ -39,12 +39,22 @@ demsph_add_run_cli_test(cli_run_shear_wave ARGS run ${sph}/shear_wave.json --out
           "model/scalar=double" "particles/fluid=3600" "particles/bodies=0" "sim_time>3.9999999e-07" "sim_time<4.0000001e-07" "steps>100"
           "monitors/energy/final>1.4166e-13" "monitors/energy/final<1.5042e-13" "monitors/energy/unit=J"
           "max_mach<0.0106" "max_mach>0.0105" "monitors/momentum/unit=kg m/s")
+# Conservation through the CLI (the case's description derives the numbers): total momentum M·0.3 m/s =
+# 3.39e-13 kg m/s along x stays so to 1e-12 relative (measured 7.5e-15 after 30 steps), 0 along y and z to
+# 1e-24 (1e-11 of p_x; measured 2e-34); the particle count is constant; the kinetic energy falls (viscosity).
+demsph_add_run_cli_test(cli_run_periodic_momentum ARGS run ${sph}/periodic_momentum.json --out @OUT@ --quiet EXIT_CODE 0
+  STDERR_NOT_REGEX "." NO_NONFINITE FILES summary.json series.csv
+  SUMMARY "status=ok" "particles/fluid=1000" "steps>20"
+          "monitors/momentum/final/0>3.3899999999966e-13" "monitors/momentum/final/0<3.3900000000034e-13"
+          "monitors/momentum/final/1>-1e-24" "monitors/momentum/final/1<1e-24"
+          "monitors/momentum/final/2>-1e-24" "monitors/momentum/final/2<1e-24"
+          "monitors/energy/final<9.0e-14" "monitors/energy/final>1e-14")
 demsph_add_run_cli_test(cli_run_unstable_exit_3 ARGS run ${sph}/unstable_dt.json --out @OUT@ EXIT_CODE 3
   STDERR_REGEX "demsph: unstable: step [0-9]+ \\(t = [^)]+\\): particle [0-9]+: density [0-9.]+ kg/m\\^3 is outside"
   NO_NONFINITE FILES summary.json series.csv fluid.pvd fluid_000000.vtp
   SUMMARY "status=unstable" "steps>0")
 demsph_add_run_cli_test(cli_run_refused_dt ARGS run ${sph}/refused_dt.json --out @OUT@ EXIT_CODE 1
-  STDERR_REGEX "refused_dt\\.json: /time/dt: dt = 7\\.063e-09 s is 2 × the stability limit 3\\.531e-09 s at t = 0 \\(the smallest of: acoustic [^,]+, viscous [^,]+, force 0\\.25 sqrt\\(h/max\\|a\\|\\) = none \\(no acceleration\\)\\), above the allowed margin of 1\\.25 ×")
+  STDERR_REGEX "refused_dt\\.json: /time/dt: dt = 7\\.063e-09 s is 2 × the stability limit 3\\.531e-09 s at t = 0 \\(the smallest of: acoustic [^,]+, viscous [^,]+, force 0\\.25 sqrt\\(h/max\\|a\\|\\) = none \\(no acceleration\\)\\), above the allowed margin of 1\\.1 ×")
 demsph_add_run_cli_test(cli_run_mach_warning ARGS run ${sph}/fast_flow.json --out @OUT@ EXIT_CODE 0
   STDERR_REGEX "warning: Mach number max\\|v\\|/c = 0\\.2126 > 0\\.1 at t = 0 s" SUMMARY "status=ok" "max_mach>0.2")
 demsph_add_run_cli_test(cli_run_progress ARGS run ${sph}/fast_flow.json --out @OUT@ --progress-after 0

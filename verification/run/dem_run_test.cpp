@@ -401,7 +401,7 @@ TEST(DemRunTimeStep, AStepAboveTheContactLimitIsRefusedAndTheAutomaticStepIsWith
                "refused_dt.json: /time/dt: dt = 1.624e-05 s is 10 × the DEM contact limit 1.624e-06 s "
                "at t = 0 (t_c/50, t_c the duration of an impact under the generalized_hertz law at the "
                "impact speed 1 m/s, from body \"ball\": |v| + |ω| r_bounding), above the allowed margin "
-               "of 1.25 ×"))
+               "of 1.1 ×"))
       << message;
   // The automatic step is the limit; the same limit as a fixed step runs, and 1.3 × it only with a warning.
   json doc = twoCubes();

@@ -199,7 +199,7 @@ TEST(RunTimeStep, AStepAboveTheStabilityLimitIsRefusedWithTheLimitItsPartsAndThe
     EXPECT_TRUE(contains(message, "acoustic 0.25 h/(c + max|v|) = 3.986e-09 s")) << message;
     EXPECT_TRUE(contains(message, "viscous 0.125 h²/ν = 3.531e-09 s")) << message;
     EXPECT_TRUE(contains(message, "force 0.25 sqrt(h/max|a|) = none (no acceleration)")) << message;
-    EXPECT_TRUE(contains(message, "above the allowed margin of 1.25 ×")) << message;
+    EXPECT_TRUE(contains(message, "above the allowed margin of 1.1 ×")) << message;
     EXPECT_TRUE(contains(message, "\"allow_unstable_dt\": true")) << message;
   }
   EXPECT_FALSE(fs::exists(dir / "summary.json"));  // refused before anything is written
@@ -213,7 +213,9 @@ TEST(RunTimeStep, AStepAboveTheStabilityLimitIsRefusedWithTheLimitItsPartsAndThe
     EXPECT_TRUE(contains(e.what(), "inline.json: /time/safety_factor: the automatic step safety_factor × limit"))
         << e.what();
   }
-  doc["time"]["safety_factor"] = 1.2;  // within the margin: runs, no warning
+  doc["time"]["safety_factor"] = 1.15;  // just above the margin of 1.1: refused too
+  EXPECT_THROW(runQuiet(parseInline(doc), dir, log), cases::CaseError);
+  doc["time"]["safety_factor"] = 1.05;  // within the margin: runs, no warning
   std::ostringstream quietLog;
   EXPECT_FALSE(runQuiet(parseInline(doc), dir, quietLog).unstable);
   EXPECT_EQ(quietLog.str(), "");
