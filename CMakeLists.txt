@@ -17,6 +17,7 @@ endif()
 option(DEMSPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(DEMSPH_BUILD_TESTS "Build the verification suite (needs GTest)" ON)
 option(DEMSPH_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+option(DEMSPH_BUILD_SLOW_TESTS "Build and register the `slow` test executables (the sanitizer run skips them)" ON)
 
 # Warnings apply to the project's own targets only (not to Eigen or GTest headers, which are SYSTEM).
 add_library(demsph_warnings INTERFACE)

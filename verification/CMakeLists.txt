@@ -15,6 +15,12 @@ function(demsph_add_test name)
   endif()
   # gtest_discover_tests(PROPERTIES LABELS a b) would keep only the first label: set them on the discovered
   # list in an include file of our own, read after the discovery file.
+  # Without DEMSPH_BUILD_SLOW_TESTS a `slow` executable is declared (so that callers may still set its
+  # properties) but neither built by default nor registered with ctest.
+  if("slow" IN_LIST labels AND NOT DEMSPH_BUILD_SLOW_TESTS)
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+    return()
+  endif()
   # A `slow` twin of a default executable has the same gtest names: suffix them, or the labels (set by test
   # name below) of one would land on the other and `ctest -LE slow` would skip the default copies too.
   set(suffix "")
