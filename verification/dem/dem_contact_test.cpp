@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <map>
+#include <utility>
 #include <numbers>
 #include <type_traits>
 
@@ -20,6 +22,11 @@
 #ifndef DEMSPH_DEM_SLOW
 #define DEMSPH_DEM_SLOW 0
 #endif
+#if DEMSPH_DEM_SLOW
+#define HERTZ_SUITE HertzContactSlow
+#else
+#define HERTZ_SUITE HertzContact
+#endif
 
 namespace demsph::verification {
 namespace {
@@ -29,6 +36,7 @@ namespace k = demsph::kernels;
 using g::Vec3;
 constexpr double kPi = std::numbers::pi;
 
+#if !DEMSPH_DEM_SLOW  // the slow twin runs only the Hertz tests, finer
 template <class Detector>
 class ContactBalance : public ::testing::Test {};
 using Detectors = ::testing::Types<k::HalfspaceOverlap, k::BoundingSphere, k::SinglePlane>;
@@ -69,6 +77,17 @@ TYPED_TEST(ContactBalance, NewtonsThirdLawAndAngularMomentumBalanceHoldForRandom
   EXPECT_LE(touching, 0.7 * pairs);
 }
 
+#endif  // !DEMSPH_DEM_SLOW
+
+/// The geodesic ball of inradius R and 20·4^level faces, built once per (R, level): construction is O(faces²),
+/// ~1 s for 5120 faces, more than the contacts it is used for.
+const g::ConvexPolyhedron& geodesicBall(double R, int level) {
+  static std::map<std::pair<double, int>, g::ConvexPolyhedron> cache;
+  auto it = cache.find({R, level});
+  if (it == cache.end()) it = cache.emplace(std::make_pair(R, level), g::shapes::geodesicSphere(R, level)).first;
+  return it->second;
+}
+
 /// Fn of a geodesic sphere (inradius R, 20·4^level faces, orientation q) pressed d into a large fixed box,
 /// d measured from the ball's lowest point.
 double pressedSphereForce(const g::ConvexPolyhedron& ball, double R, double d, const g::Quat& q,
@@ -83,19 +102,20 @@ double pressedSphereForce(const g::ConvexPolyhedron& ball, double R, double d, c
   return solver.contacts().empty() ? 0.0 : solver.contacts()[0].normalForce;
 }
 
-TEST(HertzContact, RefinedPolyhedralSphereApproachesHertzForceIndentation) {
+TEST(HERTZ_SUITE, RefinedPolyhedralSphereApproachesHertzForceIndentation) {
   // Mean |F/F_ref − 1| over random orientations at d/R = 0.05 and 0.1, F_ref = (4/3) E* sqrt(R) d^1.5
   // sqrt(1 − d/(3R)) (the law on an exact sphere; plain Hertz is reported too). The faceted ball's lowest
   // vertex or face differs from the sphere by the facets' sagitta s ∝ 4^−level, which enters as ~s/d: each
   // refinement from 320 faces on must cut the error by more than 2 (4 in the limit; measured 11.4, 1.9, 0.45 %
-  // at 320, 1280, 5120 faces; 80 → 320 is irregular, 14.8 → 11.4 %), and 5120 faces must be within 1.5 %.
+  // at 320, 1280, 5120 faces; 80 → 320 is irregular, 14.8 → 11.4 %), and the finest must be within 2.5 %
+  // (1280 faces, default) or 1.5 % (5120 faces, slow: the 5120-face ball takes ~1 s to build in Release).
   const k::Material m{1e9, 0.3, 0.0, 0.0};
   const double Estar = k::contactModulus(m, m), R = 1e-3;
-  const int levels = 5, orientations = DEMSPH_DEM_SLOW ? 24 : 6;
+  const int levels = DEMSPH_DEM_SLOW ? 5 : 4, orientations = DEMSPH_DEM_SLOW ? 24 : 6;
   std::vector<double> errLaw;
   for (int level = 0; level < levels; ++level) {
     Rng rng(99);
-    const g::ConvexPolyhedron ball = g::shapes::geodesicSphere(R, level);
+    const g::ConvexPolyhedron& ball = geodesicBall(R, level);
     double sumLaw = 0.0, sumHertz = 0.0;
     int n = 0;
     for (int o = 0; o < orientations; ++o) {
@@ -114,7 +134,7 @@ TEST(HertzContact, RefinedPolyhedralSphereApproachesHertzForceIndentation) {
               << "exact-sphere law " << 100 * errLaw.back() << " %, vs Hertz " << 100 * sumHertz / n << " %\n";
   }
   for (int level = 3; level < levels; ++level) EXPECT_LT(errLaw[level], 0.5 * errLaw[level - 1]) << "level " << level;
-  EXPECT_LT(errLaw[4], 0.015);
+  EXPECT_LT(errLaw[levels - 1], DEMSPH_DEM_SLOW ? 0.015 : 0.025);
 }
 
 struct Impact {
@@ -127,7 +147,7 @@ struct Impact {
 /// A geodesic ball (inradius R) at speed v straight down onto a fixed floor, no gravity, until it separates.
 Impact dropBall(int level, double R, double v, const k::Material& m, double stepsPerContact = 1.0) {
   using Solver = dem::DemSolver<k::HalfspaceOverlap, k::GeneralizedHertz, k::NoFriction>;
-  const g::ConvexPolyhedron ball = g::shapes::geodesicSphere(R, level);
+  const g::ConvexPolyhedron& ball = geodesicBall(R, level);
   std::vector<dem::DemBody> bodies;
   bodies.push_back(makeFloor(Vec3(20 * R, 20 * R, 2 * R), 0.0, m));
   double low = 0.0;
@@ -154,29 +174,33 @@ Impact dropBall(int level, double R, double v, const k::Material& m, double step
   return out;
 }
 
-TEST(HertzContact, UndampedImpactHasHertzDurationPeakForceAndRebound) {
+TEST(HERTZ_SUITE, UndampedImpactHasHertzDurationPeakForceAndRebound) {
   // Hertz for a sphere of radius R, mass m at speed v on a rigid-free half-space pair of modulus E*:
   // d_max = (15 m v² / (16 E* sqrt R))^(2/5), F_max = (4/3) E* sqrt(R) d_max^1.5, t_c = 2.868 (m²/(R E*² v))^(1/5).
-  // Tolerances: the 5120-face ball is < 1.5 % off the law statically (previous test), the law is off Hertz by
-  // sqrt(1 − d/3R) ≈ 1 − d/(6R) (d_max/R ≈ 2 % here: 0.3 %), and the contact time is counted in whole steps of
-  // t_c/50 (2 %): 4 % on t_c and F_max. Without damping the rebound speed equals the impact speed to the
-  // energy error of Verlet at 50 steps per contact (measured 1e-4): 1e-3.
-  const k::Material m{1e8, 0.3, 0.0, 0.0};
+  // E = 1e7 Pa gives d_max/R ≈ 7 %, deep against the facets' sagitta (0.4 % of R at 1280 faces, 0.1 % at 5120).
+  // Tolerances: the faceted ball is 1.9 % (1280 faces) / 0.45 % (5120) off the law statically (previous test),
+  // the law is off Hertz by sqrt(1 − d/3R) ≈ 1 − d/(6R) (−1.2 % at d_max), and the contact time is counted in
+  // whole steps of t_c/50 (2 %): 4 % on t_c and F_max. Without damping the rebound speed equals the impact
+  // speed to the energy error of Verlet at 50 steps per contact (measured 1e-5): 1e-3.
+  const int level = DEMSPH_DEM_SLOW ? 4 : 3;
+  const k::Material m{1e7, 0.3, 0.0, 0.0};
   const double R = 1e-3, v = 1.0, Estar = k::contactModulus(m, m);
-  const Impact im = dropBall(4, R, v, m);
+  const Impact im = dropBall(level, R, v, m);
   // The ball's mass (it is not a sphere: use its own volume) and R: the inradius.
-  const double mass = 2500 * g::shapes::geodesicSphere(R, 4).volume();
+  const double mass = 2500 * geodesicBall(R, level).volume();
   const double dmax = std::pow(15 * mass * v * v / (16 * Estar * std::sqrt(R)), 0.4);
   const double Fmax = 4.0 / 3.0 * Estar * std::sqrt(R) * std::pow(dmax, 1.5);
   const double tc = 2.868 * std::pow(mass * mass / (R * Estar * Estar * v), 0.2);
-  std::cout << "impact: t_c " << im.duration << " s (Hertz " << tc << "), F_max " << im.peakForce << " N (Hertz " << Fmax
-            << "), rebound " << im.vOut << " m/s, d_max/R " << dmax / R << "\n";
+  std::cout << "impact (" << 20 * (1 << (2 * level)) << " faces): t_c " << im.duration << " s (Hertz " << tc
+            << ", " << 100 * (im.duration / tc - 1) << " %), F_max " << im.peakForce << " N (Hertz " << Fmax << ", "
+            << 100 * (im.peakForce / Fmax - 1) << " %), rebound " << im.vOut << " m/s, d_max/R " << dmax / R << "\n";
   EXPECT_NEAR(im.duration, tc, 0.04 * tc);
   EXPECT_NEAR(im.peakForce, Fmax, 0.04 * Fmax);
   EXPECT_NEAR(im.vOut, v, 1e-3 * v);
   EXPECT_NEAR(im.vOutNorm, v, 1e-3 * v);
 }
 
+#if !DEMSPH_DEM_SLOW
 TEST(HertzContact, RestitutionFallsWithDampingAndDependsOnDampingTimesSpeedOnly) {
   // e = v_out / v_in. With Fn = K d^1.5 (1 + c ḋ), scaling d by d_max(v) and t by d_max/v leaves
   // x'' = −x^1.5 (1 + (c v) x'): e depends on c·v alone. The faceted ball breaks the power law slightly, and the
@@ -195,6 +219,8 @@ TEST(HertzContact, RestitutionFallsWithDampingAndDependsOnDampingTimesSpeedOnly)
     previous = e1;
   }
 }
+
+#endif  // !DEMSPH_DEM_SLOW
 
 }  // namespace
 }  // namespace demsph::verification

@@ -96,7 +96,7 @@ void expectSettled(const PileResult& r) {
 #if DEMSPH_DEM_SLOW
 TEST(DemPileSlow, TwoHundredGrainsSettleWithoutTunnelling) { expectSettled(settlePile(6, 6, 0.6)); }
 #else
-TEST(DemPile, TwentySevenGrainsSettleWithoutTunnelling) { expectSettled(settlePile(3, 3, 0.4)); }
+TEST(DemPile, EightGrainsSettleWithoutTunnelling) { expectSettled(settlePile(2, 2, 0.35)); }
 #endif
 
 }  // namespace
