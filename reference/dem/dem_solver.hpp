@@ -136,8 +136,7 @@ class DemSolver {
   std::size_t candidateCount() const { return pairs_.size(); }
   const DemParams& params() const { return params_; }
 
-  /// Total kinetic energy [J], linear momentum [kg m/s] and angular momentum about the origin [kg m²/s] of
-  /// the free bodies.
+  /// Total kinetic energy of the free bodies, translational and rotational [J].
   double kineticEnergy() const {
     double e = 0.0;
     for (const DemBody& b : bodies_) e += b.body.motion == Motion::Free ? b.body.kineticEnergy() : 0.0;
