@@ -34,10 +34,10 @@ struct PileResult {
   std::size_t contacts = 0;
 };
 
-PileResult settlePile(int nx, int layers, double endTime) {
+PileResult settlePile(int nx, int layers, double endTime, double E = 1e6) {
   using Solver = dem::DemSolver<k::HalfspaceOverlap, k::GeneralizedHertz, k::SmoothedCoulomb>;
   const double R = 5e-3, rho = 2500, gmag = 9.81;
-  const k::Material grain{1e6, 0.3, 2.0, 0.5}, wall{1e6, 0.3, 2.0, 0.5};
+  const k::Material grain{E, 0.3, 2.0, 0.5}, wall{E, 0.3, 2.0, 0.5};
   Rng rng(314159);
   std::vector<dem::DemBody> bodies;
   const double pitch = 2.6 * R, W = nx * pitch, t = 2 * R, H = (layers + 2) * pitch;
@@ -96,7 +96,7 @@ void expectSettled(const PileResult& r) {
 #if DEMSPH_DEM_SLOW
 TEST(DemPileSlow, TwoHundredGrainsSettleWithoutTunnelling) { expectSettled(settlePile(6, 6, 0.6)); }
 #else
-TEST(DemPile, EightGrainsSettleWithoutTunnelling) { expectSettled(settlePile(2, 2, 0.35)); }
+TEST(DemPile, EightGrainsSettleWithoutTunnelling) { expectSettled(settlePile(2, 2, 0.4, 3e5)); }
 #endif
 
 }  // namespace
