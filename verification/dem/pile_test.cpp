@@ -3,8 +3,9 @@
 // bound: the smoothed Coulomb law lets held grains creep at ~v_r (kernels/contact/smoothed_coulomb.hpp), so
 // a pile at rest keeps KE ≲ ½ N m v_r²; we require KE < 10⁻⁴ N m g R (two orders below the drop energy scale
 // N m g R · 10⁻², and above the creep floor ~10⁻⁶ N m g R here). No tunnelling: every vertex of every grain
-// stays above the floor's top face and inside the walls, to within 10 % of a grain radius (the largest
-// overlap the soft contacts reach under the pile's weight is ~1 %).
+// stays above the floor's top face and inside the walls, to within 10 % of a grain radius (the soft contacts
+// overlap by 4–7 % under the pile's weight: measured 0.042 R for the default 8 grains at E = 3e5 Pa, 0.071 R
+// for the 216-grain pile at 1e6 Pa).
 #include <gtest/gtest.h>
 
 #include <iostream>
