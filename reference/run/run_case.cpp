@@ -22,10 +22,10 @@ std::string formatLimit(double x, const char* whyNone) {
 
 }  // namespace
 
-void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, std::ostream& log) {
-  const double limit = limits0.min();
-  const bool fixed = scene.time.dt.has_value();
-  const double dt = fixed ? *scene.time.dt : scene.time.safetyFactor * limit;
+void checkStepMargin(const cases::TimeDef& time, const std::string& caseFile, double limit,
+                     std::string_view limitName, const std::string& limitDetail, std::ostream& log) {
+  const bool fixed = time.dt.has_value();
+  const double dt = fixed ? *time.dt : time.safetyFactor * limit;
   const double ratio = dt / limit;
   if (!(ratio > kStepMargin)) return;
   std::ostringstream what;
@@ -35,16 +35,23 @@ void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, 
   } else {
     what << "the automatic step safety_factor × limit = " << dt << " s is ";
   }
-  what << ratio << " × the stability limit " << limit << " s at t = 0 (the smallest of: acoustic 0.25 h/(c + max|v|) = "
-       << formatLimit(limits0.acoustic, "no sound speed") << ", viscous 0.125 h²/ν = " << formatLimit(limits0.viscous, "no viscosity")
-       << ", force 0.25 sqrt(h/max|a|) = " << formatLimit(limits0.force, "no acceleration") << "), above the allowed margin of "
-       << kStepMargin << " ×";
-  const std::string where = scene.caseFile + (fixed ? ": /time/dt: " : ": /time/safety_factor: ");
-  if (!scene.time.allowUnstableDt) {
+  what << ratio << " × the " << limitName << " " << limit << " s at t = 0 (" << limitDetail
+       << "), above the allowed margin of " << kStepMargin << " ×";
+  const std::string where = caseFile + (fixed ? ": /time/dt: " : ": /time/safety_factor: ");
+  if (!time.allowUnstableDt) {
     throw cases::CaseError(where + what.str() + "; lower it" + (fixed ? ", remove it for the automatic step," : "") +
                            " or set \"allow_unstable_dt\": true to run anyway");
   }
   log << "demsph: warning: " << where << what.str() << "; running anyway (allow_unstable_dt)\n" << std::flush;
+}
+
+void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, std::ostream& log) {
+  std::ostringstream detail;
+  detail.precision(4);
+  detail << "the smallest of: acoustic 0.25 h/(c + max|v|) = " << formatLimit(limits0.acoustic, "no sound speed")
+         << ", viscous 0.125 h²/ν = " << formatLimit(limits0.viscous, "no viscosity")
+         << ", force 0.25 sqrt(h/max|a|) = " << formatLimit(limits0.force, "no acceleration");
+  checkStepMargin(scene.time, scene.caseFile, limits0.min(), "stability limit", detail.str(), log);
 }
 
 RunResult runCase(const cases::CaseDef& def, const RunOptions& options) {

@@ -11,28 +11,11 @@ namespace demsph::run {
 
 void checkDemTimeStep(const DemScene& scene, double limit, std::string_view law, std::ostream& log) {
   if (!(limit < std::numeric_limits<double>::infinity())) return;  // no free body: nothing to resolve
-  const bool fixed = scene.time.dt.has_value();
-  const double dt = fixed ? *scene.time.dt : scene.time.safetyFactor * limit;
-  const double ratio = dt / limit;
-  if (!(ratio > kStepMargin)) return;
-  std::ostringstream what;
-  what.precision(4);
-  if (fixed) {
-    what << "dt = " << dt << " s is ";
-  } else {
-    what << "the automatic step safety_factor × limit = " << dt << " s is ";
-  }
-  what << ratio << " × the DEM contact limit " << limit << " s at t = 0 (t_c/" << dem::kStepsPerContact
-       << ", t_c the duration of an impact under the " << law << " law at the impact speed "
-       << scene.impactSpeed << " m/s, from " << scene.impactSpeedSource << "), above the allowed margin of "
-       << kStepMargin << " ×";
-  const std::string where = scene.caseFile + (fixed ? ": /time/dt: " : ": /time/safety_factor: ");
-  if (!scene.time.allowUnstableDt) {
-    throw cases::CaseError(where + what.str() + "; lower it" +
-                           (fixed ? ", remove it for the automatic step," : "") +
-                           " or set \"allow_unstable_dt\": true to run anyway");
-  }
-  log << "demsph: warning: " << where << what.str() << "; running anyway (allow_unstable_dt)\n" << std::flush;
+  std::ostringstream detail;
+  detail.precision(4);
+  detail << "t_c/" << dem::kStepsPerContact << ", t_c the duration of an impact under the " << law
+         << " law at the impact speed " << scene.impactSpeed << " m/s, from " << scene.impactSpeedSource;
+  checkStepMargin(scene.time, scene.caseFile, limit, "DEM contact limit", detail.str(), log);
 }
 
 namespace detail {

@@ -2,6 +2,9 @@
 // registry combination in run_model_double.cpp and run_model_float.cpp).
 #pragma once
 
+#include <string>
+#include <string_view>
+
 #include "run/run_case.hpp"
 #include "run/scene.hpp"
 
@@ -14,6 +17,11 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options);
 /// or, with allow_unstable_dt, warn on `log`. The message gives the step, the limit, its three parts and
 /// the margin.
 void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, std::ostream& log);
+
+/// The shared check of both: refuse (CaseError at /time/dt or /time/safety_factor) or, with allow_unstable_dt,
+/// warn on `log` about a step above kStepMargin × `limit` [s]; the message names the limit and its `limitDetail`.
+void checkStepMargin(const cases::TimeDef& time, const std::string& caseFile, double limit,
+                     std::string_view limitName, const std::string& limitDetail, std::ostream& log);
 
 /// A step above this multiple of the stability limit at t = 0 is refused [-]. Below the lowest measured
 /// threshold of instability (1.17 × the viscous limit, Wendland C2; docs/sph-validation.md), so no refused step
