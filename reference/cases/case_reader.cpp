@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -174,9 +175,49 @@ MotionDef parseMotion(const JsonView& v) {
                           v.optionalVec3("angular_velocity", Vec3::Zero())};
 }
 
+/// The most copies a tile may hold (a guard against a typo such as [2000, 1, 2000]) [-].
+constexpr std::int64_t kMaxTileCopies = 1000000;
+
+/// A body's "tile": {"counts": [nx, ny, nz], "pitch": [px, py, pz]} (TileDef); both keys required.
+TileDef parseTile(const JsonView& v) {
+  if (!v.json().is_object()) {
+    v.expected("a tile object {\"counts\": [nx,ny,nz] (integers >= 1), \"pitch\": [px,py,pz] (> 0) [m]}");
+  }
+  v.checkObject({"counts", "pitch"});
+  TileDef tile;
+  const JsonView counts = v.at("counts");
+  if (!counts.json().is_array() || counts.json().size() != 3) {
+    counts.expected("an array of 3 copy counts [nx,ny,nz], integers >= 1");
+  }
+  const std::vector<JsonView> countItems = counts.items();
+  std::int64_t copies = 1;
+  for (int k = 0; k < 3; ++k) {
+    tile.counts[k] = countItems[k].asInt(1, static_cast<int>(kMaxTileCopies));
+    copies *= tile.counts[k];
+  }
+  if (copies > kMaxTileCopies) {
+    counts.fail("expected at most " + std::to_string(kMaxTileCopies) + " copies in all, found " +
+                describeJson(counts.json()) + " (" + std::to_string(tile.counts[0]) + " × " +
+                std::to_string(tile.counts[1]) + " × " + std::to_string(tile.counts[2]) + " = " +
+                std::to_string(copies) + " copies)");
+  }
+  const JsonView pitch = v.at("pitch");
+  if (!pitch.json().is_array() || pitch.json().size() != 3) {
+    pitch.expected("an array of 3 offsets [px,py,pz] between neighbouring copies, each > 0 [m]");
+  }
+  const std::vector<JsonView> pitchItems = pitch.items();
+  for (int k = 0; k < 3; ++k) {
+    tile.pitch[k] = pitchItems[k].asDouble();
+    if (!(tile.pitch[k] > 0.0)) {
+      pitchItems[k].expected(std::string("a pitch > 0 [m] along ") + (k == 0 ? "x" : k == 1 ? "y" : "z"));
+    }
+  }
+  return tile;
+}
+
 BodyDef parseBody(const JsonView& v, const fs::path& baseDir) {
   v.checkObject({"name", "shape", "position", "orientation", "density", "velocity", "angular_velocity",
-                 "material", "motion"});
+                 "material", "motion", "tile"});
   BodyDef body;
   body.name = v.at("name").asNonEmptyString();
   body.shape = parseShape(v.at("shape"), baseDir);
@@ -190,6 +231,14 @@ BodyDef parseBody(const JsonView& v, const fs::path& baseDir) {
   body.angularVelocity = v.optionalVec3("angular_velocity", Vec3::Zero());
   if (const auto m = v.find("material")) body.material = parseMaterial(*m);
   if (const auto m = v.find("motion")) body.motion = parseMotion(*m);
+  if (const auto t = v.find("tile")) {
+    if (std::holds_alternative<FreeMotion>(body.motion)) {
+      t->fail(std::string("a tiled body is a rigid assembly of copies and cannot be free: give \"motion\": "
+                          "\"fixed\" or {\"type\": \"prescribed\", ...}, found \"motion\": \"free\"") +
+              (v.has("motion") ? "" : " (the default)"));
+    }
+    body.tile = parseTile(*t);
+  }
   if (!std::holds_alternative<FreeMotion>(body.motion)) {
     // A fixed body does not move and a prescribed one moves as its motion says: an initial velocity would be
     // silently ignored.
@@ -238,7 +287,8 @@ kernels::Choice<List> parseChoice(const JsonView& v) {
 }
 
 ModelDef parseModel(const JsonView& v) {
-  v.checkObject({"kernel", "eos", "viscosity", "scalar", "detector", "normal_law", "friction"});
+  v.checkObject(
+      {"kernel", "eos", "viscosity", "scalar", "detector", "normal_law", "friction", "wall_coupling"});
   ModelDef model;
   if (const auto k = v.find("kernel")) model.kernel = parseChoice<kernels::SmoothingKernels>(*k);
   if (const auto e = v.find("eos")) model.eos = parseChoice<kernels::EquationsOfState>(*e);
@@ -247,6 +297,7 @@ ModelDef parseModel(const JsonView& v) {
   if (const auto d = v.find("detector")) model.detector = parseChoice<kernels::ContactDetectors>(*d);
   if (const auto n = v.find("normal_law")) model.normalLaw = parseChoice<kernels::NormalLaws>(*n);
   if (const auto f = v.find("friction")) model.friction = parseChoice<kernels::FrictionLaws>(*f);
+  if (const auto w = v.find("wall_coupling")) model.wallCoupling = parseChoice<kernels::WallCouplings>(*w);
   return model;
 }
 
@@ -521,6 +572,8 @@ MonitorDef parseMonitor(const std::string& name, const JsonView& v, const Monito
   MonitorDef monitor;
   monitor.name = name;
   monitor.path = v.path();
+  // A fluid case takes the fluid types, a DEM case (bodies, no fluid) the DEM types, and a coupled case (a
+  // fluid and bodies) every type: each check below fails only when its side is absent.
   const bool bodies = !context.bodyNames.empty();
   const std::string fluidTypes = quotedTypes<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor,
                                              MaxMachMonitor, VelocityProfileMonitor>();

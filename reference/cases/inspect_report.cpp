@@ -1,6 +1,7 @@
 #include "cases/inspect_report.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,16 @@ nlohmann::ordered_json inspectReport(const CaseDef& def) {
     b["vertices"] = world.back().vertices().size();
     b["edges"] = world.back().edges().size();
     b["faces"] = world.back().faces().size();
+    if (body.tile) {
+      // The entries above (and the contacts below) are of the copy at `position` only; the tile is reported
+      // as read, without placing its other copies.
+      const TileDef& t = *body.tile;
+      Json tile;
+      tile["counts"] = Json::array({t.counts[0], t.counts[1], t.counts[2]});
+      tile["pitch"] = w.vector(t.pitch, of + "tile pitch");
+      tile["copies"] = static_cast<std::int64_t>(t.counts[0]) * t.counts[1] * t.counts[2];
+      b["tile"] = std::move(tile);
+    }
     bodies.push_back(std::move(b));
   }
 

@@ -128,3 +128,8 @@ demsph_add_run_cli_test(cli_run_dem_inspect_normal_force ARGS inspect ${dem}/ins
   STDOUT_REGEX "\"bodies\": \\[\n +\"A\",\n +\"B\"\n +\\],[^}]*\"normal_force\": 100300370[0-9.]*,\n +\"approach_rate\": 0\\.0\n.*\"bodies\": \\[\n +\"A\",\n +\"C\"\n +\\],[^}]*\"normal_force\": null,\n +\"normal_force_reason\": \"body \\\\\"C\\\\\" has no \\\\\"material\\\\\"\"")
 demsph_add_run_cli_test(cli_run_dem_run_refuses_without_material ARGS run ${dem}/inspect_pressed_boxes.json --out @OUT@
   EXIT_CODE 1 STDERR_REGEX "inspect_pressed_boxes\\.json: /bodies/2/material: missing")
+
+# The coupled keys of the case format: a body's "tile", model "wall_coupling", the monitors of a case with a
+# fluid and bodies, and their errors (data/cases/coupled/bad).
+demsph_add_test(run_coupled_case_format_test SOURCES coupled_case_reader_test.cpp)
+target_link_libraries(run_coupled_case_format_test PRIVATE demsph_cases)

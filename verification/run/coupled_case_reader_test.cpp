@@ -1,0 +1,294 @@
+// The coupled keys of the case format (docs/case-format.md: a body's "tile", model "wall_coupling", and the
+// monitors of a case with both a "fluid" and "bodies"): every key is read with its unit and default, every
+// problem is an error naming the file, the JSON path, what was expected and what was found, and the reader
+// refuses nothing of a coupled case that the scene builder should decide (reference/run refuses what it
+// cannot run).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "cases/case_reader.hpp"
+#include "cases/inspect_report.hpp"
+#include "run_test_support.hpp"
+
+namespace demsph::verification {
+namespace {
+
+using namespace demsph::cases;
+using nlohmann::json;
+
+/// A periodic 10 µm box of the PEG300-like fluid (method.md §5) above a prescribed plate of 20 × 1 × 10 cubes
+/// of edge 1 µm moving at 0.1 m/s along x; monitors on both sides.
+json fluidOverTiledPlate() {
+  return json::parse(R"({
+    "name": "fluid_over_tiled_plate",
+    "bodies": [
+      {"name": "plate", "shape": {"type": "cube", "edge": 1e-6}, "position": [0.5e-6, 0.5e-6, 0.5e-6],
+       "density": 3210, "material": {"E": 4e11, "nu": 0.2},
+       "motion": {"type": "prescribed", "velocity": [0.1, 0, 0]},
+       "tile": {"counts": [20, 1, 10], "pitch": [0.5e-6, 2e-6, 1e-6]}}],
+    "model": {"wall_coupling": "wall_integral"},
+    "fluid": {"density": 1130, "viscosity": 0.09, "eos": {"B": 1e7}, "spacing": 1e-6,
+              "region": {"box": [[0, 1e-6, 0], [10e-6, 10e-6, 10e-6]]}},
+    "domain": {"box": [[0, 0, 0], [10e-6, 10e-6, 10e-6]], "periodic": ["x", "z"]},
+    "time": {"end": 1e-8},
+    "monitors": {
+      "plate_force": {"type": "body_force", "body": "plate"},
+      "profile": {"type": "velocity_profile", "axis": "y", "component": "x", "bins": 5}}})");
+}
+
+/// The message of the CaseError `doc` gives contains every one of `parts` (the JSON path, the value found).
+void expectError(const json& doc, const std::vector<std::string>& parts) {
+  const std::string message = caseErrorOf(doc);
+  for (const std::string& part : parts)
+    EXPECT_TRUE(contains(message, part)) << "message: " << message << "\nexpected to contain: " << part;
+}
+
+json withTile(const json& tile) {
+  json doc = fluidOverTiledPlate();
+  doc["bodies"][0]["tile"] = tile;
+  return doc;
+}
+
+// ---- what is read -----------------------------------------------------------------------------------------
+
+TEST(CoupledCaseFormat, AFluidOverATiledPrescribedPlateReadsEveryKey) {
+  const CaseDef def = parseInline(fluidOverTiledPlate());
+  ASSERT_TRUE(def.fluid.has_value());
+  ASSERT_EQ(def.bodies.size(), 1u);
+  const BodyDef& plate = def.bodies[0];
+  ASSERT_TRUE(plate.tile.has_value());
+  // The values written in fluidOverTiledPlate(), axis by axis (x, y, z: an axis swap would show).
+  EXPECT_EQ(plate.tile->counts, (std::array<int, 3>{20, 1, 10}));
+  EXPECT_EQ(plate.tile->pitch, Vec3(0.5e-6, 2e-6, 1e-6));
+  ASSERT_TRUE(std::holds_alternative<PrescribedMotion>(plate.motion));
+  EXPECT_EQ(std::get<PrescribedMotion>(plate.motion).velocity, Vec3(0.1, 0.0, 0.0));
+  EXPECT_EQ(choiceName(def.model.wallCoupling), "wall_integral");  // as written in "model"
+  // Monitors are read sorted by name: "plate_force" < "profile".
+  ASSERT_EQ(def.monitors.size(), 2u);
+  ASSERT_TRUE(std::holds_alternative<BodyForceMonitor>(def.monitors[0].kind));
+  EXPECT_EQ(std::get<BodyForceMonitor>(def.monitors[0].kind).body, "plate");  // the assembly's name
+  ASSERT_TRUE(std::holds_alternative<VelocityProfileMonitor>(def.monitors[1].kind));
+  const auto& profile = std::get<VelocityProfileMonitor>(def.monitors[1].kind);
+  EXPECT_EQ(profile.axis, 1);       // "y"
+  EXPECT_EQ(profile.component, 0);  // "x"
+  EXPECT_EQ(profile.bins, 5);
+}
+
+TEST(CoupledCaseFormat, OmittedCoupledKeysTakeTheirDocumentedDefaults) {
+  json doc = fluidOverTiledPlate();
+  doc.erase("model");
+  doc["bodies"][0].erase("tile");
+  const CaseDef def = parseInline(doc);
+  EXPECT_EQ(choiceName(def.model.wallCoupling),
+            "virtual_particle");                 // the paper's Eq. 38, documented default
+  EXPECT_FALSE(def.bodies[0].tile.has_value());  // no "tile": one body
+}
+
+TEST(CoupledCaseFormat, EveryWallCouplingOfTheRegistryIsAName) {
+  // The two names of kernels::WallCouplings, written out (not taken from the registry under test).
+  for (const std::string name : {"virtual_particle", "wall_integral"}) {
+    json doc = fluidOverTiledPlate();
+    doc["model"]["wall_coupling"] = name;
+    EXPECT_EQ(choiceName(parseInline(doc).model.wallCoupling), name);
+  }
+}
+
+TEST(CoupledCaseFormat, AFixedBodyMayBeTiledAndATileOfOneCopyIsAllowed) {
+  json doc = fluidOverTiledPlate();
+  doc["bodies"][0]["motion"] = "fixed";
+  doc["bodies"][0]["tile"] = {{"counts", {1, 1, 1}}, {"pitch", {1e-6, 1e-6, 1e-6}}};
+  const CaseDef def = parseInline(doc);
+  EXPECT_TRUE(std::holds_alternative<FixedMotion>(def.bodies[0].motion));
+  EXPECT_EQ(def.bodies[0].tile->counts, (std::array<int, 3>{1, 1, 1}));  // as written
+}
+
+TEST(CoupledCaseFormat, ACaseWithAFluidAndBodiesAcceptsEveryMonitorType) {
+  json doc = fluidOverTiledPlate();
+  // All 11 monitor types of docs/case-format.md, fluid and DEM, written out by hand.
+  doc["monitors"] = {{"e", {{"type", "kinetic_energy"}}},
+                     {"p", {{"type", "total_momentum"}}},
+                     {"rho", {{"type", "density_range"}}},
+                     {"mach", {{"type", "max_mach"}}},
+                     {"prof", {{"type", "velocity_profile"}, {"axis", "y"}, {"component", "x"}, {"bins", 3}}},
+                     {"x", {{"type", "body_position"}, {"body", "plate"}}},
+                     {"v", {{"type", "body_velocity"}, {"body", "plate"}}},
+                     {"w", {{"type", "body_angular_velocity"}, {"body", "plate"}}},
+                     {"f", {{"type", "body_force"}, {"body", "plate"}}},
+                     {"t", {{"type", "body_torque"}, {"body", "plate"}}},
+                     {"n", {{"type", "contact_count"}}}};
+  const CaseDef def = parseInline(doc);
+  EXPECT_EQ(def.monitors.size(), 11u);  // the 11 written above, none dropped
+  std::vector<std::size_t> kinds;
+  for (const MonitorDef& m : def.monitors) kinds.push_back(m.kind.index());
+  std::sort(kinds.begin(), kinds.end());
+  EXPECT_EQ(std::unique(kinds.begin(), kinds.end()) - kinds.begin(), 11);  // one of each MonitorKind
+}
+
+TEST(CoupledCaseFormat, AnUnknownMonitorTypeInACoupledCaseListsBothSets) {
+  json doc = fluidOverTiledPlate();
+  doc["monitors"] = {{"q", {{"type", "pressure"}}}};
+  expectError(doc,
+              {"/monitors/q/type: expected a monitor type, one of \"kinetic_energy\", \"total_momentum\", "
+               "\"density_range\", \"max_mach\", \"velocity_profile\", \"body_position\", "
+               "\"body_velocity\", \"body_angular_velocity\", \"body_force\", \"body_torque\", "
+               "\"contact_count\", found \"pressure\""});
+}
+
+TEST(CoupledCaseFormat, OneSidedCasesKeepTheirMonitorErrors) {
+  // Without bodies a body monitor is refused, and without a fluid a fluid monitor (the messages of
+  // dem_case_reader_test.cpp, unchanged).
+  json fluidOnly = fluidOverTiledPlate();
+  fluidOnly.erase("bodies");
+  fluidOnly["monitors"] = {{"n", {{"type", "contact_count"}}}};
+  expectError(fluidOnly, {"/monitors/n/type: expected a fluid monitor type (this case has no bodies)",
+                          "found \"contact_count\""});
+  json demOnly = fluidOverTiledPlate();
+  for (const char* key : {"fluid", "domain"}) demOnly.erase(key);
+  demOnly["monitors"] = {{"rho", {{"type", "density_range"}}}};
+  expectError(demOnly, {"/monitors/rho/type: expected a DEM monitor type (this case has bodies and no "
+                        "\"fluid\")",
+                        "found \"density_range\""});
+}
+
+TEST(CoupledCaseFormat, InspectReportsTheTileOfATiledBody) {
+  const json report = inspectReport(parseInline(fluidOverTiledPlate()));
+  ASSERT_EQ(report["bodies"].size(), 1u);
+  const json& plate = report["bodies"][0];
+  EXPECT_EQ(plate["tile"]["counts"], json({20, 1, 10}));        // as written
+  EXPECT_EQ(plate["tile"]["copies"].get<std::int64_t>(), 200);  // 20 × 1 × 10
+  EXPECT_EQ(plate["tile"]["pitch"], json({0.5e-6, 2e-6, 1e-6}));
+  // The mass properties are of one copy: a cube of edge 1 µm, volume 1e-18 m³ (to round-off of the
+  // divergence-theorem sum, 1e-12 relative).
+  EXPECT_NEAR(plate["volume"].get<double>(), 1e-18, 1e-30);
+}
+
+TEST(CoupledCaseFormat, DocumentedCoupledExampleReads) {
+  // The fourth ```json block of docs/case-format.md ("A coupled case").
+  std::ifstream doc(sourcePath("docs/case-format.md"));
+  ASSERT_TRUE(doc);
+  std::string line, text;
+  int block = 0;
+  bool inBlock = false;
+  while (std::getline(doc, line)) {
+    if (!inBlock && line == "```json") {
+      inBlock = ++block == 4;
+    } else if (inBlock && line == "```") {
+      break;
+    } else if (inBlock) {
+      text += line + "\n";
+    }
+  }
+  ASSERT_FALSE(text.empty());
+  const CaseDef def = parseInline(json::parse(text));
+  ASSERT_EQ(def.bodies.size(), 1u);
+  ASSERT_TRUE(def.bodies[0].tile.has_value());
+  EXPECT_EQ(def.bodies[0].tile->counts, (std::array<int, 3>{10, 1, 10}));  // as the page writes it
+  EXPECT_EQ(choiceName(def.model.wallCoupling), "wall_integral");          // as the page writes it
+  EXPECT_TRUE(def.fluid.has_value());
+}
+
+// ---- what is refused --------------------------------------------------------------------------------------
+
+TEST(CoupledCaseErrors, ATileOnAFreeBodyIsRefused) {
+  json byDefault = fluidOverTiledPlate();
+  byDefault["bodies"][0].erase("motion");
+  expectError(byDefault,
+              {"inline.json: /bodies/0/tile: a tiled body is a rigid assembly of copies and cannot "
+               "be free: give \"motion\": \"fixed\" or {\"type\": \"prescribed\", ...}",
+               "found \"motion\": \"free\" (the default)"});
+  json explicitly = fluidOverTiledPlate();
+  explicitly["bodies"][0]["motion"] = "free";
+  const std::string message = caseErrorOf(explicitly);
+  EXPECT_TRUE(contains(message, "/bodies/0/tile: a tiled body")) << message;
+  EXPECT_TRUE(contains(message, "found \"motion\": \"free\"")) << message;
+  EXPECT_FALSE(contains(message, "(the default)")) << message;  // the file said "free"
+}
+
+TEST(CoupledCaseErrors, ACountOfZeroIsRefused) {
+  expectError(withTile({{"counts", {20, 0, 10}}, {"pitch", {1e-6, 1e-6, 1e-6}}}),
+              {"inline.json: /bodies/0/tile/counts/1: expected an integer in 1 .. 1000000", "found 0"});
+}
+
+TEST(CoupledCaseErrors, ANonIntegerCountIsRefused) {
+  expectError(withTile({{"counts", {20, 1, 2.5}}, {"pitch", {1e-6, 1e-6, 1e-6}}}),
+              {"/bodies/0/tile/counts/2: expected an integer in 1 .. 1000000", "found 2.5"});
+  // 2.0 is not an integer either (the reader's rule for every integer key).
+  expectError(withTile({{"counts", {2.0, 1, 1}}, {"pitch", {1e-6, 1e-6, 1e-6}}}),
+              {"/bodies/0/tile/counts/0: expected an integer", "found 2.0"});
+}
+
+TEST(CoupledCaseErrors, CountsMustBeThreeIntegers) {
+  expectError(withTile({{"counts", {20, 10}}, {"pitch", {1e-6, 1e-6, 1e-6}}}),
+              {"/bodies/0/tile/counts: expected an array of 3 copy counts [nx,ny,nz]", "found [20,10]"});
+  expectError(withTile({{"pitch", {1e-6, 1e-6, 1e-6}}}), {"/bodies/0/tile/counts: missing (required key)"});
+}
+
+TEST(CoupledCaseErrors, MoreThanAMillionCopiesAreRefused) {
+  // 2000 × 1 × 501 = 1 002 000 > 1 000 000, each count within the per-axis limit.
+  expectError(withTile({{"counts", {2000, 1, 501}}, {"pitch", {1e-6, 1e-6, 1e-6}}}),
+              {"/bodies/0/tile/counts: expected at most 1000000 copies in all, found [2000,1,501]",
+               "= 1002000 copies"});
+}
+
+TEST(CoupledCaseErrors, ANegativePitchIsRefused) {
+  expectError(withTile({{"counts", {20, 1, 10}}, {"pitch", {1e-6, -2e-6, 1e-6}}}),
+              {"inline.json: /bodies/0/tile/pitch/1: expected a pitch > 0 [m] along y", "found -2e-06"});
+  expectError(withTile({{"counts", {20, 1, 10}}, {"pitch", {0, 1e-6, 1e-6}}}),
+              {"/bodies/0/tile/pitch/0: expected a pitch > 0 [m] along x", "found 0"});
+}
+
+TEST(CoupledCaseErrors, AMissingPitchIsRefused) {
+  expectError(withTile({{"counts", {20, 1, 10}}}),
+              {"inline.json: /bodies/0/tile/pitch: missing (required key)"});
+  expectError(withTile({{"counts", {20, 1, 10}}, {"pitch", 1e-6}}),
+              {"/bodies/0/tile/pitch: expected an array of 3 offsets [px,py,pz]", "found 1e-06"});
+}
+
+TEST(CoupledCaseErrors, AnUnknownKeyInATileIsRefused) {
+  expectError(
+      withTile({{"counts", {20, 1, 10}}, {"pitch", {1e-6, 1e-6, 1e-6}}, {"spacing", 1e-6}}),
+      {"inline.json: /bodies/0/tile/spacing: unknown key; allowed keys here are \"counts\", \"pitch\""});
+  expectError(withTile(json::array({20, 1, 10})),
+              {"/bodies/0/tile: expected a tile object", "found [20,1,10]"});
+}
+
+TEST(CoupledCaseErrors, AnUnknownWallCouplingListsTheAllowedNames) {
+  json doc = fluidOverTiledPlate();
+  doc["model"]["wall_coupling"] = "boundary_particles";
+  expectError(doc,
+              {"inline.json: /model/wall_coupling: expected one of \"virtual_particle\", \"wall_integral\", "
+               "found \"boundary_particles\""});
+}
+
+TEST(CoupledCaseErrors, ShippedBadCasesFailWithTheirFileAndPath) {
+  // The files of data/cases/coupled/bad: each fails at read time with its own message.
+  const struct {
+    const char* file;
+    const char* message;
+  } cases[] = {
+      {"tile_on_free_body.json",
+       "tile_on_free_body.json: /bodies/0/tile: a tiled body is a rigid assembly of copies and cannot be "
+       "free"},
+      {"unknown_wall_coupling.json",
+       "unknown_wall_coupling.json: /model/wall_coupling: expected one of \"virtual_particle\", "
+       "\"wall_integral\", found \"mirror\""},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.file);
+    try {
+      readCase(sourcePath(std::string("data/cases/coupled/bad/") + c.file));
+      ADD_FAILURE() << "expected a CaseError";
+    } catch (const CaseError& e) {
+      EXPECT_TRUE(contains(e.what(), c.message)) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace demsph::verification
