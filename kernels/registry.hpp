@@ -15,6 +15,7 @@
 #include "kernels/contact/generalized_hertz.hpp"
 #include "kernels/contact/linear_volume.hpp"
 #include "kernels/contact/smoothed_coulomb.hpp"
+#include "kernels/coupling/virtual_particle.hpp"
 #include "kernels/detectors/bounding_sphere.hpp"
 #include "kernels/detectors/halfspace_overlap.hpp"
 #include "kernels/detectors/single_plane.hpp"
@@ -36,6 +37,7 @@ using Viscosities = mp::mp_list<MorrisViscosity, ArtificialViscosityLiggghts>;
 using ContactDetectors = mp::mp_list<HalfspaceOverlap, BoundingSphere, SinglePlane>;
 using NormalLaws = mp::mp_list<GeneralizedHertz, LinearVolume>;
 using FrictionLaws = mp::mp_list<SmoothedCoulomb, NoFriction>;
+using WallCouplings = mp::mp_list<VirtualParticleWall, WallIntegral>;
 
 /// Scalar types, named like the other variants.
 template <class T>

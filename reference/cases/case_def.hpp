@@ -125,6 +125,17 @@ struct PrescribedMotion {
 };
 using MotionDef = std::variant<FreeMotion, FixedMotion, PrescribedMotion>;
 
+/// A rectangular tiling of a body (the paper's walls of cubes, §5.1): copies of the body's shape with their
+/// frame origins at position + (i·pitch_x, j·pitch_y, k·pitch_z), 0 <= i < counts[0], ... . The copies are
+/// one rigid assembly named by the body's name: they share its orientation, density, material and motion
+/// (fixed or prescribed: a tiled body cannot be free), body monitors of that name sum (force, torque) or
+/// average (position, velocity) over them, and an SPH particle couples to the assembly once, through the
+/// closest point over all its copies.
+struct TileDef {
+  std::array<int, 3> counts{1, 1, 1};  ///< copies along world x, y, z, each >= 1 [-]
+  Vec3 pitch = Vec3::Zero();           ///< offset between neighbouring copies along x, y, z, each > 0 [m]
+};
+
 struct BodyDef {
   std::string name;  ///< unique, non-empty
   ShapeDef shape;
@@ -138,6 +149,7 @@ struct BodyDef {
   /// `run`; `inspect` reports the contact force only when both bodies of a pair have one.
   std::optional<kernels::Material> material;
   MotionDef motion = FreeMotion{};
+  std::optional<TileDef> tile;  ///< absent: one body
 };
 
 /// The JSON "motion" name of a body ("free", "fixed", "prescribed").
@@ -160,6 +172,8 @@ struct ModelDef {
   kernels::Choice<kernels::NormalLaws> normalLaw = kernels::byName<kernels::NormalLaws>("generalized_hertz");
   kernels::Choice<kernels::FrictionLaws> friction =
       kernels::byName<kernels::FrictionLaws>("smoothed_coulomb");
+  kernels::Choice<kernels::WallCouplings> wallCoupling =
+      kernels::byName<kernels::WallCouplings>("virtual_particle");
 };
 
 // ---- dem --------------------------------------------------------------------------------------------------

@@ -47,6 +47,7 @@ nlohmann::ordered_json summaryJson(const RunSummary& s) {
         Json{{"kernel", s.kernel}, {"eos", s.eos}, {"viscosity", s.viscosity}, {"scalar", s.scalar}});
   if (dem)
     model.update(Json{{"detector", s.detector}, {"normal_law", s.normalLaw}, {"friction", s.friction}});
+  if (!s.wallCoupling.empty()) model["wall_coupling"] = s.wallCoupling;
   j["model"] = std::move(model);
   j["steps"] = s.steps;
   j["sim_time"] = finite(s.simTime, "sim_time");
@@ -65,6 +66,12 @@ nlohmann::ordered_json summaryJson(const RunSummary& s) {
   if (dem) {
     j["impact_speed"] = finite(s.impactSpeed, "impact_speed");
     j["contacts_max"] = s.contactsMax;
+  }
+  if (!s.wallCoupling.empty()) {
+    j["coupling"] = Json{{"removed_fluid_particles", s.removedFluidParticles},
+                         {"fluid_particles_inside_solids", s.insideSolidsEnd},
+                         {"fluid_particles_inside_solids_max", s.insideSolidsMax},
+                         {"contacts_max", s.couplingContactsMax}};
   }
   j["status"] = s.status;
   if (!s.diagnostic.empty()) j["diagnostic"] = s.diagnostic;

@@ -38,6 +38,12 @@ struct RunSummary {
   double dtContact = 0.0;         ///< the DEM contact limit t_c / 50 at the impact speed, t = 0 [s]
   double impactSpeed = 0.0;       ///< the impact speed the DEM step resolves [m/s]
   std::uint64_t contactsMax = 0;  ///< most DEM contacts in one force evaluation [-]
+  /// A coupled run: the wall coupling's JSON name ("": not coupled) and the coupling's counts.
+  std::string wallCoupling;
+  std::uint64_t removedFluidParticles = 0;  ///< lattice sites left out at t = 0 (inside or within l/2 of a body)
+  std::uint64_t insideSolidsEnd = 0;        ///< fluid particles on or inside a solid at the end [-]
+  std::uint64_t insideSolidsMax = 0;        ///< most of them at any step [-]
+  std::uint64_t couplingContactsMax = 0;    ///< most particle–body contacts in one step [-]
   std::string status = "ok";                   ///< "ok" or "unstable"
   std::string diagnostic;                      ///< why the run stopped (status "unstable" only)
   std::vector<MonitorResult> monitors;

@@ -10,6 +10,9 @@ add_library(demsph_run STATIC
   run_case.cpp
   run_model_double.cpp
   run_model_float.cpp
-  run_dem.cpp)
+  run_dem.cpp
+  run_coupled_double.cpp
+  run_coupled_float.cpp
+  run_coupled_dem.cpp)
 target_include_directories(demsph_run PUBLIC ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(demsph_run PUBLIC demsph_cases demsph_dem demsph_io demsph_kernels demsph_warnings)

@@ -75,16 +75,16 @@ MonitorSet::MonitorSet(std::vector<cases::MonitorDef> monitors, const sph::Domai
       soundSpeed_(soundSpeed),
       warnedEmpty_(monitors_.size()) {}
 
-DemMonitorSet::DemMonitorSet(std::vector<cases::MonitorDef> monitors,
-                             const std::vector<std::string>& bodyNames)
-    : MonitorSeries(std::move(monitors)), body_(monitors_.size(), 0) {
+DemMonitorSet::DemMonitorSet(std::vector<cases::MonitorDef> monitors, const std::vector<BodyGroup>& groups)
+    : MonitorSeries(std::move(monitors)), members_(monitors_.size()) {
   for (std::size_t i = 0; i < monitors_.size(); ++i) {
     const std::string* name = monitoredBody(monitors_[i].kind);
     if (!name) continue;
-    const auto it = std::find(bodyNames.begin(), bodyNames.end(), *name);
-    if (it == bodyNames.end())
+    const auto it =
+        std::find_if(groups.begin(), groups.end(), [&](const BodyGroup& g) { return g.name == *name; });
+    if (it == groups.end())
       throw std::invalid_argument("monitor \"" + monitors_[i].name + "\": no body \"" + *name + "\"");
-    body_[i] = static_cast<std::size_t>(it - bodyNames.begin());
+    members_[i] = it->members;
   }
 }
 
@@ -92,9 +92,14 @@ void DemMonitorSet::sample(double t, std::span<const dem::DemBody> bodies, std::
   double* row = newRow(t);
   for (std::size_t i = 0; i < monitors_.size(); ++i) {
     double* out = row + offsets_[i];
-    const dem::RigidBody* b = monitoredBody(monitors_[i].kind) ? &bodies[body_[i]].body : nullptr;
+    const std::vector<std::size_t>& group = members_[i];
     auto put = [&](const Vec3& x) {
       for (int k = 0; k < 3; ++k) out[k] = x[k];
+    };
+    auto mean = [&](auto get) {
+      Vec3 s = Vec3::Zero();
+      for (std::size_t b : group) s += get(bodies[b].body);
+      return Vec3(s / double(group.size()));
     };
     std::visit(
         [&]<class Kind>(const Kind&) {
@@ -106,22 +111,67 @@ void DemMonitorSet::sample(double t, std::span<const dem::DemBody> bodies, std::
           } else if constexpr (std::is_same_v<Kind, cases::ContactCountMonitor>) {
             out[0] = double(contacts);
           } else if constexpr (std::is_same_v<Kind, cases::BodyPositionMonitor>) {
-            put(b->x);
+            put(mean([](const dem::RigidBody& b) { return b.x; }));
           } else if constexpr (std::is_same_v<Kind, cases::BodyVelocityMonitor>) {
-            put(b->v);
+            put(mean([](const dem::RigidBody& b) { return b.v; }));
           } else if constexpr (std::is_same_v<Kind, cases::BodyAngularVelocityMonitor>) {
-            put(b->omega());
+            put(bodies[group.front()].body.omega());
           } else if constexpr (std::is_same_v<Kind, cases::BodyForceMonitor>) {
-            put(b->force);
+            Vec3 f = Vec3::Zero();
+            for (std::size_t b : group) f += bodies[b].body.force;
+            put(f);
           } else if constexpr (std::is_same_v<Kind, cases::BodyTorqueMonitor>) {
-            put(b->torque);
+            if (group.size() == 1) {
+              put(bodies[group.front()].body.torque);
+            } else {
+              const Vec3 centre = mean([](const dem::RigidBody& b) { return b.x; });
+              Vec3 torque = Vec3::Zero();
+              for (std::size_t b : group)
+                torque += bodies[b].body.torque + (bodies[b].body.x - centre).cross(bodies[b].body.force);
+              put(torque);
+            }
           } else {
-            // A fluid monitor: the case reader refuses it in a case without a fluid.
+            // A fluid monitor: the case reader refuses it in a case without a fluid (a coupled run samples
+            // it with a MonitorSet).
             throw std::logic_error("monitor \"" + monitors_[i].name +
                                    "\" measures the fluid and cannot sample DEM bodies");
           }
         },
         monitors_[i].kind);
+  }
+}
+
+namespace {
+
+/// Which part of a coupled run samples a monitor: the fluid, the bodies, or both (kinetic energy).
+bool onFluid(const cases::MonitorKind& k) {
+  return !monitoredBody(k) && !std::holds_alternative<cases::ContactCountMonitor>(k);
+}
+bool onBodies(const cases::MonitorKind& k) {
+  return monitoredBody(k) || std::holds_alternative<cases::ContactCountMonitor>(k) ||
+         std::holds_alternative<cases::KineticEnergyMonitor>(k);
+}
+std::vector<cases::MonitorDef> selectMonitors(const std::vector<cases::MonitorDef>& all, bool (*keep)(const cases::MonitorKind&)) {
+  std::vector<cases::MonitorDef> out;
+  for (const cases::MonitorDef& m : all)
+    if (keep(m.kind)) out.push_back(m);
+  return out;
+}
+
+}  // namespace
+
+CoupledMonitorSet::CoupledMonitorSet(const std::vector<cases::MonitorDef>& monitors, const sph::Domain& domain,
+                                     double soundSpeed, const std::vector<BodyGroup>& groups)
+    : MonitorSeries(monitors),
+      fluid_(selectMonitors(monitors, onFluid), domain, soundSpeed),
+      dem_(selectMonitors(monitors, onBodies), groups) {
+  std::size_t fc = 0, dc = 0;
+  for (const cases::MonitorDef& m : monitors_) {
+    const std::size_t width = cases::monitorColumns(m).size();
+    fluidColumn_.push_back(onFluid(m.kind) ? fc : kNone);
+    demColumn_.push_back(onBodies(m.kind) ? dc : kNone);
+    if (onFluid(m.kind)) fc += width;
+    if (onBodies(m.kind)) dc += width;
   }
 }
 

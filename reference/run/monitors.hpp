@@ -83,20 +83,61 @@ class MonitorSet : public MonitorSeries {
   std::vector<std::size_t> binCount_;
 };
 
+/// The bodies a case's body monitors can name: one group per case body, a tiled body's group holding all
+/// its copies (cases::TileDef).
+struct BodyGroup {
+  std::string name;
+  std::vector<std::size_t> members;  ///< body indices, at least one
+};
+
 /// The monitors of a DEM run: body_position, body_velocity, body_angular_velocity, body_force, body_torque
-/// (of the body a monitor names), contact_count, and kinetic_energy (Σ over the free bodies of ½ m v² + ½
-/// L·ω).
+/// (of the body group a monitor names: a group of several copies reports the mean position and velocity,
+/// the angular velocity of its first copy (they move together), the total force and the total torque about
+/// the mean position), contact_count, and kinetic_energy (Σ over the free bodies of ½ m v² + ½ L·ω).
 class DemMonitorSet : public MonitorSeries {
  public:
-  /// `bodyNames` in body order: a body monitor's "body" is looked up here (std::invalid_argument if absent:
-  /// the case reader has checked the names).
-  DemMonitorSet(std::vector<cases::MonitorDef> monitors, const std::vector<std::string>& bodyNames);
+  /// A body monitor's "body" is looked up in `groups` (std::invalid_argument if absent: the case reader
+  /// has checked the names).
+  DemMonitorSet(std::vector<cases::MonitorDef> monitors, const std::vector<BodyGroup>& groups);
 
   /// Evaluate every monitor on the bodies and the contact count of the last force evaluation at time t [s].
   void sample(double t, std::span<const dem::DemBody> bodies, std::size_t contacts);
 
  private:
-  std::vector<std::size_t> body_;  ///< per monitor: the body index (body monitors only)
+  std::vector<std::vector<std::size_t>> members_;  ///< per monitor: the group's bodies (body monitors only)
+};
+
+/// The monitors of a coupled run: the fluid's (MonitorSet) and the bodies' (DemMonitorSet) in one series;
+/// kinetic_energy is the sum of the fluid's and the free bodies'.
+class CoupledMonitorSet : public MonitorSeries {
+ public:
+  CoupledMonitorSet(const std::vector<cases::MonitorDef>& monitors, const sph::Domain& domain, double soundSpeed,
+                    const std::vector<BodyGroup>& groups);
+
+  template <class Real>
+  void sample(double t, const sph::FluidState<Real>& state, std::span<const dem::DemBody> bodies,
+              std::size_t contacts) {
+    fluid_.sample(t, state);
+    dem_.sample(t, bodies, contacts);
+    double* row = newRow(t);
+    const auto f = fluid_.last(), d = dem_.last();
+    for (std::size_t i = 0; i < monitors_.size(); ++i) {
+      const std::size_t end = i + 1 < monitors_.size() ? offsets_[i + 1] : columns().size();
+      for (std::size_t c = 0; c < end - offsets_[i]; ++c) {
+        double v = 0.0;
+        if (fluidColumn_[i] != kNone) v += f[fluidColumn_[i] + c];
+        if (demColumn_[i] != kNone) v += d[demColumn_[i] + c];
+        row[offsets_[i] + c] = v;
+      }
+    }
+  }
+  const std::vector<std::string>& emptyBinMessages() const { return fluid_.emptyBinMessages(); }
+
+ private:
+  static constexpr std::size_t kNone = std::size_t(-1);
+  MonitorSet fluid_;
+  DemMonitorSet dem_;
+  std::vector<std::size_t> fluidColumn_, demColumn_;  ///< per monitor: first column in each part, or kNone
 };
 
 template <class Real>

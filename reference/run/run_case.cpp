@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "cases/json_reader.hpp"
+#include "run/run_coupled.hpp"
 #include "run/run_dem.hpp"
 #include "run/run_model.hpp"
 
@@ -56,7 +57,16 @@ void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, 
 
 RunResult runCase(const cases::CaseDef& def, const RunOptions& options) {
   // The one place the model's names become types: each Choice holds an mp_identity tag. A case with bodies
-  // and no fluid is a DEM run (a case with both is refused by the scene: coupling is not supported yet).
+  // and no fluid is a DEM run; with both, a coupled run (its DEM axes become types in makeDemSide).
+  if (!def.bodies.empty() && def.fluid) {
+    const CoupledScene scene = buildCoupledScene(def);
+    return std::visit(
+        [&](auto kernel, auto eos, auto wall, auto scalar) {
+          return runCoupled<typename decltype(kernel)::type, typename decltype(eos)::type,
+                            typename decltype(wall)::type, typename decltype(scalar)::type>(scene, options);
+        },
+        def.model.kernel, def.model.eos, def.model.wallCoupling, def.model.scalar);
+  }
   if (!def.bodies.empty() && !def.fluid) {
     const DemScene scene = buildDemScene(def);
     return std::visit(

@@ -3,7 +3,8 @@
 // for a fluid case the four fluid axes, running runModel<Kernel, Eos, Viscosity, Real>; for a DEM case
 // (bodies, no fluid) the three DEM axes, running runDem<Detector, NormalLaw, Friction>. Each is a step loop
 // with its monitors, watchdog and output (summary.json, series.csv, fluid_NNNNNN.vtp + fluid.pvd or
-// bodies_NNNNNN.vtp + bodies.pvd in the output folder). A case with a fluid and bodies is refused (coupling).
+// bodies_NNNNNN.vtp + bodies.pvd in the output folder). A case with a fluid and bodies is a coupled run,
+// runCoupled<Kernel, Eos, WallCoupling, Real> (run_coupled.hpp), writing both collections.
 #pragma once
 
 #include <filesystem>

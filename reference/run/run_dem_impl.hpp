@@ -58,7 +58,7 @@ RunResult runDem(const DemScene& scene, const RunOptions& options) {
   checkDemTimeStep(scene, limit, kernels::nameOf<Law>(), log);
   const double dtChosen = scene.time.dt ? *scene.time.dt : scene.time.safetyFactor * limit;
 
-  DemMonitorSet monitors(scene.monitors, scene.bodyNames());
+  DemMonitorSet monitors(scene.monitors, scene.groups);
   RunOutput output(options.outDir, monitors.columns(), scene.output.vtk, RunOutput::Vtk::Bodies);
   auto mesh = [&] { return surfaceMesh(solver); };
 

@@ -30,7 +30,9 @@ fs::path RunOutput::prepare(const fs::path& dir) {
 
 RunOutput::RunOutput(const fs::path& dir, std::vector<std::string> columns, bool vtk, Vtk what)
     : dir_(prepare(dir)), series_(dir_ / "series.csv", std::move(columns)) {
-  if (vtk) pvd_.emplace(dir_ / (what == Vtk::Fluid ? "fluid.pvd" : "bodies.pvd"));
+  if (!vtk) return;
+  pvd_.emplace(dir_ / (what == Vtk::Bodies ? "bodies.pvd" : "fluid.pvd"));
+  if (what == Vtk::Both) bodiesPvd_.emplace(dir_ / "bodies.pvd");
 }
 
 void RunOutput::writeSummary(const io::RunSummary& summary) const {

@@ -16,9 +16,9 @@ namespace demsph::run {
 
 class RunOutput {
  public:
-  /// What the VTK files show: the fluid particles (fluid_NNNNNN.vtp, fluid.pvd) or the DEM bodies' surfaces
-  /// (bodies_NNNNNN.vtp, bodies.pvd).
-  enum class Vtk { Fluid, Bodies };
+  /// What the VTK files show: the fluid particles (fluid_NNNNNN.vtp, fluid.pvd), the DEM bodies' surfaces
+  /// (bodies_NNNNNN.vtp, bodies.pvd), or both (a coupled run: two collections with the same times).
+  enum class Vtk { Fluid, Bodies, Both };
 
   /// Create `dir` if needed and remove what a previous run left there (summary.json, series.csv, fluid.pvd,
   /// bodies.pvd and files named fluid_NNNNNN.vtp or bodies_NNNNNN.vtp; nothing else), then start series.csv
@@ -49,6 +49,21 @@ class RunOutput {
     series_.row(t, monitorValues);
     ++count_;
   }
+  /// One output time of a coupled run: a series.csv row and, with VTK, fluid_<count>.vtp and
+  /// bodies_<count>.vtp with their entries in fluid.pvd and bodies.pvd.
+  template <class Real, class MakeMesh>
+  void writeBoth(double t, const sph::FluidState<Real>& s, MakeMesh&& mesh, std::span<const double> monitorValues) {
+    if (pvd_) {
+      const std::string name = io::fluidVtpName(count_);
+      io::writeFluidVtp<Real>(dir_ / name, io::ParticleArrays<Real>{s.x, s.v, s.rho, s.p}, t);
+      pvd_->add(t, name);
+      const std::string bodies = io::bodiesVtpName(count_);
+      io::writeBodiesVtp(dir_ / bodies, mesh(), t);
+      bodiesPvd_->add(t, bodies);
+    }
+    series_.row(t, monitorValues);
+    ++count_;
+  }
   void writeSummary(const io::RunSummary& summary) const;
 
   std::size_t count() const { return count_; }
@@ -60,6 +75,7 @@ class RunOutput {
   std::filesystem::path dir_;
   io::SeriesWriter series_;
   std::optional<io::PvdCollection> pvd_;
+  std::optional<io::PvdCollection> bodiesPvd_;  ///< Vtk::Both only
   std::size_t count_ = 0;
 };
 

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "cases/case_reader.hpp"
+#include "geometry/closest_point.hpp"
 
 namespace demsph::run {
 
@@ -60,17 +61,41 @@ Eigen::Vector3d initialVelocity(const cases::InitialVelocity& iv, const Eigen::V
 
 void refuseCoupled(const cases::CaseDef& def) {
   if (def.fluid && !def.bodies.empty()) {
-    throw CaseError(def.file +
-                    ": /bodies: coupled DEM–SPH runs are not supported yet (issue: coupling); this case " +
-                    "has a fluid and " + std::to_string(def.bodies.size()) + " bod" +
-                    (def.bodies.size() == 1 ? "y" : "ies") + " (`demsph inspect` reads them)");
+    throw CaseError(def.file + ": /bodies: this case has a fluid and " + std::to_string(def.bodies.size()) + " bod" +
+                    (def.bodies.size() == 1 ? "y" : "ies") +
+                    ": a coupled case (buildCoupledScene), not a fluid-only or DEM-only one");
   }
 }
 
 }  // namespace
 
-FluidScene buildFluidScene(const cases::CaseDef& def) {
-  refuseCoupled(def);
+namespace {
+
+/// A velocity profile reports bin means: every bin must hold a particle at the start.
+void checkProfileBins(const cases::CaseDef& def, const FluidScene& scene) {
+  for (const cases::MonitorDef& m : def.monitors) {
+    const auto* profile = std::get_if<cases::VelocityProfileMonitor>(&m.kind);
+    if (!profile) continue;
+    const int axis = profile->axis;
+    const double lo = scene.domain.lo[axis], width = (scene.domain.hi[axis] - lo) / profile->bins;
+    std::vector<std::size_t> count(static_cast<std::size_t>(profile->bins), 0);
+    for (const auto& p : scene.initial.x) {
+      const long b = std::clamp(static_cast<long>(std::floor((p[axis] - lo) / width)), 0L,
+                                static_cast<long>(profile->bins) - 1);
+      ++count[static_cast<std::size_t>(b)];
+    }
+    for (std::size_t b = 0; b < count.size(); ++b) {
+      if (count[b] == 0) {
+        throw CaseError(def.file + ": " + m.path + "/bins: bin " + std::to_string(b) + " of " +
+                        std::to_string(profile->bins) + " along " + cases::axisName(axis) +
+                        " holds no particle at t = 0 (the fluid has " + std::to_string(scene.layers[axis]) +
+                        " layers along " + cases::axisName(axis) + "); use fewer bins");
+      }
+    }
+  }
+}
+
+FluidScene fluidPart(const cases::CaseDef& def) {
   if (!def.fluid)
     throw CaseError(def.file + ": /fluid: missing (`run` needs a fluid or bodies: there is nothing to run)");
   const cases::FluidDef& f = *def.fluid;
@@ -101,38 +126,30 @@ FluidScene buildFluidScene(const cases::CaseDef& def) {
   }
   scene.initial.mass = scene.params.mass();
 
-  // A velocity profile reports bin means: every bin must hold a particle at the start.
-  for (const cases::MonitorDef& m : def.monitors) {
-    const auto* profile = std::get_if<cases::VelocityProfileMonitor>(&m.kind);
-    if (!profile) continue;
-    const int axis = profile->axis;
-    const double lo = scene.domain.lo[axis], width = (scene.domain.hi[axis] - lo) / profile->bins;
-    std::vector<std::size_t> count(static_cast<std::size_t>(profile->bins), 0);
-    for (const auto& p : x) {
-      const long b = std::clamp(static_cast<long>(std::floor((p[axis] - lo) / width)), 0L,
-                                static_cast<long>(profile->bins) - 1);
-      ++count[static_cast<std::size_t>(b)];
-    }
-    for (std::size_t b = 0; b < count.size(); ++b) {
-      if (count[b] == 0) {
-        throw CaseError(def.file + ": " + m.path + "/bins: bin " + std::to_string(b) + " of " +
-                        std::to_string(profile->bins) + " along " + cases::axisName(axis) +
-                        " holds no particle at t = 0 (the fluid has " + std::to_string(scene.layers[axis]) +
-                        " layers along " + cases::axisName(axis) + "); use fewer bins");
-      }
-    }
-  }
   return scene;
 }
 
-std::vector<std::string> DemScene::bodyNames() const {
-  std::vector<std::string> names;
-  for (const dem::DemBody& b : bodies) names.push_back(b.name);
-  return names;
+}  // namespace
+
+FluidScene buildFluidScene(const cases::CaseDef& def) {
+  refuseCoupled(def);
+  FluidScene scene = fluidPart(def);
+  checkProfileBins(def, scene);
+  return scene;
 }
 
-DemScene buildDemScene(const cases::CaseDef& def) {
-  refuseCoupled(def);
+std::vector<std::uint32_t> DemScene::groupOf() const {
+  std::vector<std::uint32_t> of(bodies.size(), 0);
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    for (std::size_t b : groups[g].members) of[b] = std::uint32_t(g);
+  return of;
+}
+
+namespace {
+
+/// The bodies (tiles expanded), the periodic-length check and the impact speed: what DEM-only and coupled
+/// runs share.
+DemScene demPart(const cases::CaseDef& def) {
   if (def.bodies.empty()) throw CaseError(def.file + ": /bodies: missing (a DEM run needs bodies)");
   if (!def.time) {
     throw CaseError(def.file +
@@ -185,7 +202,25 @@ DemScene buildDemScene(const cases::CaseDef& def) {
         d.motion);
     b.body.v = v.velocity;
     b.body.setOmega(v.angularVelocity);
-    scene.bodies.push_back(std::move(b));
+    BodyGroup group{d.name, {}};
+    if (!d.tile) {
+      group.members.push_back(scene.bodies.size());
+      scene.bodies.push_back(std::move(b));
+    } else {
+      // The copies: the same body moved by (i px, j py, k pz), named name[i,j,k].
+      const cases::TileDef& tile = *d.tile;
+      for (int k = 0; k < tile.counts[2]; ++k)
+        for (int j = 0; j < tile.counts[1]; ++j)
+          for (int ii = 0; ii < tile.counts[0]; ++ii) {
+            dem::DemBody copy = b;
+            copy.name = d.name + "[" + std::to_string(ii) + "," + std::to_string(j) + "," + std::to_string(k) + "]";
+            copy.body.x = scene.params.box.wrap(
+                Eigen::Vector3d(b.body.x + Eigen::Vector3d(ii * tile.pitch[0], j * tile.pitch[1], k * tile.pitch[2])));
+            group.members.push_back(scene.bodies.size());
+            scene.bodies.push_back(std::move(copy));
+          }
+    }
+    scene.groups.push_back(std::move(group));
   }
 
   // Minimum image: a body meets one image of each other body when every periodic length is at least the sum
@@ -253,6 +288,14 @@ DemScene buildDemScene(const cases::CaseDef& def) {
       }
     }
   }
+  return scene;
+}
+
+}  // namespace
+
+DemScene buildDemScene(const cases::CaseDef& def) {
+  refuseCoupled(def);
+  DemScene scene = demPart(def);
   if (!scene.time.dt) {
     const bool anyFree = std::any_of(scene.bodies.begin(), scene.bodies.end(), [](const dem::DemBody& b) {
       return b.body.motion == dem::Motion::Free;
@@ -269,6 +312,48 @@ DemScene buildDemScene(const cases::CaseDef& def) {
           "gravity; give \"dt\" [s], or \"dem\": {\"impact_speed\": [m/s]})");
     }
   }
+  return scene;
+}
+
+CoupledScene buildCoupledScene(const cases::CaseDef& def) {
+  if (!std::holds_alternative<boost::mp11::mp_identity<kernels::MorrisViscosity>>(def.model.viscosity)) {
+    throw CaseError(def.file + ": /model/viscosity: expected \"morris\" in a coupled case (the wall couplings " +
+                    "take the fluid's dynamic viscosity η), found \"" +
+                    std::string(cases::choiceName(def.model.viscosity)) + "\"");
+  }
+  CoupledScene scene;
+  scene.fluid = fluidPart(def);
+  scene.dem = demPart(def);
+
+  // Leave out the lattice sites inside or within l/2 of a solid (the equilibrium stand-off of Eq. 37 at
+  // zero pressure); 1e-6 l absorbs decimal round-off, so that a site exactly l/2 from a face is kept.
+  const double l = scene.fluid.params.spacing;
+  const double keep = 0.5 * l * (1.0 - 1e-6);
+  std::vector<geometry::ConvexPolyhedron> shapes;
+  for (const dem::DemBody& b : scene.dem.bodies) shapes.push_back(b.local.transformed(b.body.pose()));
+  sph::FluidState<double>& st = scene.fluid.initial;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    bool near = false;
+    for (std::size_t k = 0; k < shapes.size() && !near; ++k) {
+      const Eigen::Vector3d d = scene.fluid.domain.minimumImage<double>(Eigen::Vector3d(st.x[i] - shapes[k].centroid()));
+      if (d.norm() > shapes[k].boundingRadius() + keep) continue;
+      near = geometry::closestPoint(shapes[k], shapes[k].centroid() + d).signedDistance < keep;
+    }
+    if (near) continue;
+    st.x[kept] = st.x[i];
+    st.v[kept] = st.v[i];
+    st.rho[kept] = st.rho[i];
+    ++kept;
+  }
+  scene.removedParticles = st.size() - kept;
+  st.x.resize(kept);
+  st.resize(kept);
+  if (kept == 0) {
+    throw CaseError(def.file + ": /fluid/region: every one of the " + std::to_string(scene.removedParticles) +
+                    " lattice sites lies inside or within l/2 of a body: there is no fluid left");
+  }
+  checkProfileBins(def, scene.fluid);
   return scene;
 }
 

@@ -11,6 +11,7 @@
 
 #include "cases/case_def.hpp"
 #include "dem/dem_solver.hpp"
+#include "run/monitors.hpp"
 #include "sph/fluid_solver.hpp"
 
 namespace demsph::run {
@@ -33,8 +34,8 @@ struct FluidScene {
 std::vector<Eigen::Vector3d> latticePositions(const cases::BoxRegion& region, double spacing,
                                               std::array<std::size_t, 3>& layers);
 
-/// The scene of a fluid-only case. Throws CaseError if the case has bodies (a coupled case: not supported
-/// yet), has no fluid, or a velocity profile has a bin without any particle at t = 0.
+/// The scene of a fluid-only case. Throws CaseError if the case has bodies (a coupled case:
+/// buildCoupledScene), has no fluid, or a velocity profile has a bin without any particle at t = 0.
 FluidScene buildFluidScene(const cases::CaseDef& def);
 
 struct DemScene {
@@ -44,18 +45,33 @@ struct DemScene {
   cases::TimeDef time;
   cases::OutputDef output;
   std::vector<cases::MonitorDef> monitors;
-  std::vector<dem::DemBody> bodies;  ///< in case order (body_id of the VTK output = index here)
+  std::vector<dem::DemBody> bodies;  ///< in case order, a tiled body's copies in a row (body_id of the VTK output)
+  std::vector<BodyGroup> groups;     ///< one per case body: its name and its copies (one unless tiled)
   dem::DemParams params;             ///< gravity, periodic box, friction regularisation
   double impactSpeed = 0.0;          ///< the speed the automatic step resolves an impact at [m/s]
   std::string impactSpeedSource;  ///< where it comes from, for messages ("dem.impact_speed", "body ...", ...)
 
-  std::vector<std::string> bodyNames() const;
+  /// The group (case body) of every body [-].
+  std::vector<std::uint32_t> groupOf() const;
 };
 
 /// |v| + |ω| r_bounding of a body [m/s]: a bound on the speed of its surface points.
 inline double surfaceSpeed(const dem::DemBody& b) {
   return b.body.v.norm() + b.body.omega().norm() * b.local.boundingRadius();
 }
+
+/// The scene of a coupled case (a fluid and bodies): the two parts, with the fluid particles inside or
+/// within l/2 of a solid at t = 0 left out (removedParticles of them).
+struct CoupledScene {
+  FluidScene fluid;
+  DemScene dem;
+  std::size_t removedParticles = 0;  ///< lattice sites inside or within l/2 of a body at t = 0 [-]
+};
+
+/// The scene of a coupled case. Throws CaseError as buildFluidScene and buildDemScene do (the DEM step
+/// checks excepted: the fluid sets the step), and for a viscosity other than "morris" (the wall couplings
+/// use η).
+CoupledScene buildCoupledScene(const cases::CaseDef& def);
 
 /// The scene of a DEM-only case (bodies, no fluid). Throws CaseError for a body without a material, a case
 /// without "time", a periodic axis shorter than 2 × the largest sum of two bounding diameters, or a case

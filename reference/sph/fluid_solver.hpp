@@ -57,6 +57,12 @@ struct TimeStepLimits {
   double min() const { return std::min({acoustic, viscous, force}); }
 };
 
+/// The default external term of FluidSolver::step: none.
+struct NoExternal {
+  template <class State, class Velocities>
+  void operator()(State&, const Velocities&) const {}
+};
+
 /// How the solver finds its pairs (see the header comment). All three give the same rates to round-off.
 enum class PairSearch { verletList, cellList, bruteForce };
 
@@ -102,11 +108,17 @@ class FluidSolver {
     return t;
   }
 
-  /// Accelerations, density rates and pressures from the current positions, the given velocities and the
-  /// current densities.
-  void computeRates() { computeRates(state_.v); }
+  /// Accelerations, density rates and pressures from the current positions, velocities and densities;
+  /// then `external(state, velocities)`, which may add accelerations to state.a (the wall coupling).
+  template <class External = NoExternal>
+  void computeRates(External&& external = {}) {
+    computeRates(state_.v, external);
+  }
 
-  void step(double dt) {
+  /// One Velocity Verlet step; `external` as in computeRates, called once, with the positions at t + dt and
+  /// the estimated velocities v + dt a.
+  template <class External = NoExternal>
+  void step(double dt, External&& external = {}) {
     const Real dtr = Real(dt), half = Real(0.5) * Real(dt);
     const std::size_t n = state_.size();
     vHalf_.resize(n);
@@ -118,7 +130,7 @@ class FluidSolver {
       if (outsideBox(state_.x[i])) domain_.wrap<Real>(state_.x[i]);
       addDensity(i, half * state_.drho[i]);
     }
-    computeRates(vEst_);
+    computeRates(vEst_, external);
     for (std::size_t i = 0; i < n; ++i) {
       state_.v[i] = vHalf_[i] + half * state_.a[i];
       addDensity(i, half * state_.drho[i]);
@@ -181,13 +193,15 @@ class FluidSolver {
     return false;
   }
 
-  void computeRates(const std::vector<Vec>& vel) {
+  template <class External>
+  void computeRates(const std::vector<Vec>& vel, External& external) {
     const std::size_t n = state_.size();
     for (std::size_t i = 0; i < n; ++i) state_.p[i] = Eos::pressure(params_.eos, state_.rho[i]);
     if (search_ == PairSearch::verletList)
       ratesVerlet(vel);
     else
       ratesReference(vel);
+    external(state_, vel);
   }
 
   // The reference paths: the straightforward loop, one pair at a time through the visitor.

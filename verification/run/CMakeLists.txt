@@ -63,7 +63,7 @@ demsph_add_run_cli_test(cli_run_quiet_silences_progress
   ARGS run ${sph}/fast_flow.json --out @OUT@ --progress-after 0 --quiet EXIT_CODE 0
   STDERR_NOT_REGEX "demsph: (step|done)" STDERR_REGEX "warning: Mach number")
 demsph_add_run_cli_test(cli_run_bodies_refused ARGS run ${sph}/fluid_with_body.json --out @OUT@ EXIT_CODE 1
-  STDERR_REGEX "fluid_with_body\\.json: /bodies: coupled DEM–SPH runs are not supported yet \\(issue: coupling\\)")
+  STDERR_REGEX "fluid_with_body\\.json: /bodies/0/material: missing")
 demsph_add_run_cli_test(cli_run_inspect_fluid_case ARGS inspect ${sph}/fluid_with_body.json EXIT_CODE 0
   STDOUT_REGEX "\"name\": \"cube\"")
 demsph_add_run_cli_test(cli_run_unknown_kernel ARGS run ${sph}/bad_unknown_kernel.json --out @OUT@ EXIT_CODE 1

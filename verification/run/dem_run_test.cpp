@@ -470,10 +470,9 @@ TEST(DemRunRefuses, CasesTheDemCannotRun) {
                "short_periodic_axis.json: /domain/box: along the periodic axis x the domain is 0.006 m "
                "long, shorter than 2 × the largest sum of two bounding diameters (bodies \"a\" and \"b\": "))
       << periodic;
-  // Both a fluid and bodies: the coupling is not there yet; neither: nothing to run.
-  EXPECT_TRUE(contains(
-      caseErrorOfRun(cases::readCase(sourcePath("data/cases/sph/fluid_with_body.json"))),
-      "fluid_with_body.json: /bodies: coupled DEM–SPH runs are not supported yet (issue: coupling)"));
+  // Both a fluid and bodies: a coupled run, whose DEM needs the materials; neither: nothing to run.
+  EXPECT_TRUE(contains(caseErrorOfRun(cases::readCase(sourcePath("data/cases/sph/fluid_with_body.json"))),
+                       "fluid_with_body.json: /bodies/0/material: missing"));
   EXPECT_TRUE(
       contains(caseErrorOfRun(parseInline({{"name", "empty"}, {"time", {{"end", 1.0}}}})),
                "inline.json: /fluid: missing (`run` needs a fluid or bodies: there is nothing to run)"));

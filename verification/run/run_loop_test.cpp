@@ -247,15 +247,15 @@ TEST(RunProgress, ProgressLinesGoToTheLogAndQuietSilencesThem) {
   EXPECT_EQ(quiet.str(), "");
 }
 
-TEST(RunRefuses, CasesWithAFluidAndBodiesUntilTheCouplingLands) {
+TEST(RunRefuses, ACoupledCaseWithABodyWithoutMaterial) {
   const cases::CaseDef def = cases::readCase(sourcePath("data/cases/sph/fluid_with_body.json"));
   std::ostringstream log;
   try {
     runQuiet(def, freshDir(), log);
     FAIL() << "expected a CaseError";
   } catch (const cases::CaseError& e) {
-    EXPECT_TRUE(contains(e.what(), "fluid_with_body.json: /bodies: coupled DEM–SPH runs are not supported yet "
-                                   "(issue: coupling)"))
+    // A coupled run builds the DEM too, whose contact law needs every body's material.
+    EXPECT_TRUE(contains(e.what(), "fluid_with_body.json: /bodies/0/material: missing (required by `run`"))
         << e.what();
   }
 }

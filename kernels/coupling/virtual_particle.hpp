@@ -1,0 +1,192 @@
+// Wall couplings between one SPH particle and one solid surface (Nassauer, Liedke & Kuna 2016, §4,
+// doi 10.1007/s40571-015-0097-9). The coupling loop (reference/coupling) finds, for an SPH particle a and a
+// body (or a rigid assembly of bodies), the closest surface point and gives a law a WallContact: the
+// distance δ from the particle to the surface, the unit normal from the surface to the particle, and the
+// velocity of the particle relative to the surface point. A law returns the particle's acceleration; the
+// body gets −m_a times it at the surface point (Newton's third law, with its torque).
+//
+// Both laws share the normal force of Eq. 37, modelling particle a as a cube of edge l squeezed to 2δ:
+//   F = l² B ((l/(2δ))^χ − 1)  along the normal (away from the solid), if 2δ < l; else 0.
+// Under a pressure p the particle rests at δ = l / (2 (1 + p/B)) (χ = 1).
+//
+// They differ in the shear (tangential and normal relative velocity alike, as the Morris term does):
+//   VirtualParticleWall ("virtual_particle", the paper's Eq. 38): one virtual particle at the surface point,
+//     moving with the surface, with a's mass and density, in the Morris term (Eq. 18) with the kernel's 1D
+//     normalisation over the projected area l², σ_VP = σ_1/(h l²) (= 2/(3 h l²) for the cubic spline):
+//       dv_a/dt = 2 η m r (dW_VP/dr) / (ρ_a² (r² + 0.01 h²)) · (v_a − v_s),   r = δ,  W_VP = σ_VP f(r/h).
+//     Its bias on an ideal lattice (method.md §5): Couette force +5 % at s/l = 10, −56 % at s/l = 1.
+//   WallIntegral ("wall_integral", ours): the Morris sum over the fluid that would lie beyond the wall, as
+//     the exact integral over the half-space behind the tangent plane at the contact point, the ghost fluid
+//     moving with Morris et al.'s (1997) linear extension through the wall velocity, v_g = v_s − (z/δ)(v_a −
+//     v_s) at depth z behind the wall (no clamp):
+//       dv_a/dt = (2η/ρ_a) (v_a − v_s) ∫_{behind} r W'(r) / (r² + 0.01 h²) (1 + z/δ) dV
+//               = (2η/ρ_a) (v_a − v_s) σ_3 h⁻² [Î0(δ/h) + Î1(δ/h) h/δ],
+//     Î_k(d) = ∫_d^{q_s} (ẑ − d)^k Ĝ(ẑ) dẑ, Ĝ(ẑ) = 2π ∫_ẑ^{q_s} q² f'(q)/(q² + 0.01) dq (q_s the support),
+//     tabulated once per kernel (WallIntegralTable). For a linear shear flow over a half-space of continuum
+//     fluid this gives the wall a stress of exactly the one the Morris term carries inside the fluid (the
+//     same double integral), and the first particle sees no slip.
+// δ is clamped below at kMinDistanceOverL · l (an SPH particle on or inside the surface: the largest
+// repulsion, no singularity). Both laws are exact zero beyond the support (δ ≥ q_s h).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include "kernels/smoothing/kernel.hpp"
+
+namespace demsph::kernels {
+
+/// One SPH particle against one solid surface point.
+struct WallContact {
+  double distance = 0.0;                               ///< δ, particle to surface, clamped ≥ δ_min [m]
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   ///< unit, from the surface to the particle [-]
+  Eigen::Vector3d relativeVelocity = Eigen::Vector3d::Zero();  ///< v_a − v_surface [m/s]
+  double density = 0.0;                                ///< ρ_a [kg/m³]
+};
+
+/// The fluid constants a wall coupling uses.
+struct WallFluid {
+  double spacing = 0.0;  ///< lattice spacing l [m]
+  double h = 0.0;        ///< smoothing length [m]
+  double B = 0.0;        ///< Tait pressure constant, the wall repulsion's stiffness [Pa]
+  double chi = 1.0;      ///< Tait exponent, the repulsion's exponent [-]
+  double eta = 0.0;      ///< dynamic viscosity [Pa s]
+  double mass = 0.0;     ///< SPH particle mass [kg]
+};
+
+/// The smallest distance a law is evaluated at, in units of l: the repulsion there is 9 l² B (χ = 1).
+inline constexpr double kMinDistanceOverL = 0.05;
+
+/// Eq. 37: the force on the SPH particle along the contact normal [N], ≥ 0.
+inline double wallRepulsion(const WallFluid& f, double distance) {
+  const double l = f.spacing;
+  if (!(2.0 * distance < l)) return 0.0;
+  const double ratio = l / (2.0 * distance);
+  const double power = f.chi == 1.0 ? ratio : std::pow(ratio, f.chi);
+  return l * l * f.B * (power - 1.0);
+}
+
+struct VirtualParticleWall {
+  static constexpr std::string_view name = "virtual_particle";
+
+  template <SmoothingKernel K>
+  struct Params {
+    WallFluid fluid;
+    double sigmaVP = 0.0;  ///< σ_1 / (h l²) [1/m³]
+  };
+  template <SmoothingKernel K>
+  static Params<K> make(const WallFluid& f) {
+    return Params<K>{f, K::template sigma<double>(1) / (f.h * f.spacing * f.spacing)};
+  }
+
+  /// Acceleration of the SPH particle [m/s²]: the repulsion over m and the virtual particle's Morris term.
+  template <SmoothingKernel K>
+  static Eigen::Vector3d acceleration(const Params<K>& p, const WallContact& c) {
+    const WallFluid& f = p.fluid;
+    const double r = c.distance, h = f.h;
+    Eigen::Vector3d a = (wallRepulsion(f, r) / f.mass) * c.normal;
+    if (r < K::support * h) {
+      const double dWdr = p.sigmaVP * K::template dfdq<double>(r / h) / h;
+      const double s = 2.0 * f.eta * f.mass * r * dWdr / (c.density * c.density * (r * r + 0.01 * h * h));
+      a += s * c.relativeVelocity;
+    }
+    return a;
+  }
+};
+
+/// Î0(d) and Î1(d) of WallIntegral on d ∈ [0, q_s] (dimensionless, in units of h), tabulated at kPoints
+/// points and interpolated linearly; built by Gauss–Legendre quadrature on every polynomial piece.
+template <SmoothingKernel K>
+class WallIntegralTable {
+ public:
+  static constexpr int kPoints = 517;  // 516 intervals: the knots at q = 1, 2 fall on the grid for supports 2 and 3
+
+  WallIntegralTable() {
+    const double qs = K::support;
+    const double dq = qs / (kPoints - 1);
+    // Ĝ(ẑ) on the grid by integrating downward from q_s: G[i] = 2π ∫_{ẑ_i}^{q_s} q² f'/(q² + 0.01) dq.
+    std::array<double, kPoints> G{};
+    for (int i = kPoints - 2; i >= 0; --i) G[i] = G[i + 1] + 2.0 * std::numbers::pi * gauss(i * dq, (i + 1) * dq);
+    // Î_k(d_j) = ∫_{d_j}^{q_s} (ẑ − d_j)^k Ĝ(ẑ) dẑ with Ĝ piecewise linear between the grid points
+    // (the trapezoid-exact integral of a linear Ĝ times (ẑ − d)^k on every interval).
+    for (int j = 0; j < kPoints; ++j) {
+      double i0 = 0.0, i1 = 0.0;
+      for (int i = j; i < kPoints - 1; ++i) {
+        const double a = (i - j) * dq, b = a + dq;  // ẑ − d at the interval's ends
+        const double ga = G[i], gb = G[i + 1];
+        // ∫_a^b g(u) du and ∫_a^b u g(u) du for g linear from ga to gb.
+        i0 += 0.5 * (ga + gb) * dq;
+        i1 += dq * (ga * (2.0 * a + b) + gb * (a + 2.0 * b)) / 6.0;
+      }
+      I0_[j] = i0;
+      I1_[j] = i1;
+    }
+    step_ = dq;
+  }
+
+  double I0(double d) const { return lerp(I0_, d); }
+  double I1(double d) const { return lerp(I1_, d); }
+
+ private:
+  /// ∫_a^b q² f'(q)/(q² + 0.01) dq, 8-point Gauss–Legendre (the integrand is smooth on one grid interval
+  /// except at the kernel's knots, which fall on the grid points).
+  static double gauss(double a, double b) {
+    static constexpr std::array<double, 4> x{0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                             0.9602898564975363};
+    static constexpr std::array<double, 4> w{0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                             0.1012285362903763};
+    const double m = 0.5 * (a + b), r = 0.5 * (b - a);
+    double s = 0.0;
+    for (int k = 0; k < 4; ++k)
+      for (const double sign : {-1.0, 1.0}) {
+        const double q = m + sign * r * x[k];
+        s += w[k] * q * q * K::template dfdq<double>(q) / (q * q + 0.01);
+      }
+    return s * r;
+  }
+  double lerp(const std::array<double, kPoints>& t, double d) const {
+    if (!(d > 0.0)) return t[0];
+    const double u = d / step_;
+    const int i = static_cast<int>(u);
+    if (i >= kPoints - 1) return 0.0;
+    const double w = u - i;
+    return (1.0 - w) * t[i] + w * t[i + 1];
+  }
+
+  std::array<double, kPoints> I0_{}, I1_{};
+  double step_ = 1.0;
+};
+
+struct WallIntegral {
+  static constexpr std::string_view name = "wall_integral";
+
+  template <SmoothingKernel K>
+  struct Params {
+    WallFluid fluid;
+    double prefactor = 0.0;  ///< 2 η σ_3 / h² [Pa s/m⁵]: the acceleration is prefactor/ρ · [Î0 + Î1 h/δ] v
+    const WallIntegralTable<K>* table = nullptr;
+  };
+  template <SmoothingKernel K>
+  static Params<K> make(const WallFluid& f) {
+    static const WallIntegralTable<K> table;  // built once per kernel, immutable afterwards
+    return Params<K>{f, 2.0 * f.eta * K::template sigma<double>(3) / (f.h * f.h), &table};
+  }
+
+  template <SmoothingKernel K>
+  static Eigen::Vector3d acceleration(const Params<K>& p, const WallContact& c) {
+    const WallFluid& f = p.fluid;
+    Eigen::Vector3d a = (wallRepulsion(f, c.distance) / f.mass) * c.normal;
+    const double d = c.distance / f.h;
+    if (d < K::support) {
+      const double bracket = p.table->I0(d) + p.table->I1(d) / d;  // ≤ 0
+      a += (p.prefactor * bracket / c.density) * c.relativeVelocity;
+    }
+    return a;
+  }
+};
+
+}  // namespace demsph::kernels

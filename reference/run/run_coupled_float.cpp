@@ -1,0 +1,4 @@
+// runCoupled for every kernel × EOS × wall coupling with Real = float.
+#include "run/run_coupled_instantiate.hpp"
+
+DEMSPH_INSTANTIATE_RUN_COUPLED(float)

@@ -1,0 +1,177 @@
+// The definition of runCoupled (run_coupled.hpp): FluidSolver<Kernel, Eos, MorrisViscosity, Real> and the
+// DEM (coupling::DemSide) coupled by coupling::FluidBodyCoupling<Kernel, Wall, Real>.
+//
+//   one step   DEM kickDrift (bodies at t + dt) → SPH step, whose rate evaluation at t + dt adds the wall
+//              accelerations (the coupling's apply) → DEM computeForces (contacts, gravity) + the fluid's
+//              reactions → DEM kick. Every force of the step is evaluated at the same time, t + dt.
+//   t = 0      the same evaluation; the step limit is the smallest of the fluid's three limits (its force
+//              limit sees the wall accelerations) and, with free bodies, the DEM contact limit t_c/50 at the
+//              impact speed; refused above kStepMargin = 1.1 × it; outputs as runModel and runDem (fluid and
+//              bodies VTK collections with the same times).
+//   watchdog   the fluid's (checkState) and the bodies' (checkBodies).
+#pragma once
+
+#include <cmath>
+#include <sstream>
+
+#include "coupling/fluid_body_coupling.hpp"
+#include "kernels/registry.hpp"
+#include "run/monitors.hpp"
+#include "run/progress.hpp"
+#include "run/run_coupled.hpp"
+#include "run/run_dem.hpp"
+#include "run/run_dem_impl.hpp"
+#include "run/run_model.hpp"
+#include "run/run_model_impl.hpp"
+#include "run/run_output.hpp"
+#include "run/watchdog.hpp"
+#include "sph/fluid_solver.hpp"
+
+namespace demsph::run {
+
+template <class Kernel, class Eos, class Wall, class Real>
+RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
+  using Fluid = sph::FluidSolver<Kernel, Eos, kernels::MorrisViscosity, Real>;
+  using Coupling = coupling::FluidBodyCoupling<Kernel, Wall, Real>;
+  const FluidScene& fs = scene.fluid;
+  const DemScene& ds = scene.dem;
+  std::ostream& log = *options.log;
+  Progress progress(log, options.quiet, options.progressAfter, fs.time.end);
+
+  std::unique_ptr<coupling::DemSide> dem = makeDemSide(ds);
+  Fluid fluid(fs.params, kernels::MorrisViscosity::Params{fs.fluid.viscosity.value()}, fs.domain,
+              castState<Real>(fs.initial));
+  const kernels::WallFluid wallFluid{fs.params.spacing, fs.params.h(), fs.params.eos.B, fs.params.eos.chi,
+                                     fs.fluid.viscosity.value(), fs.params.mass()};
+  Coupling coupling(wallFluid, fs.domain, ds.groupOf());
+  auto external = [&](sph::FluidState<Real>& st, const std::vector<sph::Vec3T<Real>>& vel) {
+    coupling.apply(*dem, st, vel);
+  };
+  fluid.computeRates(external);
+  dem->computeForces();
+  coupling.addReactions(*dem);
+
+  const auto& state = fluid.state();
+  const double c = fluid.soundSpeed();
+  const double rho0 = fs.fluid.density;
+  const bool anyFree = std::any_of(ds.bodies.begin(), ds.bodies.end(),
+                                   [](const dem::DemBody& b) { return b.body.motion == dem::Motion::Free; });
+  const double demLimit = anyFree && ds.impactSpeed > 0.0 ? dem->contactTimeStep(ds.impactSpeed)
+                                                          : std::numeric_limits<double>::infinity();
+  sph::TimeStepLimits limits = fluid.limits();
+  checkTimeStep(fs, limits, log);
+  checkDemTimeStep(ds, demLimit, dem->lawName(), log);
+
+  CoupledMonitorSet monitors(fs.monitors, fs.domain, c, ds.groups);
+  RunOutput output(options.outDir, monitors.columns(), fs.output.vtk, RunOutput::Vtk::Both);
+  auto mesh = [&] { return surfaceMesh(*dem); };
+
+  RunResult result;
+  io::RunSummary& summary = result.summary;
+  summary.caseName = fs.caseName;
+  summary.kernel = kernels::nameOf<Kernel>();
+  summary.eos = kernels::nameOf<Eos>();
+  summary.viscosity = kernels::nameOf<kernels::MorrisViscosity>();
+  summary.scalar = kernels::nameOf<Real>();
+  summary.detector = dem->detectorName();
+  summary.normalLaw = dem->lawName();
+  summary.friction = dem->frictionName();
+  summary.wallCoupling = kernels::nameOf<Wall>();
+  summary.fluidParticles = state.size();
+  summary.bodies = ds.bodies.size();
+  summary.dtContact = demLimit;
+  summary.impactSpeed = ds.impactSpeed;
+  summary.removedFluidParticles = scene.removedParticles;
+
+  const double end = fs.time.end;
+  const double interval = fs.output.interval;
+  auto outputTime = [&](std::size_t k) {  // as runModel: the last output at `end`
+    const double tk = double(k) * interval;
+    return tk >= end * (1.0 - 1e-9) ? end : tk;
+  };
+
+  double t = 0.0;
+  std::uint64_t steps = 0;
+  double maxMach = maxSpeed(state) / c;
+  std::uint64_t contactsMax = dem->contactCount(), insideMax = coupling.insideCount(),
+                couplingMax = coupling.contactCount();
+  monitors.sample(0.0, state, dem->bodies(), dem->contactCount());
+  output.writeBoth(0.0, state, mesh, monitors.last());
+
+  std::size_t nextOutput = 1;
+  double tOut = outputTime(nextOutput);
+  double dtChosen = 0.0;
+  bool machWarned = false;
+  progress.begin(t);
+  while (t < end) {
+    limits = fluid.limits();
+    dtChosen = fs.time.dt ? *fs.time.dt : fs.time.safetyFactor * std::min(limits.min(), demLimit);
+    if (!(dtChosen > 0.0) || !std::isfinite(dtChosen)) {
+      summary.diagnostic = "step " + std::to_string(steps + 1) + " (t = " + formatSeconds(t) +
+                           " s): the automatic time step is " + formatSeconds(dtChosen) + " s";
+      break;
+    }
+    double dt = dtChosen;
+    const bool lands = tOut - t <= dtChosen * (1.0 + 1e-6);
+    if (lands) dt = tOut - t;
+    dem->kickDrift(dt);
+    fluid.step(dt, external);
+    dem->computeForces();
+    coupling.addReactions(*dem);
+    dem->kick(dt);
+    const double tNew = lands ? tOut : t + dt;
+    std::optional<std::string> bad = checkState(state, rho0);
+    if (!bad) bad = checkBodies(dem->bodies(), ds.impactSpeed);
+    if (bad) {
+      summary.diagnostic = "step " + std::to_string(steps + 1) + " (t = " + formatSeconds(tNew) + " s, dt = " +
+                           formatSeconds(dt) + " s): " + *bad;
+      break;
+    }
+    t = tNew;
+    ++steps;
+    const double mach = maxSpeed(state) / c;
+    maxMach = std::max(maxMach, mach);
+    if (mach > kMachWarning && !machWarned) {
+      machWarned = true;
+      std::ostringstream w;
+      w.precision(4);
+      w << "demsph: warning: Mach number max|v|/c = " << mach << " > " << kMachWarning << " at t = " << t
+        << " s (step " << steps << "): the weakly compressible model assumes Ma < " << kMachWarning
+        << "; raise B or the sound speed\n";
+      log << w.str() << std::flush;
+    }
+    contactsMax = std::max<std::uint64_t>(contactsMax, dem->contactCount());
+    insideMax = std::max<std::uint64_t>(insideMax, coupling.insideCount());
+    couplingMax = std::max<std::uint64_t>(couplingMax, coupling.contactCount());
+    monitors.sample(t, state, dem->bodies(), dem->contactCount());
+    if (lands) {
+      output.writeBoth(t, state, mesh, monitors.last());
+      tOut = outputTime(++nextOutput);
+    }
+    progress.update(steps, t);
+  }
+
+  result.unstable = !summary.diagnostic.empty();
+  if (!result.unstable) limits = fluid.limits();
+  summary.steps = steps;
+  summary.simTime = t;
+  summary.dt = dtChosen;
+  summary.dtAcoustic = limits.acoustic;
+  summary.dtViscous = limits.viscous;
+  summary.dtForce = limits.force;
+  summary.maxMach = maxMach;
+  summary.contactsMax = contactsMax;
+  summary.insideSolidsEnd = coupling.insideCount();
+  summary.insideSolidsMax = insideMax;
+  summary.couplingContactsMax = couplingMax;
+  summary.status = result.unstable ? "unstable" : "ok";
+  summary.monitors = monitors.results();
+  for (const std::string& m : monitors.emptyBinMessages()) log << "demsph: warning: " << m << '\n';
+  summary.wallSeconds = progress.elapsed();
+  output.writeSummary(summary);
+  result.outputs = output.count();
+  if (!result.unstable) progress.finish(steps, t, output.dir().string());
+  return result;
+}
+
+}  // namespace demsph::run
