@@ -26,7 +26,8 @@
 //     fluid this gives the wall a stress of exactly the one the Morris term carries inside the fluid (the
 //     same double integral), and the first particle sees no slip.
 // δ is clamped below at kMinDistanceOverL · l (an SPH particle on or inside the surface: the largest
-// repulsion, no singularity). Both laws are exact zero beyond the support (δ ≥ q_s h).
+// repulsion, no singularity); the wall integral's drag at h/4 (WallIntegral::kMinDragDistanceOverH: below it
+// the drag would make the explicit step unstable). Both laws are exact zero beyond the support (δ ≥ q_s h).
 #pragma once
 
 #include <array>
@@ -176,11 +177,19 @@ struct WallIntegral {
     return Params<K>{f, 2.0 * f.eta * K::template sigma<double>(3) / (f.h * f.h), &table};
   }
 
+  /// The drag is evaluated at δ/h >= this [-]. The ghost factor (1 + z/δ) grows without bound as δ → 0 and
+  /// with it the drag rate λ = (2η/ρ) σ_3 h⁻² |Î0 + Î1 h/δ|; the explicit step is stable for λ dt < 1
+  /// (fluid_solver.hpp), which at the viscous limit 0.125 h²/ν is reached at δ ≈ h/6 for the cubic spline
+  /// (λ dt = 0.44 at the lattice stand-off δ = l/2 = h/3, 0.63 at h/4, 1.0 at h/6, 5.2 at h/30). Capped at
+  /// h/4, the drag of a particle pressed closer than h/4 stays that of h/4 (Morris et al. 1997 cap their
+  /// ghost factor at 1.5 for the same reason); particles resting at l/2 are untouched.
+  static constexpr double kMinDragDistanceOverH = 0.25;
+
   template <SmoothingKernel K>
   static Eigen::Vector3d acceleration(const Params<K>& p, const WallContact& c) {
     const WallFluid& f = p.fluid;
     Eigen::Vector3d a = (wallRepulsion(f, c.distance) / f.mass) * c.normal;
-    const double d = c.distance / f.h;
+    const double d = std::max(c.distance / f.h, kMinDragDistanceOverH);
     if (d < K::support) {
       const double bracket = p.table->I0(d) + p.table->I1(d) / d;  // ≤ 0
       a += (p.prefactor * bracket / c.density) * c.relativeVelocity;

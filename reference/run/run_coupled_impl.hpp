@@ -4,10 +4,13 @@
 //   one step   DEM kickDrift (bodies at t + dt) → SPH step, whose rate evaluation at t + dt adds the wall
 //              accelerations (the coupling's apply) → DEM computeForces (contacts, gravity) + the fluid's
 //              reactions → DEM kick. Every force of the step is evaluated at the same time, t + dt.
-//   t = 0      the same evaluation; the step limit is the smallest of the fluid's three limits (its force
-//              limit sees the wall accelerations) and, with free bodies, the DEM contact limit t_c/50 at the
-//              impact speed; refused above kStepMargin = 1.1 × it; outputs as runModel and runDem (fluid and
-//              bodies VTK collections with the same times).
+//   the step   the smallest of the fluid's three limits (its force limit sees the wall accelerations) and,
+//              while two bodies can touch (a free body's bounding sphere overlaps another's: the DEM's broad
+//              phase has a candidate pair), the DEM contact limit t_c/50 at the impact speed. A grain far from
+//              everything does not force the DEM's much shorter step on the fluid; the bounding spheres meet
+//              long before the bodies do (a body moves |v| dt, nanometres, per step).
+//   t = 0      the same evaluation; the step refused above kStepMargin = 1.1 × the limit; outputs as
+//              runModel and runDem (fluid and bodies VTK collections with the same times).
 //   watchdog   the fluid's (checkState) and the bodies' (checkBodies).
 #pragma once
 
@@ -60,7 +63,8 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
                                                           : std::numeric_limits<double>::infinity();
   sph::TimeStepLimits limits = fluid.limits();
   checkTimeStep(fs, limits, log);
-  checkDemTimeStep(ds, demLimit, dem->lawName(), log);
+  if (dem->candidateCount() > 0) checkDemTimeStep(ds, demLimit, dem->lawName(), log);
+  auto demStep = [&] { return dem->candidateCount() > 0 ? demLimit : std::numeric_limits<double>::infinity(); };
 
   CoupledMonitorSet monitors(fs.monitors, fs.domain, c, ds.groups);
   RunOutput output(options.outDir, monitors.columns(), fs.output.vtk, RunOutput::Vtk::Both);
@@ -105,7 +109,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
   progress.begin(t);
   while (t < end) {
     limits = fluid.limits();
-    dtChosen = fs.time.dt ? *fs.time.dt : fs.time.safetyFactor * std::min(limits.min(), demLimit);
+    dtChosen = fs.time.dt ? *fs.time.dt : fs.time.safetyFactor * std::min(limits.min(), demStep());
     if (!(dtChosen > 0.0) || !std::isfinite(dtChosen)) {
       summary.diagnostic = "step " + std::to_string(steps + 1) + " (t = " + formatSeconds(t) +
                            " s): the automatic time step is " + formatSeconds(dtChosen) + " s";

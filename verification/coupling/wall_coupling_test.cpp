@@ -160,6 +160,7 @@ class StaticBodies final : public coupling::DemSide {
   }
   double contactTimeStep(double) const override { return 0.0; }
   std::size_t contactCount() const override { return 0; }
+  std::size_t candidateCount() const override { return 0; }
   double kineticEnergy() const override { return 0.0; }
   std::string_view detectorName() const override { return ""; }
   std::string_view lawName() const override { return ""; }
