@@ -7,7 +7,8 @@
 # couette_* with a series.csv is plotted. IMG_DIR defaults to docs/img of this repository. Per run NAME it writes
 #   couette_force_NAME.png    fixed-plate force F_x(t) against the analytic start-up series
 #   couette_profile_NAME.png  the last velocity profile against the linear (steady) and the start-up profile
-# and, over all runs, couette_force_all.png (F/F∞ against νt/s²).
+# and, over all runs, couette_force_all.png (F/F∞ against νt/s²). The legends name the wall coupling of each run
+# (model.wall_coupling of its summary.json; the all-runs legend appends it to the folder name unless that holds it).
 #
 # Parameters come from a key=value file, RUN_ROOT/NAME/couette.params or else RUN_ROOT/NAME.params (the first
 # found; '#' starts a comment; SI units):
@@ -83,11 +84,16 @@ for run in "$run_root"/couette_*/; do
     printf -v "$k" '%s' "$n"
   done
 
+  # The wall coupling the run used (summary.json's model.wall_coupling), for the legends.
+  wall=""
+  [[ -f $run/summary.json ]] && wall=$(sed -n 's/.*"wall_coupling": *"\([A-Za-z0-9_]*\)".*/\1/p' "$run/summary.json" | head -n 1)
+  legend="demsph${wall:+, wall_coupling $wall}"
+
   col=$(column_index "$csv" "$force")
   if [[ -z $col ]]; then echo "$csv: no column '$force'" >&2; exit 1; fi
   finf=$(awk -v e="$eta" -v a="$A" -v v="$V" -v g="$s" 'BEGIN { printf "%.12e", e * a * v / g }')
   gnuplot -e "mode='force'; out='$img_dir/couette_force_$name.png'; title='$name: fixed-plate force'; \
-s=$s; V=$V; nu=$nu; A=$A; eta=$eta; csv='$csv'; col=$col; sign=$sign" "$gp"
+s=$s; V=$V; nu=$nu; A=$A; eta=$eta; csv='$csv'; col=$col; sign=$sign; legend='$legend'" "$gp"
 
   # The last row's profile: bins of equal width over [profile_lo, profile_hi], in column order NAME_0, NAME_1, ...
   head -n 1 "$csv" | tr -d '\r' | tr ',' '\n' >"$tmp/header"
@@ -102,12 +108,14 @@ s=$s; V=$V; nu=$nu; A=$A; eta=$eta; csv='$csv'; col=$col; sign=$sign" "$gp"
     t_end=$(tail -n 1 "$csv" | cut -d, -f1)
     gnuplot -e "mode='profile'; out='$img_dir/couette_profile_$name.png'; \
 title='$name: velocity profile at the end'; s=$s; V=$V; nu=$nu; dat='$tmp/profile.dat'; t_end=$t_end; \
-ylo=$profile_lo; yhi=$profile_hi" "$gp"
+ylo=$profile_lo; yhi=$profile_hi; legend='$legend'" "$gp"
   else
     echo "$name: no '${profile}_0...' columns, no profile plot" >&2
   fi
 
-  all_files+="$csv " all_cols+="$col " all_labels+="$name " all_s+="$s " all_nu+="$nu "
+  label=$name
+  [[ -n $wall && $name != *"$wall"* ]] && label+="_$wall"
+  all_files+="$csv " all_cols+="$col " all_labels+="$label " all_s+="$s " all_nu+="$nu "
   all_signs+="$sign " all_norms+="$finf "
   plotted=$((plotted + 1))
   echo "$name: $img_dir/couette_force_$name.png${bins:+ and couette_profile_$name.png}"
