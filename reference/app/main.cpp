@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,12 +40,13 @@ constexpr std::string_view kUsage =
     "                      centroid and inertia (world frame) and every overlapping pair of bodies with its\n"
     "                      normal force when both have a material\n"
     "  run CASE.json --out DIR [--quiet] [--progress-after SECONDS]\n"
-    "                      run a fluid case or a DEM case (bodies, no fluid); write DIR/summary.json,\n"
-    "                      DIR/series.csv and, unless the case turns VTK off, DIR/fluid_NNNNNN.vtp with\n"
-    "                      DIR/fluid.pvd, or DIR/bodies_NNNNNN.vtp with DIR/bodies.pvd (open the .pvd\n"
-    "                      in ParaView).\n"
+    "                      run a fluid case, a DEM case (bodies, no fluid) or a coupled case (both); write\n"
+    "                      DIR/summary.json, DIR/series.csv and, unless the case turns VTK off,\n"
+    "                      DIR/fluid_NNNNNN.vtp with DIR/fluid.pvd and/or DIR/bodies_NNNNNN.vtp with\n"
+    "                      DIR/bodies.pvd (open the .pvd in ParaView).\n"
     "                      Progress goes to stderr once a run has taken SECONDS of wall time (default 2),\n"
-    "                      at most once a second; --quiet silences it (warnings still show)\n"
+    "                      at most once a second; --quiet silences it (warnings still show). Monitors\n"
+    "                      with a \"reference\" value print their mean beside it on stdout at the end\n"
     "\n"
     "Options:\n"
     "  -h, --help          print this help and exit\n"
@@ -85,6 +87,13 @@ std::optional<int> checkCaseFile(const std::string& arg) {
   if (!std::filesystem::exists(file, ec)) return usageError(arg + ": no such file");
   if (!std::filesystem::is_regular_file(file, ec)) return usageError(arg + ": not a regular file");
   return std::nullopt;
+}
+
+/// The window fraction of the monitor called `name`.
+double windowOf(const cases::CaseDef& def, const std::string& name) {
+  for (const cases::MonitorDef& m : def.monitors)
+    if (m.name == name) return m.window;
+  return 0.0;
 }
 
 int runVerb(const std::vector<std::string>& args) {
@@ -133,6 +142,34 @@ int runVerb(const std::vector<std::string>& args) {
               << (result.outputs == 1 ? "" : "s") << ") and summary.json (status \"unstable\") are in "
               << *outDir << '\n';
     return kUnstable;
+  }
+  // The monitors the case gives a reference value for: window mean beside the reference, on stdout.
+  for (const io::MonitorResult& m : result.summary.monitors) {
+    if (m.reference.empty()) continue;
+    std::ostringstream line;
+    line.precision(5);
+    auto list = [&](const std::vector<double>& v) {
+      if (v.size() == 1) {
+        line << v[0];
+        return;
+      }
+      line << '[';
+      for (std::size_t i = 0; i < v.size(); ++i) line << (i ? ", " : "") << v[i];
+      line << ']';
+    };
+    line << m.name << ": ";
+    list(m.mean);
+    line << ' ' << m.unit << " (mean of the last " << 100.0 * windowOf(def, m.name) << " % of the run); reference ";
+    list(m.reference);
+    line << ' ' << m.unit << " (" << m.referenceSource << "); mean/reference = ";
+    std::vector<double> ratio;
+    for (std::size_t i = 0; i < m.mean.size(); ++i)
+      if (m.reference[i] != 0.0) ratio.push_back(m.mean[i] / m.reference[i]);
+    if (ratio.empty())
+      line << "- (reference 0)";
+    else
+      list(ratio);
+    std::cout << line.str() << '\n';
   }
   return kOk;
 }

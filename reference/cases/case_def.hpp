@@ -323,10 +323,18 @@ using MonitorKind =
                  VelocityProfileMonitor, BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
                  BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor>;
 
+/// An independent value a monitor's window mean is compared with (printed at the end of `run`, written to
+/// summary.json): one number per column, in the monitor's unit, and where it comes from.
+struct MonitorReference {
+  std::vector<double> value;
+  std::string source;  ///< e.g. "eta A V / s (paper Eq. 39)"
+};
+
 struct MonitorDef {
   std::string name;     ///< the key in "monitors": letters, digits, '_'
   MonitorKind kind;
   double window = 0.2;  ///< fraction of the run, at its end, that "mean" averages over, in (0, 1] [-]
+  std::optional<MonitorReference> reference;  ///< absent: none
   std::string path;     ///< JSON pointer of the monitor (for messages)
 };
 

@@ -590,12 +590,12 @@ MonitorDef parseMonitor(const std::string& name, const JsonView& v, const Monito
   };
   auto bodyMonitor = [&]<class Kind>(std::type_identity<Kind>) {
     needBodies();
-    v.checkObject({"type", "window", "body"});
+    v.checkObject({"type", "window", "body", "reference"});
     monitor.kind = Kind{parseBodyName(v.at("body"), context)};
   };
   if (type == VelocityProfileMonitor::kType) {
     needFluid();
-    v.checkObject({"type", "window", "axis", "component", "bins"});
+    v.checkObject({"type", "window", "axis", "component", "bins", "reference"});
     monitor.kind = VelocityProfileMonitor{parseAxis(v.at("axis")), parseAxis(v.at("component")),
                                           v.requireInt("bins", 1, 100000)};
   } else if (type == BodyPositionMonitor::kType) {
@@ -609,7 +609,7 @@ MonitorDef parseMonitor(const std::string& name, const JsonView& v, const Monito
   } else if (type == BodyTorqueMonitor::kType) {
     bodyMonitor(std::type_identity<BodyTorqueMonitor>{});
   } else {
-    v.checkObject({"type", "window"});
+    v.checkObject({"type", "window", "reference"});
     if (type == KineticEnergyMonitor::kType) {
       monitor.kind = KineticEnergyMonitor{};
     } else if (type == TotalMomentumMonitor::kType) {
@@ -639,6 +639,23 @@ MonitorDef parseMonitor(const std::string& name, const JsonView& v, const Monito
   if (const auto w = v.find("window")) {
     monitor.window = w->asDouble();
     if (!(monitor.window > 0.0 && monitor.window <= 1.0)) w->expected("a fraction of the run in (0, 1]");
+  }
+  if (const auto r = v.find("reference")) {
+    r->checkObject({"value", "source"});
+    const std::size_t columns = monitorColumns(monitor).size();
+    MonitorReference ref;
+    const JsonView value = r->at("value");
+    if (value.json().is_array()) {
+      for (const JsonView& x : value.items()) ref.value.push_back(x.asDouble());
+    } else {
+      ref.value.push_back(value.asDouble());
+    }
+    if (ref.value.size() != columns) {
+      value.expected(columns == 1 ? std::string("one number (the monitor has one column)")
+                                  : "an array of " + std::to_string(columns) + " numbers, one per column of the monitor");
+    }
+    ref.source = r->at("source").asNonEmptyString();
+    monitor.reference = std::move(ref);
   }
   return monitor;
 }

@@ -80,6 +80,10 @@ nlohmann::ordered_json summaryJson(const RunSummary& s) {
     monitors[m.name] = Json{{"mean", values(m.mean, m.scalar, "monitor " + m.name + " mean")},
                             {"final", values(m.final, m.scalar, "monitor " + m.name + " final")},
                             {"unit", m.unit}};
+    if (!m.reference.empty()) {
+      monitors[m.name]["reference"] = Json{{"value", values(m.reference, m.scalar, "monitor " + m.name + " reference")},
+                                           {"source", m.referenceSource}};
+    }
   }
   j["monitors"] = std::move(monitors);
   return j;

@@ -20,6 +20,8 @@ struct MonitorResult {
   bool scalar = true;          ///< one value: written as a number, otherwise as an array
   std::vector<double> mean;    ///< time average over the monitor's window at the end of the run
   std::vector<double> final;   ///< at the last good time
+  std::vector<double> reference;  ///< the case's reference value (empty: none)
+  std::string referenceSource;    ///< where it comes from
 };
 
 struct RunSummary {

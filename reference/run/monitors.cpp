@@ -191,6 +191,10 @@ std::vector<io::MonitorResult> MonitorSeries::results() const {
     r.name = m.name;
     r.unit = unitOf(m.kind);
     r.scalar = isScalar(m.kind);
+    if (m.reference) {
+      r.reference = m.reference->value;
+      r.referenceSource = m.reference->source;
+    }
     const double tStart = tEnd - m.window * tEnd;
     for (std::size_t c = first; c < first + count; ++c) {
       r.final.push_back(value(last, c));

@@ -52,5 +52,6 @@ TEST(ReadmeCommands, CommandOneInstallsBuildsAndRunsTheHeadline) {
   for (const char* pkg : {"g++", "cmake", "libeigen3-dev", "libboost-dev", "nlohmann-json3-dev", "libgtest-dev",
                           "libbenchmark-dev"})
     EXPECT_NE(command1.find(std::string(" ") + pkg), std::string::npos) << "command 1 does not install " << pkg;
-  EXPECT_NE(command1.find("demsph inspect data/cases/"), std::string::npos);
+  // The headline: the paper's Couette flow, whose plate force the run prints beside η A V / s.
+  EXPECT_NE(command1.find("demsph run data/cases/paper/couette_s10_l1.json --out "), std::string::npos);
 }

@@ -133,3 +133,15 @@ demsph_add_run_cli_test(cli_run_dem_run_refuses_without_material ARGS run ${dem}
 # fluid and bodies, and their errors (data/cases/coupled/bad).
 demsph_add_test(run_coupled_case_format_test SOURCES coupled_case_reader_test.cpp)
 target_link_libraries(run_coupled_case_format_test PRIVATE demsph_cases)
+
+# The README's headline: the paper's Couette flow (s = 10 µm, l = 1 µm, the paper's virtual-particle walls)
+# prints the plate force beside η A V / s = 9.0 µN; the paper's scheme is biased high by +0 … +12 % (the
+# coupling issue's band; measured +3.7 %), so the printed ratio is 1.0… or 1.1 (label paper: 15 s in Release).
+# ("." stands for the printed ";" and brackets, which a CMake list argument does not hold as typed.)
+demsph_add_run_cli_test(cli_run_headline_couette ARGS run ${PROJECT_SOURCE_DIR}/data/cases/paper/couette_s10_l1.json --out @OUT@ --quiet
+  EXIT_CODE 0 NO_NONFINITE
+  STDOUT_REGEX "plate_force: .9\\.[0-9]+e-06, .* N .mean of the last 20 % of the run.. reference .9e-06, 0, 0. N .eta A V / s, paper Eq\\. 39, A = 200 um.2.. mean/reference = 1\\.(0|1)[0-9]*"
+  FILES summary.json series.csv
+  SUMMARY "case=couette_s10_l1" "status=ok" "model/wall_coupling=virtual_particle" "coupling/fluid_particles_inside_solids=0"
+          "monitors/plate_force/reference/source=eta A V / s, paper Eq. 39, A = 200 um^2")
+set_tests_properties(cli_run_headline_couette PROPERTIES LABELS paper)

@@ -291,4 +291,32 @@ TEST(CoupledCaseErrors, ShippedBadCasesFailWithTheirFileAndPath) {
 }
 
 }  // namespace
+// ---- a monitor's reference value --------------------------------------------------------------------------
+
+TEST(CoupledCaseFormat, AMonitorReferenceIsReadWithItsSource) {
+  json doc = fluidOverTiledPlate();
+  doc["monitors"]["plate_force"]["reference"] = {{"value", {9e-6, 0, 0}}, {"source", "eta A V / s"}};
+  doc["monitors"]["profile"]["reference"] = {{"value", {0.1, 0.2, 0.3, 0.4, 0.5}}, {"source", "linear"}};
+  const CaseDef def = parseCase(doc, "case.json", ".");
+  for (const MonitorDef& m : def.monitors) {
+    ASSERT_TRUE(m.reference.has_value()) << m.name;
+    if (m.name == "plate_force") {
+      EXPECT_EQ(m.reference->value, (std::vector<double>{9e-6, 0, 0}));  // as written
+      EXPECT_EQ(m.reference->source, "eta A V / s");
+    } else {
+      EXPECT_EQ(m.reference->value.size(), 5u);  // one per bin
+    }
+  }
+}
+
+TEST(CoupledCaseErrors, AReferenceNeedsOneNumberPerColumnAndASource) {
+  json doc = fluidOverTiledPlate();
+  doc["monitors"]["plate_force"]["reference"] = {{"value", 9e-6}, {"source", "eta A V / s"}};
+  expectError(doc, {"/monitors/plate_force/reference/value", "an array of 3 numbers"});
+  doc["monitors"]["plate_force"]["reference"] = {{"value", {9e-6, 0, 0}}};
+  expectError(doc, {"/monitors/plate_force/reference/source", "missing"});
+  doc["monitors"]["plate_force"]["reference"] = {{"value", {9e-6, 0, 0}}, {"source", "x"}, {"tolerance", 1}};
+  expectError(doc, {"/monitors/plate_force/reference/tolerance", "unknown key"});
+}
+
 }  // namespace demsph::verification
