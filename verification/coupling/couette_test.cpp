@@ -29,20 +29,6 @@ namespace fs = std::filesystem;
 
 constexpr double kEta = 0.09, kRho = 1130.0;
 
-std::map<std::string, std::vector<double>> readSeries(const fs::path& file) {
-  std::istringstream in(readText(file));
-  std::string line, cell;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::istringstream header(line); std::getline(header, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    for (std::size_t i = 0; std::getline(row, cell, ','); ++i) columns[names.at(i)].push_back(std::stod(cell));
-  }
-  return columns;
-}
-
 struct CouetteResult {
   double force = 0.0;          ///< window mean of the fixed plate's x force / η A V / s [-]
   double profileRms = 0.0;     ///< RMS over the bins of (mean − linear)/V, window means [-]

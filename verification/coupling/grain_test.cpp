@@ -25,20 +25,6 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-std::map<std::string, std::vector<double>> readSeries(const fs::path& file) {
-  std::istringstream in(readText(file));
-  std::string line, cell;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::istringstream header(line); std::getline(header, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    for (std::size_t i = 0; std::getline(row, cell, ','); ++i) columns[names.at(i)].push_back(std::stod(cell));
-  }
-  return columns;
-}
-
 /// The shipped case with a cross-section of `lateral` × `lateral` and the given end time.
 json shortened(const std::string& name, double lateral, double end) {
   json doc = json::parse(readText(sourcePath("data/cases/paper/" + name + ".json")));

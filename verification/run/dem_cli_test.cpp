@@ -29,22 +29,6 @@ int runCli(const fs::path& caseFile, const fs::path& dir) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-/// series.csv as columns by name.
-std::map<std::string, std::vector<double>> readSeries(const fs::path& file) {
-  std::istringstream in(readText(file));
-  std::string line, cell;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::istringstream header(line); std::getline(header, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    for (std::size_t i = 0; std::getline(row, cell, ','); ++i)
-      columns[names.at(i)].push_back(std::stod(cell));
-  }
-  return columns;
-}
-
 /// Least-squares slope of y(t) over the samples with t >= from.
 double slope(const std::vector<double>& t, const std::vector<double>& y, double from) {
   double n = 0, st = 0, sy = 0, stt = 0, sty = 0;

@@ -5,10 +5,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 #include <unistd.h>
 
 #include "cases/case_reader.hpp"
@@ -29,6 +31,21 @@ inline std::string readText(const std::filesystem::path& file) {
   std::ostringstream out;
   out << in.rdbuf();
   return out.str();
+}
+
+/// series.csv as columns by name.
+inline std::map<std::string, std::vector<double>> readSeries(const std::filesystem::path& file) {
+  std::istringstream in(readText(file));
+  std::string line, cell;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::istringstream header(line); std::getline(header, cell, ',');) names.push_back(cell);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    for (std::size_t i = 0; std::getline(row, cell, ','); ++i) columns[names.at(i)].push_back(std::stod(cell));
+  }
+  return columns;
 }
 
 /// An empty folder for this test (named after the running test and the process, so parallel tests do not

@@ -180,7 +180,7 @@ TEST(SummaryOutput, NonFiniteValuesAreRefusedAndAnInfiniteLimitIsNull) {
   s.dtAcoustic = 1e-9;
   s.dtViscous = std::numeric_limits<double>::infinity();  // no viscosity: no limit
   s.dtForce = 2e-9;
-  s.monitors.push_back(io::MonitorResult{"e", "J", true, {1.0}, {2.0}});
+  s.monitors.push_back(io::MonitorResult{"e", "J", true, {1.0}, {2.0}, {}, {}});
   const auto j = io::summaryJson(s);
   EXPECT_TRUE(j["dt_limits"]["viscous"].is_null());
   EXPECT_EQ(j["dt_limits"]["acoustic"], 1e-9);
