@@ -132,7 +132,7 @@ demsph_add_run_cli_test(cli_run_dem_run_refuses_without_material ARGS run ${dem}
 # The coupled keys of the case format: a body's "tile", model "wall_coupling", the monitors of a case with a
 # fluid and bodies, and their errors (data/cases/coupled/bad).
 demsph_add_test(run_coupled_case_format_test SOURCES coupled_case_reader_test.cpp)
-target_link_libraries(run_coupled_case_format_test PRIVATE demsph_cases)
+target_link_libraries(run_coupled_case_format_test PRIVATE demsph_cases demsph_run)
 
 # The README's headline: the paper's Couette flow (s = 10 µm, l = 1 µm, the paper's virtual-particle walls)
 # prints the plate force beside η A V / s = 9.0 µN; the paper's scheme is biased high by +0 … +12 % (the

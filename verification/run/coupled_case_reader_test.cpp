@@ -14,6 +14,7 @@
 
 #include "cases/case_reader.hpp"
 #include "cases/inspect_report.hpp"
+#include "run/scene.hpp"
 #include "run_test_support.hpp"
 
 namespace demsph::verification {
@@ -317,6 +318,42 @@ TEST(CoupledCaseErrors, AReferenceNeedsOneNumberPerColumnAndASource) {
   expectError(doc, {"/monitors/plate_force/reference/source", "missing"});
   doc["monitors"]["plate_force"]["reference"] = {{"value", {9e-6, 0, 0}}, {"source", "x"}, {"tolerance", 1}};
   expectError(doc, {"/monitors/plate_force/reference/tolerance", "unknown key"});
+}
+
+// ---- the shipped paper cases -------------------------------------------------------------------------------
+
+TEST(CoupledCaseFormat, EveryPaperCaseReadsAndBuildsItsScene) {
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(sourcePath("data/cases/paper"))) {
+    if (e.path().extension() != ".json") continue;
+    SCOPED_TRACE(e.path().string());
+    const CaseDef def = readCase(e.path());
+    const demsph::run::CoupledScene scene = demsph::run::buildCoupledScene(def);
+    const std::string name = e.path().stem().string();
+    const double l = def.fluid->spacing;
+    if (name.starts_with("couette_")) {
+      // The plates lie outside the fluid region, their faces l/2 from the first layer: nothing is removed.
+      EXPECT_EQ(scene.removedParticles, 0u);
+    } else {
+      // A grain inside the fluid: the lattice sites inside it or within l/2 of it are removed; their number
+      // lies between the sites inside the grain's insphere and those inside its circumsphere grown by l/2
+      // (volume / l³ of each, within the lattice's ±20 % at these sizes).
+      double rIn = 0.0, rOut = 0.0;
+      for (const BodyDef& b : def.bodies) {
+        if (b.tile) continue;
+        const auto shape = buildShape(b.shape, b.name);
+        rOut = shape.boundingRadius();
+        rIn = rOut;
+        for (const auto& f : shape.faces()) rIn = std::min(rIn, -f.plane.signedDistance(shape.centroid()));
+      }
+      const double vIn = 4.0 / 3.0 * 3.14159265358979 * std::pow(rIn, 3) / (l * l * l);
+      const double vOut = 4.0 / 3.0 * 3.14159265358979 * std::pow(rOut + 0.5 * l, 3) / (l * l * l);
+      EXPECT_GE(double(scene.removedParticles), 0.8 * vIn);
+      EXPECT_LE(double(scene.removedParticles), 1.2 * vOut);
+    }
+    ++count;
+  }
+  EXPECT_GE(count, 9);  // five Couette cases, two icosahedra, buoyancy, settling
 }
 
 }  // namespace demsph::verification
