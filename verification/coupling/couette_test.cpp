@@ -2,9 +2,9 @@
 // data/cases/paper/couette_*.json through `run`, against η A V / s (Eq. 39), the linear steady profile and
 // the start-up series (verification/analytic/couette.hpp).
 //
-// Default set: couette_s10_l1 shortened (a 9 × 9 µm periodic cross-section instead of 20 × 10, 1.5 µs instead
-// of 5 µs, so 2.2 × t99 = 0.674 µs) for both wall couplings. With DEMSPH_PAPER (label `paper`): the five
-// cases in full, for both wall couplings.
+// Default set: couette_s5_l1 shortened (a 9 × 9 µm periodic cross-section instead of 20 × 10, 0.5 µs instead
+// of 5 µs, so 3 × t99 = 0.168 µs; 405 particles, 142 steps: about 25 s under AddressSanitizer) for both wall
+// couplings. With DEMSPH_PAPER (label `paper`): the five cases in full, for both wall couplings.
 //
 // Targets (the coupling issue): the paper's coupling ("virtual_particle") within +0 … +12 % of η A V / s for
 // s >= 2 µm (the paper measured +5 … +10 %); ours ("wall_integral") within 2 % for s/l >= 5 and a velocity
@@ -53,8 +53,9 @@ CouetteResult runCouette(const std::string& caseName, const std::string& wall, b
       (*box)[1][2] = lz;
     }
     for (json& b : doc["bodies"]) b["tile"]["counts"] = {9, 1, 9};
-    doc["time"]["end"] = 1.5e-6;
-    for (auto& [name, m] : doc["monitors"].items()) m["window"] = 0.3;  // the last 0.45 µs: past 99 %
+    // 3 × t99 (s² ln 200 / (π² ν) = 0.168 µs at s = 5 µm); the window, the last 0.25 µs, starts past 99 %.
+    doc["time"]["end"] = 0.5e-6;
+    for (auto& [name, m] : doc["monitors"].items()) m["window"] = 0.5;
   }
   const cases::CaseDef def = cases::parseCase(doc, caseName + ".json", sourcePath("data/cases/paper"));
   const fs::path dir = freshDir("_" + caseName + "_" + wall);
@@ -97,31 +98,31 @@ void report(const std::string& name, const std::string& wall, const CouetteResul
 #ifndef DEMSPH_PAPER
 
 TEST(CouetteShort, WallIntegralGivesTheAnalyticForceProfileAndStartUp) {
-  const CouetteResult r = runCouette("couette_s10_l1", "wall_integral", true);
-  report("couette_s10_l1 (short)", "wall_integral", r);
-  // Target 2 % (s/l = 10; measured +0.6 % on the full case).
+  const CouetteResult r = runCouette("couette_s5_l1", "wall_integral", true);
+  report("couette_s5_l1 (short)", "wall_integral", r);
+  // Target 2 % (s/l = 5; measured +1.1 % on the full case).
   EXPECT_NEAR(r.force, 1.0, 0.02);
-  // Target: profile RMS below 3 % of V (measured 0.1 %); no slip: the first layer, at l/2 of 10 l, at
-  // 0.05 V within 1 % of V.
+  // Target: profile RMS below 3 % of V (measured 0.2 %); no slip: the first layer, at l/2 of 5 l, at 0.1 V
+  // within 1 % of V.
   EXPECT_LT(r.profileRms, 0.03);
-  EXPECT_NEAR(r.firstLayer, 0.05, 0.01);
+  EXPECT_NEAR(r.firstLayer, 0.10, 0.01);
   // The start-up history follows the series (Figs. 10–11) within the steady target, 2 % of F∞, at every
-  // output (measured 0.6 %).
+  // output (measured 1.2 %; the full l = 2 µm case at the same s/l reaches 4 %, its outputs are coarser).
   EXPECT_LT(r.startUpError, 0.02);
   EXPECT_EQ(r.inside, 0u);  // no particle ever enters a plate
 }
 
 TEST(CouetteShort, ThePapersCouplingIsBiasedHighWithSlip) {
-  const CouetteResult r = runCouette("couette_s10_l1", "virtual_particle", true);
-  report("couette_s10_l1 (short)", "virtual_particle", r);
-  // The issue's band for the paper's scheme, +0 … +12 % (measured +3.7 % on the full case; the paper +5 … +10 %;
-  // the ideal-lattice analysis of method.md §5 predicts +5.4 %).
+  const CouetteResult r = runCouette("couette_s5_l1", "virtual_particle", true);
+  report("couette_s5_l1 (short)", "virtual_particle", r);
+  // The issue's band for the paper's scheme, +0 … +12 % (measured +7.8 % on the full case; the paper +5 … +10 %;
+  // the ideal-lattice analysis of method.md §5 predicts +10.3 %).
   EXPECT_GT(r.force, 1.0);
   EXPECT_LT(r.force, 1.12);
-  // Its wall slip: the first layer moves faster than the no-slip 0.05 V (method.md §5 predicts 0.068 V;
-  // measured 0.072 V); bounds 0.06 … 0.08 V around the prediction.
-  EXPECT_GT(r.firstLayer, 0.06);
-  EXPECT_LT(r.firstLayer, 0.08);
+  // Its wall slip: the first layer moves faster than the no-slip 0.1 V (measured 0.149 V on the full case);
+  // bounds 0.13 … 0.17 V, beyond the no-slip value by far more than the wall integral's 1 %.
+  EXPECT_GT(r.firstLayer, 0.13);
+  EXPECT_LT(r.firstLayer, 0.17);
   EXPECT_EQ(r.inside, 0u);
 }
 

@@ -1,5 +1,5 @@
 // A grain in the paper's Couette flow (§5.2; data/cases/paper/icosahedron_*.json), shortened: a 9 × 9 µm
-// (momentum balance, 0.3 µs) or 16 × 16 µm (free grain, 0.2 µs) periodic cross-section instead of 20 × 20 and
+// (momentum balance, 0.15 µs) or 16 × 16 µm (free grain, 0.2 µs) periodic cross-section instead of 20 × 20 and
 // 5 µs (the fluid starts in the linear profile and the grain responds in m/(6πηR_t) = 22 ns).
 //
 //   - Momentum: the fluid's momentum changes by exactly the impulse the bodies' reactions give it (Newton's
@@ -47,7 +47,7 @@ json shortened(const std::string& name, double lateral, double end) {
 }
 
 TEST(GrainInCouette, TheFluidsMomentumChangesByTheBodiesReactions) {
-  json doc = shortened("icosahedron_fixed", 9e-6, 3e-7);
+  json doc = shortened("icosahedron_fixed", 9e-6, 1.5e-7);
   doc["time"]["dt"] = 3e-9;             // fixed, so that every step is an output row
   doc["output"]["interval"] = 3e-9;
   doc["monitors"] = {{"p", {{"type", "total_momentum"}}},
@@ -61,7 +61,7 @@ TEST(GrainInCouette, TheFluidsMomentumChangesByTheBodiesReactions) {
   ASSERT_FALSE(r.unstable) << r.summary.diagnostic;
   const auto s = readSeries(dir / "series.csv");
   const auto& t = s.at("time");
-  ASSERT_EQ(t.size(), 101u);
+  ASSERT_EQ(t.size(), 51u);
   double scale = 0.0;  // the top plate's impulse along x, the largest
   for (std::size_t i = 0; i + 1 < t.size(); ++i)
     scale += 0.5 * (t[i + 1] - t[i]) * (std::abs(s.at("top_x")[i]) + std::abs(s.at("top_x")[i + 1]));
@@ -71,7 +71,7 @@ TEST(GrainInCouette, TheFluidsMomentumChangesByTheBodiesReactions) {
     double impulse = 0.0;
     for (std::size_t i = 0; i + 1 < t.size(); ++i) impulse -= 0.5 * (t[i + 1] - t[i]) * (bodies(i) + bodies(i + 1));
     const double dp = s.at("p" + c).back() - s.at("p" + c).front();
-    // Tolerance: round-off of ~1e5 pair forces per step summed over 100 steps, relative to the top plate's
+    // Tolerance: round-off of ~1e5 pair forces per step summed over 50 steps, relative to the top plate's
     // impulse (the largest): 1e-9. The series is written with 17 significant digits.
     EXPECT_NEAR(dp, impulse, 1e-9 * scale) << "component " << k;
   }
