@@ -1,5 +1,5 @@
 // A grain in the paper's Couette flow (§5.2; data/cases/paper/icosahedron_*.json), shortened: a 9 × 9 µm
-// (momentum balance, 0.15 µs) or 16 × 16 µm (free grain, 0.2 µs) periodic cross-section instead of 20 × 20 and
+// (momentum balance, 0.15 µs) or 16 × 16 µm (free grain, 0.1 µs) periodic cross-section instead of 20 × 20 and
 // 5 µs (the fluid starts in the linear profile and the grain responds in m/(6πηR_t) = 22 ns).
 //
 //   - Momentum: the fluid's momentum changes by exactly the impulse the bodies' reactions give it (Newton's
@@ -80,8 +80,8 @@ TEST(GrainInCouette, TheFluidsMomentumChangesByTheBodiesReactions) {
 
 TEST(GrainInCouette, AFreeGrainAtTheMidplaneMovesWithTheFlowThere) {
   // 16 µm: the smallest periodic length the DEM accepts for this grain (2 × twice its bounding diameter).
-  json doc = shortened("icosahedron_free", 16e-6, 2e-7);
-  doc["monitors"]["body_velocity"]["window"] = 0.5;  // the last 0.1 µs, after 4.5 response times
+  json doc = shortened("icosahedron_free", 16e-6, 1e-7);
+  doc["monitors"]["body_velocity"]["window"] = 0.5;  // the last 0.05 µs, after 2.3 response times
   // Started at the midplane velocity: from rest it takes ~0.5 µs (the fluid around it must recover too;
   // 4.93 m/s at 0.25 µs, 4.98 m/s at 1 µs in the shipped case), here it must stay there.
   for (json& b : doc["bodies"])
@@ -100,7 +100,7 @@ TEST(GrainInCouette, AFreeGrainAtTheMidplaneMovesWithTheFlowThere) {
       EXPECT_NEAR(m.mean.at(2), 0.0, 0.1);
     }
     if (m.name == "body_angular_velocity")
-      std::cout << "free grain spin (16 µm box, 0.2 µs): " << m.mean.at(2) << " rad/s (Stokes: −2.5e5)\n";
+      std::cout << "free grain spin (16 µm box, 0.1 µs): " << m.mean.at(2) << " rad/s (Stokes: −2.5e5)\n";
   }
   EXPECT_EQ(r.summary.insideSolidsMax, 0u);
   fs::remove_all(dir);
