@@ -89,14 +89,12 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
 
   const double end = fs.time.end;
   const double interval = fs.output.interval;
-  auto outputTime = [&](std::size_t k) {  // as runModel: the last output at `end`
-    const double tk = double(k) * interval;
-    return tk >= end * (1.0 - 1e-9) ? end : tk;
-  };
+  auto outputTime = [&](std::size_t k) { return run::outputTime(k, interval, end); };
 
   double t = 0.0;
   std::uint64_t steps = 0;
-  double maxMach = maxSpeed(state) / c;
+  MachWatch mach(c, log);
+  mach.check(maxSpeed(state), t, steps);
   std::uint64_t contactsMax = dem->contactCount(), insideMax = coupling.insideCount(),
                 couplingMax = coupling.contactCount();
   monitors.sample(0.0, state, dem->bodies(), dem->contactCount());
@@ -105,7 +103,6 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
   std::size_t nextOutput = 1;
   double tOut = outputTime(nextOutput);
   double dtChosen = 0.0;
-  bool machWarned = false;
   progress.begin(t);
   while (t < end) {
     limits = fluid.limits();
@@ -133,17 +130,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
     }
     t = tNew;
     ++steps;
-    const double mach = maxSpeed(state) / c;
-    maxMach = std::max(maxMach, mach);
-    if (mach > kMachWarning && !machWarned) {
-      machWarned = true;
-      std::ostringstream w;
-      w.precision(4);
-      w << "demsph: warning: Mach number max|v|/c = " << mach << " > " << kMachWarning << " at t = " << t
-        << " s (step " << steps << "): the weakly compressible model assumes Ma < " << kMachWarning
-        << "; raise B or the sound speed\n";
-      log << w.str() << std::flush;
-    }
+    mach.check(maxSpeed(state), t, steps);
     contactsMax = std::max<std::uint64_t>(contactsMax, dem->contactCount());
     insideMax = std::max<std::uint64_t>(insideMax, coupling.insideCount());
     couplingMax = std::max<std::uint64_t>(couplingMax, coupling.contactCount());
@@ -163,7 +150,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
   summary.dtAcoustic = limits.acoustic;
   summary.dtViscous = limits.viscous;
   summary.dtForce = limits.force;
-  summary.maxMach = maxMach;
+  summary.maxMach = mach.max();
   summary.contactsMax = contactsMax;
   summary.insideSolidsEnd = coupling.insideCount();
   summary.insideSolidsMax = insideMax;

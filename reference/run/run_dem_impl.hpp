@@ -75,10 +75,7 @@ RunResult runDem(const DemScene& scene, const RunOptions& options) {
 
   const double end = scene.time.end;
   const double interval = scene.output.interval;
-  auto outputTime = [&](std::size_t k) {  // as runModel: the last output at `end`
-    const double tk = double(k) * interval;
-    return tk >= end * (1.0 - 1e-9) ? end : tk;
-  };
+  auto outputTime = [&](std::size_t k) { return run::outputTime(k, interval, end); };
 
   double t = 0.0;
   std::uint64_t steps = 0;

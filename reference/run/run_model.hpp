@@ -2,6 +2,10 @@
 // registry combination in run_model_double.cpp and run_model_float.cpp).
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
+#include <ostream>
+#include <sstream>
 #include <string>
 #include <string_view>
 
@@ -29,5 +33,38 @@ void checkStepMargin(const cases::TimeDef& time, const std::string& caseFile, do
 inline constexpr double kStepMargin = 1.1;
 /// max |v| / c above which the weakly compressible model is warned about [-].
 inline constexpr double kMachWarning = 0.1;
+
+/// Output k of a run at k · interval [s]; the last one at `end` (an interval that does not divide `end` gives
+/// a shorter last one; a time within 1e-9 end of `end` is `end`).
+inline double outputTime(std::size_t k, double interval, double end) {
+  const double tk = double(k) * interval;
+  return tk >= end * (1.0 - 1e-9) ? end : tk;
+}
+
+/// The largest Mach number max|v|/c of a fluid run, and its one warning on `log` the first time it exceeds
+/// kMachWarning.
+class MachWatch {
+ public:
+  MachWatch(double soundSpeed, std::ostream& log) : c_(soundSpeed), log_(log) {}
+  void check(double maxSpeed, double t, std::uint64_t step) {
+    const double mach = maxSpeed / c_;
+    max_ = std::max(max_, mach);
+    if (!(mach > kMachWarning) || warned_) return;
+    warned_ = true;
+    std::ostringstream w;
+    w.precision(4);
+    w << "demsph: warning: Mach number max|v|/c = " << mach << " > " << kMachWarning << " at t = " << t
+      << " s (step " << step << "): the weakly compressible model assumes Ma < " << kMachWarning
+      << " (its density error grows as Ma^2); raise B or the sound speed\n";
+    log_ << w.str() << std::flush;
+  }
+  double max() const { return max_; }
+
+ private:
+  double c_;
+  std::ostream& log_;
+  double max_ = 0.0;
+  bool warned_ = false;
+};
 
 }  // namespace demsph::run

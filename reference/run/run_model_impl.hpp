@@ -78,30 +78,12 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
 
   const double end = scene.time.end;
   const double interval = scene.output.interval;
-  // Output k at k·interval; the last one at `end` (an interval that does not divide `end` gives a shorter
-  // last one; a time within 1e-9 end of `end` is `end`).
-  auto outputTime = [&](std::size_t k) {
-    const double tk = double(k) * interval;
-    return tk >= end * (1.0 - 1e-9) ? end : tk;
-  };
+  auto outputTime = [&](std::size_t k) { return run::outputTime(k, interval, end); };
 
   double t = 0.0;
   std::uint64_t steps = 0;
-  bool machWarned = false;
-  double maxMach = 0.0;
-  auto checkMach = [&] {
-    const double mach = maxSpeed(state) / c;
-    maxMach = std::max(maxMach, mach);
-    if (mach > kMachWarning && !machWarned) {
-      machWarned = true;
-      std::ostringstream w;
-      w.precision(4);
-      w << "demsph: warning: Mach number max|v|/c = " << mach << " > " << kMachWarning << " at t = " << t
-        << " s (step " << steps << "): the weakly compressible model assumes Ma < " << kMachWarning
-        << " (its density error grows as Ma^2); raise B or the sound speed\n";
-      log << w.str() << std::flush;
-    }
-  };
+  MachWatch mach(c, log);
+  auto checkMach = [&] { mach.check(maxSpeed(state), t, steps); };
   checkMach();
   monitors.sample(0.0, state);
   output.write(0.0, state, monitors.last());
@@ -147,7 +129,7 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
   summary.dtAcoustic = limits.acoustic;
   summary.dtViscous = limits.viscous;
   summary.dtForce = limits.force;
-  summary.maxMach = maxMach;
+  summary.maxMach = mach.max();
   summary.status = result.unstable ? "unstable" : "ok";
   summary.monitors = monitors.results();
   for (const std::string& m : monitors.emptyBinMessages()) log << "demsph: warning: " << m << '\n';
