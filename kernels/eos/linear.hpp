@@ -18,6 +18,11 @@ struct LinearEos {
     return Real(p.chi * p.B / p.rho0) * (rho - Real(p.rho0));
   }
   static double soundSpeed(const Params& p) { return TaitEos::soundSpeed(p); }
+  /// The density at depth d in a column at rest under gravity g (p = 0 at d = 0): dp/dd = c² dρ/dd = ρ g,
+  /// ρ = ρ0 exp(g d / c²). gDepth = g·d [m²/s²].
+  static double hydrostaticDensity(const Params& p, double gDepth) {
+    return p.rho0 * std::exp(gDepth / (p.chi * p.B / p.rho0));
+  }
 };
 
 }  // namespace demsph::kernels

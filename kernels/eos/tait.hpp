@@ -22,6 +22,12 @@ struct TaitEos {
   }
   /// Reference speed of sound c0 = sqrt(χ B/ρ0) [m/s].
   static double soundSpeed(const Params& p) { return std::sqrt(p.chi * p.B / p.rho0); }
+  /// The density at depth d in a column at rest under gravity g, with p = 0 at d = 0: the solution of
+  /// dp/dd = ρ g, i.e. ρ/ρ0 = (1 + (χ−1) g d/c0²)^(1/(χ−1)) (exp(g d/c0²) for χ = 1). gDepth = g·d [m²/s²].
+  static double hydrostaticDensity(const Params& p, double gDepth) {
+    const double s = gDepth / (p.chi * p.B / p.rho0);
+    return p.rho0 * (p.chi == 1.0 ? std::exp(s) : std::pow(1.0 + (p.chi - 1.0) * s, 1.0 / (p.chi - 1.0)));
+  }
 
  private:
   template <class Real>

@@ -240,6 +240,11 @@ struct LinearShearVelocity {
 };
 using InitialVelocity = std::variant<UniformVelocity, ShearWaveVelocity, LinearShearVelocity>;
 
+/// The initial density field (`fluid.initial_density`): uniform ρ0 (default) or hydrostatic, the pressure
+/// p = ∫ ρ |g| dd of the EOS in balance with gravity, d the depth below the fluid region's upper face (along
+/// −g; gravity along one axis only); mass stays ρ0 l³ per particle.
+enum class InitialDensity { Uniform, Hydrostatic };
+
 struct FluidDef {
   double density = 0.0;                 ///< reference density ρ0 [kg/m³]; also the initial density
   std::optional<double> viscosity;      ///< dynamic viscosity η [Pa s] (model viscosity "morris")
@@ -249,6 +254,7 @@ struct FluidDef {
   std::optional<ArtificialViscosityDef> artificialViscosity;  ///< model viscosity "artificial_liggghts"
   BoxRegion region;
   InitialVelocity initialVelocity = UniformVelocity{};  ///< default: at rest
+  InitialDensity initialDensity = InitialDensity::Uniform;
 
   double h() const { return hRatio * spacing; }  ///< smoothing length [m]
 };

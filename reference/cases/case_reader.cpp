@@ -504,9 +504,28 @@ void checkFluidFitsDomain(const FluidDef& fluid, const DomainDef& domain, const 
   }
 }
 
-FluidDef parseFluid(const JsonView& v, const ModelDef& model, const DomainDef& domain) {
+InitialDensity parseInitialDensity(const JsonView& v, const Vec3& gravity, const DomainDef& domain) {
+  const std::string type = v.json().is_string() ? v.asString() : std::string();
+  if (type == "uniform") return InitialDensity::Uniform;
+  if (type != "hydrostatic") v.expected("one of \"uniform\", \"hydrostatic\"");
+  int axis = -1, count = 0;
+  for (Axis k = 0; k < 3; ++k) {
+    if (gravity[k] != 0.0) axis = k, ++count;
+  }
+  if (count != 1) {
+    v.fail("\"hydrostatic\" needs gravity along exactly one axis; /gravity is [" + formatLength(gravity[0]) +
+           ", " + formatLength(gravity[1]) + ", " + formatLength(gravity[2]) + "] m/s^2");
+  }
+  if (domain.periodic[axis]) {
+    v.fail(std::string("\"hydrostatic\" needs the gravity axis ") + kAxisNames[axis] +
+           " closed, but the domain is periodic along it (a periodic column has no hydrostatic balance)");
+  }
+  return InitialDensity::Hydrostatic;
+}
+
+FluidDef parseFluid(const JsonView& v, const ModelDef& model, const DomainDef& domain, const Vec3& gravity) {
   v.checkObject({"density", "viscosity", "eos", "spacing", "h_ratio", "artificial_viscosity", "region",
-                 "initial_velocity"});
+                 "initial_velocity", "initial_density"});
   FluidDef fluid;
   fluid.density = v.requirePositive("density");
   const std::string_view viscosityModel = choiceName(model.viscosity);
@@ -538,6 +557,7 @@ FluidDef parseFluid(const JsonView& v, const ModelDef& model, const DomainDef& d
   }
   fluid.region = parseRegion(v.at("region"));
   if (const auto iv = v.find("initial_velocity")) fluid.initialVelocity = parseInitialVelocity(*iv, domain);
+  if (const auto id = v.find("initial_density")) fluid.initialDensity = parseInitialDensity(*id, gravity, domain);
   return fluid;
 }
 
@@ -809,7 +829,7 @@ CaseDef parseCase(const nlohmann::json& document, const std::string& fileName, c
     def.output.interval = def.time->end / 100.0;
   }
   if (fluidView) {
-    def.fluid = parseFluid(*fluidView, def.model, *def.domain);
+    def.fluid = parseFluid(*fluidView, def.model, *def.domain, def.gravity);
     checkFluidFitsDomain(*def.fluid, *def.domain, def.model, *fluidView, *root.find("domain"));
   }
   if (const auto mon = root.find("monitors")) {

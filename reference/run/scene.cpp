@@ -124,6 +124,21 @@ FluidScene fluidPart(const cases::CaseDef& def) {
     scene.initial.v[i] = initialVelocity(f.initialVelocity, x[i], scene.domain);
     scene.initial.rho[i] = f.density;
   }
+  if (f.initialDensity == cases::InitialDensity::Hydrostatic) {
+    // The reader checked: gravity along one axis k, not periodic. Depth below the region's upper face.
+    int k = 0;
+    while (def.gravity[k] == 0.0) ++k;
+    const double g = std::abs(def.gravity[k]);
+    std::visit(
+        [&](auto tag) {
+          using Eos = typename decltype(tag)::type;
+          for (std::size_t i = 0; i < x.size(); ++i) {
+            const double depth = def.gravity[k] < 0.0 ? f.region.hi[k] - x[i][k] : x[i][k] - f.region.lo[k];
+            scene.initial.rho[i] = Eos::hydrostaticDensity(scene.params.eos, g * depth);
+          }
+        },
+        def.model.eos);
+  }
   scene.initial.mass = scene.params.mass();
 
   return scene;

@@ -158,5 +158,30 @@ TEST(LinearEos, IsTangentOfTaitAtReferenceDensity) {
                 16 * kEps * kPeg300.B);
 }
 
+// The hydrostatic initial density (fluid.initial_density "hydrostatic") balances gravity: ρ(0) = ρ0 and
+// dp/dd = ρ g along the column, checked by a central difference of the EOS's own pressure at ρ(d ± δ), for
+// every EOS, at χ = 1 (exponential), χ = 7 and a generic χ = 2.5, over columns compressing the fluid by up to
+// 5 %. Step δ = 1e-3 of the column: the difference's truncation error (third derivative × δ²/6) relative to
+// ρ g is of order (δ ρ g/B)² ≈ (5e-5)², its rounding ε B/(δ ρ g) ≤ 5e-12; tolerance 1e-8 relative.
+TEST(EquationOfStateHydrostatic, DensityBalancesGravityDownTheColumn) {
+  mp::mp_for_each<mp::mp_transform<mp::mp_identity, k::EquationsOfState>>([](auto tag) {
+    using Eos = typename decltype(tag)::type;
+    for (const Params& p : {kPeg300, kWaterLike, Params{1000.0, 1e6, 2.5}}) {
+      EXPECT_EQ(Eos::hydrostaticDensity(p, 0.0), p.rho0) << Eos::name << ", χ = " << p.chi;
+      const double gdMax = 0.05 * p.B / p.rho0;  // p(bottom) ≈ 5 % of B
+      const double delta = 1e-3 * gdMax;
+      for (double f : {0.1, 0.5, 1.0}) {
+        const double gd = f * gdMax;
+        const double rho = Eos::hydrostaticDensity(p, gd);
+        const double dpdd = (Eos::pressure(p, Eos::hydrostaticDensity(p, gd + delta)) -
+                             Eos::pressure(p, Eos::hydrostaticDensity(p, gd - delta))) /
+                            (2 * delta);
+        EXPECT_NEAR(dpdd / rho, 1.0, 1e-8) << Eos::name << ", χ = " << p.chi << ", g d = " << gd;
+        EXPECT_GT(rho, p.rho0);
+      }
+    }
+  });
+}
+
 }  // namespace
 }  // namespace demsph::verification
