@@ -4,7 +4,9 @@ include(GoogleTest)
 
 # demsph_add_test(NAME SOURCES... [LABELS l1 l2]): one GTest executable, its tests discovered by ctest.
 function(demsph_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
+  # LONG: a regular expression; the executable's tests whose names match it get the label `long` too (a
+  # physics run of more than ~10 s in Release: the sanitizer run leaves them out, README).
+  cmake_parse_arguments(ARG "" "LONG" "SOURCES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE demsph_geometry demsph_kernels demsph_warnings GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/verification)
@@ -28,8 +30,12 @@ function(demsph_add_test name)
     set(suffix ".slow")
   endif()
   gtest_discover_tests(${name} TEST_LIST ${name}_tests TEST_SUFFIX "${suffix}" DISCOVERY_TIMEOUT 60)
+  set(long_rule "")
+  if(ARG_LONG)
+    set(long_rule "  if(t MATCHES \"${ARG_LONG}\")\n    set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels};long\")\n  endif()\n")
+  endif()
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake
-       "foreach(t IN LISTS ${name}_tests)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels}\")\nendforeach()\n")
+       "foreach(t IN LISTS ${name}_tests)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels}\")\n${long_rule}endforeach()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
 endfunction()
 

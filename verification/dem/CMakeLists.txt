@@ -3,7 +3,8 @@
 # equations, the symmetric top's regular precession. Each file gives a default executable (seconds in Release;
 # small enough for a Debug + ASan build) and a *_slow one (label `slow`, DEMSPH_DEM_SLOW=1) with longer runs.
 function(demsph_dem_test name source)
-  demsph_add_test(${name} SOURCES ${source})
+  cmake_parse_arguments(ARG "" "LONG" "" ${ARGN})
+  demsph_add_test(${name} SOURCES ${source} LONG "${ARG_LONG}")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/reference)
   demsph_add_test(${name}_slow SOURCES ${source} LABELS slow)
   target_include_directories(${name}_slow PRIVATE ${PROJECT_SOURCE_DIR}/reference)
@@ -24,7 +25,7 @@ target_link_libraries(dem_contact_test_slow PRIVATE demsph_dem)
 demsph_add_test(dem_broad_phase_test SOURCES broad_phase_test.cpp)
 target_include_directories(dem_broad_phase_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(dem_broad_phase_test PRIVATE demsph_dem)
-demsph_dem_test(dem_pile_test pile_test.cpp)
+demsph_dem_test(dem_pile_test pile_test.cpp LONG "^DemPile[.]")
 target_link_libraries(dem_pile_test PRIVATE demsph_dem)
 target_link_libraries(dem_pile_test_slow PRIVATE demsph_dem)
 demsph_add_test(dem_incline_test SOURCES incline_test.cpp)
