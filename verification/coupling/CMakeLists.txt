@@ -1,13 +1,21 @@
 # SPH–polyhedron coupling (kernels/coupling, reference/coupling): the wall laws against closed forms and
 # quadrature, the coupling loop against brute force; the Couette and grain cases of the paper (couette_test:
-# a short default variant; the full cases of data/cases/paper under the label `paper`).
+# a short default variant; the full cases of data/cases/paper under the label `paper`; buoyancy_test: the
+# buoyancy column).
 demsph_add_test(coupling_wall_test SOURCES wall_coupling_test.cpp)
 target_include_directories(coupling_wall_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(coupling_wall_test PRIVATE demsph_dem)
-demsph_add_test(coupling_couette_test SOURCES couette_test.cpp)
+# The paper-variant short run repeats the wall_integral one's code path (label `long`: not under the sanitizers).
+demsph_add_test(coupling_couette_test SOURCES couette_test.cpp LONG "ThePapersCouplingIsBiasedHigh")
 target_link_libraries(coupling_couette_test PRIVATE demsph_run)
 demsph_add_test(coupling_couette_paper_test SOURCES couette_test.cpp LABELS paper)
 target_link_libraries(coupling_couette_paper_test PRIVATE demsph_run)
 target_compile_definitions(coupling_couette_paper_test PRIVATE DEMSPH_PAPER=1)
 demsph_add_test(coupling_grain_test SOURCES grain_test.cpp)
 target_link_libraries(coupling_grain_test PRIVATE demsph_run)
+# The buoyancy column: 13 s in a Release build (label `long`: left out of the sanitizer run, see README).
+demsph_add_test(coupling_buoyancy_test SOURCES buoyancy_test.cpp LABELS default long)
+target_link_libraries(coupling_buoyancy_test PRIVATE demsph_run)
+demsph_add_test(coupling_buoyancy_paper_test SOURCES buoyancy_test.cpp LABELS paper)
+target_link_libraries(coupling_buoyancy_paper_test PRIVATE demsph_run)
+target_compile_definitions(coupling_buoyancy_paper_test PRIVATE DEMSPH_PAPER=1)

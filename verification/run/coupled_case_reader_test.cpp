@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <string>
@@ -289,6 +290,52 @@ TEST(CoupledCaseErrors, ShippedBadCasesFailWithTheirFileAndPath) {
       EXPECT_TRUE(contains(e.what(), c.message)) << e.what();
     }
   }
+}
+
+// ---- fluid.initial_density ---------------------------------------------------------------------------------
+
+// "hydrostatic": every particle starts at the density in balance with gravity below the fluid region's upper
+// face, ρ = ρ0 exp(ρ0 g d / B) for the Tait χ = 1 fluid of buoyancy_cube.json (dp/dd = ρ g; the EOS-level
+// derivation is checked in eos_test). The closed form here is independent of the EOS code; tolerance 1e-12
+// relative (a few roundings of exp and the depth). The bottom layer (d = 19.5 µm, g = 1e6) is 0.22 % above ρ0.
+TEST(CoupledCaseFormat, HydrostaticInitialDensityFollowsTheColumn) {
+  const std::filesystem::path file = sourcePath("data/cases/paper/buoyancy_cube.json");
+  const CaseDef def = readCase(file);
+  ASSERT_EQ(def.fluid->initialDensity, InitialDensity::Hydrostatic);
+  ASSERT_EQ(def.gravity, Vec3(0.0, -1e6, 0.0));
+  const demsph::run::CoupledScene scene = demsph::run::buildCoupledScene(def);
+  const auto& st = scene.fluid.initial;
+  const double rho0 = 1130.0, g = 1e6, B = 1e7, top = 20e-6;
+  ASSERT_EQ(st.size(), 1936u);  // 10 × 20 × 10 sites less the 64 inside the cube
+  double rhoMax = 0.0;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    const double expected = rho0 * std::exp(rho0 * g * (top - st.x[i].y()) / B);
+    ASSERT_NEAR(st.rho[i] / expected, 1.0, 1e-12) << "particle " << i << " at y = " << st.x[i].y();
+    rhoMax = std::max(rhoMax, double(st.rho[i]));
+  }
+  EXPECT_NEAR(rhoMax / rho0, std::exp(rho0 * g * 19.5e-6 / B), 1e-12);
+  // "uniform" (the default): ρ0 everywhere.
+  json doc = json::parse(std::ifstream(file));
+  doc["fluid"]["initial_density"] = "uniform";
+  const demsph::run::CoupledScene flat =
+      demsph::run::buildCoupledScene(parseCase(doc, file.string(), file.parent_path()));
+  for (std::size_t i = 0; i < flat.fluid.initial.size(); ++i) ASSERT_EQ(flat.fluid.initial.rho[i], rho0);
+}
+
+TEST(CoupledCaseErrors, HydrostaticInitialDensityNeedsGravityAlongOneClosedAxis) {
+  json doc = json::parse(std::ifstream(sourcePath("data/cases/paper/buoyancy_cube.json")));
+  json bad = doc;
+  bad["gravity"] = {0.0, 0.0, 0.0};
+  expectError(bad, {"/fluid/initial_density", "needs gravity along exactly one axis", "/gravity is [0, 0, 0]"});
+  bad = doc;
+  bad["gravity"] = {1.0, -1e7, 0.0};
+  expectError(bad, {"/fluid/initial_density", "exactly one axis"});
+  bad = doc;
+  bad["gravity"] = {-1e7, 0.0, 0.0};
+  expectError(bad, {"/fluid/initial_density", "the gravity axis x closed", "periodic along it"});
+  bad = doc;
+  bad["fluid"]["initial_density"] = "settled";
+  expectError(bad, {"/fluid/initial_density", "expected one of \"uniform\", \"hydrostatic\"", "\"settled\""});
 }
 
 }  // namespace
