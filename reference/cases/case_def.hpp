@@ -245,6 +245,16 @@ using InitialVelocity = std::variant<UniformVelocity, ShearWaveVelocity, LinearS
 /// −g; gravity along one axis only); mass stays ρ0 l³ per particle.
 enum class InitialDensity { Uniform, Hydrostatic };
 
+/// A wall of boundary particles (`fluid.walls[]`, the `boundary_particles` walls of LIGGGHTS and Morris et
+/// al. 1997): SPH particles of the fluid on the lattice of `region` (lo + (i + ½) l, as the fluid's), moving
+/// at the constant `velocity`. They carry a density (continuity) and a pressure like the fluid and enter its
+/// pair sums; they are not accelerated. The pair forces on them are the wall's force (monitor `wall_force`).
+struct FluidWallDef {
+  std::string name;
+  BoxRegion region;
+  Vec3 velocity = Vec3::Zero();  ///< [m/s]
+};
+
 struct FluidDef {
   double density = 0.0;                 ///< reference density ρ0 [kg/m³]; also the initial density
   std::optional<double> viscosity;      ///< dynamic viscosity η [Pa s] (model viscosity "morris")
@@ -255,6 +265,7 @@ struct FluidDef {
   BoxRegion region;
   InitialVelocity initialVelocity = UniformVelocity{};  ///< default: at rest
   InitialDensity initialDensity = InitialDensity::Uniform;
+  std::vector<FluidWallDef> walls;  ///< boundary-particle walls (fluid cases only)
 
   double h() const { return hRatio * spacing; }  ///< smoothing length [m]
 };
@@ -299,6 +310,13 @@ struct VelocityProfileMonitor {
   Axis axis = 1;       ///< [-]
   Axis component = 0;  ///< [-]
   int bins = 10;       ///< [-]
+  std::optional<std::array<double, 2>> range;  ///< [lo, hi) along axis [m]; absent: the domain's extent
+
+  /// The lower edge and the bin width along the axis, given the domain's extent [lo, hi) [m].
+  std::array<double, 2> loAndWidth(double domainLo, double domainHi) const {
+    const double lo = range ? (*range)[0] : domainLo, hi = range ? (*range)[1] : domainHi;
+    return {lo, (hi - lo) / bins};
+  }
 };
 // DEM monitors: one body's vector quantity (three columns), named by the body's "name".
 struct BodyPositionMonitor {
@@ -321,13 +339,18 @@ struct BodyTorqueMonitor {
   static constexpr const char* kType = "body_torque";  ///< contact torque about the centroid, world [N m]
   std::string body;
 };
+/// The pair forces on the particles of a boundary-particle wall (fluid.walls, by name) [N].
+struct WallForceMonitor {
+  static constexpr const char* kType = "wall_force";
+  std::string wall;
+};
 struct ContactCountMonitor {
   static constexpr const char* kType = "contact_count";  ///< contacts of the last force evaluation [-]
 };
 using MonitorKind =
     std::variant<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor, MaxMachMonitor,
                  VelocityProfileMonitor, BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
-                 BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor>;
+                 BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor, WallForceMonitor>;
 
 /// An independent value a monitor's window mean is compared with (printed at the end of `run`, written to
 /// summary.json): one number per column, in the monitor's unit, and where it comes from.

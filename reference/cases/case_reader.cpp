@@ -523,9 +523,50 @@ InitialDensity parseInitialDensity(const JsonView& v, const Vec3& gravity, const
   return InitialDensity::Hydrostatic;
 }
 
+/// Two boxes share a volume (touching faces do not).
+bool boxesOverlap(const BoxRegion& a, const BoxRegion& b, double tol) {
+  for (Axis k = 0; k < 3; ++k)
+    if (a.hi[k] <= b.lo[k] + tol || b.hi[k] <= a.lo[k] + tol) return false;
+  return true;
+}
+
+std::vector<FluidWallDef> parseFluidWalls(const JsonView& v, const FluidDef& fluid, const DomainDef& domain) {
+  if (!v.json().is_array() || v.json().empty())
+    v.expected("a non-empty array of walls [{\"name\": ..., \"region\": {\"box\": ...}, \"velocity\": ...}]");
+  std::vector<FluidWallDef> walls;
+  const double tol = 1e-6 * fluid.spacing;
+  for (const JsonView& w : v.items()) {
+    w.checkObject({"name", "region", "velocity"});
+    FluidWallDef wall;
+    wall.name = w.at("name").asNonEmptyString();
+    for (const FluidWallDef& other : walls)
+      if (other.name == wall.name) w.at("name").fail("\"" + wall.name + "\" names an earlier wall too");
+    wall.region = parseRegion(w.at("region"));
+    wall.velocity = w.optionalVec3("velocity", Vec3::Zero());
+    const JsonView box = w.at("region").at("box");
+    for (Axis k = 0; k < 3; ++k) {
+      const double extent = domain.hi[k] - domain.lo[k];
+      if (wall.region.lo[k] < domain.lo[k] - 1e-9 * extent || wall.region.hi[k] > domain.hi[k] + 1e-9 * extent)
+        box.fail("the wall region " + describeBox(wall.region.lo, wall.region.hi) + " does not fit the domain " +
+                 describeBox(domain.lo, domain.hi) + " along " + kAxisNames[k]);
+      if (wall.region.hi[k] - wall.region.lo[k] < fluid.spacing * (1.0 - 1e-6))
+        box.fail(std::string("the wall region is thinner than one spacing along ") + kAxisNames[k] +
+                 ": it holds no particle");
+    }
+    if (boxesOverlap(wall.region, fluid.region, tol))
+      box.fail("the wall region " + describeBox(wall.region.lo, wall.region.hi) + " overlaps the fluid region " +
+               describeBox(fluid.region.lo, fluid.region.hi) + " (their particles would coincide)");
+    for (const FluidWallDef& other : walls)
+      if (boxesOverlap(wall.region, other.region, tol))
+        box.fail("the wall region overlaps the region of the wall \"" + other.name + "\"");
+    walls.push_back(std::move(wall));
+  }
+  return walls;
+}
+
 FluidDef parseFluid(const JsonView& v, const ModelDef& model, const DomainDef& domain, const Vec3& gravity) {
   v.checkObject({"density", "viscosity", "eos", "spacing", "h_ratio", "artificial_viscosity", "region",
-                 "initial_velocity", "initial_density"});
+                 "initial_velocity", "initial_density", "walls"});
   FluidDef fluid;
   fluid.density = v.requirePositive("density");
   const std::string_view viscosityModel = choiceName(model.viscosity);
@@ -558,6 +599,7 @@ FluidDef parseFluid(const JsonView& v, const ModelDef& model, const DomainDef& d
   fluid.region = parseRegion(v.at("region"));
   if (const auto iv = v.find("initial_velocity")) fluid.initialVelocity = parseInitialVelocity(*iv, domain);
   if (const auto id = v.find("initial_density")) fluid.initialDensity = parseInitialDensity(*id, gravity, domain);
+  if (const auto w = v.find("walls")) fluid.walls = parseFluidWalls(*w, fluid, domain);
   return fluid;
 }
 
@@ -565,6 +607,7 @@ FluidDef parseFluid(const JsonView& v, const ModelDef& model, const DomainDef& d
 struct MonitorContext {
   bool fluid = false;
   std::vector<std::string> bodyNames;
+  std::vector<std::string> wallNames;  ///< fluid.walls
 };
 
 template <class... Kinds>
@@ -596,7 +639,7 @@ MonitorDef parseMonitor(const std::string& name, const JsonView& v, const Monito
   // fluid and bodies) every type: each check below fails only when its side is absent.
   const bool bodies = !context.bodyNames.empty();
   const std::string fluidTypes = quotedTypes<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor,
-                                             MaxMachMonitor, VelocityProfileMonitor>();
+                                             MaxMachMonitor, VelocityProfileMonitor, WallForceMonitor>();
   const std::string demTypes =
       quotedTypes<KineticEnergyMonitor, BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
                   BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor>();
@@ -613,11 +656,33 @@ MonitorDef parseMonitor(const std::string& name, const JsonView& v, const Monito
     v.checkObject({"type", "window", "body", "reference"});
     monitor.kind = Kind{parseBodyName(v.at("body"), context)};
   };
-  if (type == VelocityProfileMonitor::kType) {
+  if (type == WallForceMonitor::kType) {
     needFluid();
-    v.checkObject({"type", "window", "axis", "component", "bins", "reference"});
-    monitor.kind = VelocityProfileMonitor{parseAxis(v.at("axis")), parseAxis(v.at("component")),
-                                          v.requireInt("bins", 1, 100000)};
+    v.checkObject({"type", "window", "wall", "reference"});
+    const JsonView wv = v.at("wall");
+    const std::string wall = wv.json().is_string() ? wv.asString() : std::string();
+    if (std::find(context.wallNames.begin(), context.wallNames.end(), wall) == context.wallNames.end()) {
+      std::string names;
+      for (const std::string& n : context.wallNames) names += (names.empty() ? "\"" : ", \"") + n + "\"";
+      wv.expected(context.wallNames.empty() ? std::string("the name of a wall, but the fluid has no \"walls\"")
+                                            : "the name of a wall of fluid.walls, one of " + names);
+    }
+    monitor.kind = WallForceMonitor{wall};
+  } else if (type == VelocityProfileMonitor::kType) {
+    needFluid();
+    v.checkObject({"type", "window", "axis", "component", "bins", "range", "reference"});
+    VelocityProfileMonitor profile;
+    profile.axis = parseAxis(v.at("axis"));
+    profile.component = parseAxis(v.at("component"));
+    profile.bins = v.requireInt("bins", 1, 100000);
+    if (const auto r = v.find("range")) {
+      const std::vector<JsonView> ends = r->json().is_array() ? r->items() : std::vector<JsonView>{};
+      if (ends.size() != 2) r->expected("[lo, hi] along the axis [m]");
+      const double lo = ends[0].asDouble(), hi = ends[1].asDouble();
+      if (!(hi > lo)) r->expected("[lo, hi] with hi > lo [m]");
+      profile.range = std::array<double, 2>{lo, hi};
+    }
+    monitor.kind = profile;
   } else if (type == BodyPositionMonitor::kType) {
     bodyMonitor(std::type_identity<BodyPositionMonitor>{});
   } else if (type == BodyVelocityMonitor::kType) {
@@ -830,6 +895,10 @@ CaseDef parseCase(const nlohmann::json& document, const std::string& fileName, c
   }
   if (fluidView) {
     def.fluid = parseFluid(*fluidView, def.model, *def.domain, def.gravity);
+    if (!def.fluid->walls.empty() && !def.bodies.empty()) {
+      fluidView->at("walls").fail("boundary-particle walls are for fluid cases; a case with bodies couples "
+                                  "the fluid to them through model.wall_coupling (make the walls bodies)");
+    }
     checkFluidFitsDomain(*def.fluid, *def.domain, def.model, *fluidView, *root.find("domain"));
   }
   if (const auto mon = root.find("monitors")) {
@@ -841,6 +910,8 @@ CaseDef parseCase(const nlohmann::json& document, const std::string& fileName, c
     MonitorContext context;
     context.fluid = def.fluid.has_value();
     for (const BodyDef& b : def.bodies) context.bodyNames.push_back(b.name);
+    if (def.fluid)
+      for (const FluidWallDef& w : def.fluid->walls) context.wallNames.push_back(w.name);
     def.monitors = parseMonitors(*mon, context);
   }
   return def;
@@ -854,7 +925,8 @@ std::vector<std::string> monitorColumns(const MonitorDef& monitor) {
                       std::is_same_v<Kind, BodyPositionMonitor> ||
                       std::is_same_v<Kind, BodyVelocityMonitor> ||
                       std::is_same_v<Kind, BodyAngularVelocityMonitor> ||
-                      std::is_same_v<Kind, BodyForceMonitor> || std::is_same_v<Kind, BodyTorqueMonitor>) {
+                      std::is_same_v<Kind, BodyForceMonitor> || std::is_same_v<Kind, BodyTorqueMonitor> ||
+                      std::is_same_v<Kind, WallForceMonitor>) {
           return {n + "_x", n + "_y", n + "_z"};
         } else if constexpr (std::is_same_v<Kind, DensityRangeMonitor>) {
           return {n + "_min", n + "_max"};

@@ -25,6 +25,7 @@ const char* unitOf(const cases::MonitorKind& kind) {
         if constexpr (std::is_same_v<Kind, cases::BodyForceMonitor>) return "N";
         if constexpr (std::is_same_v<Kind, cases::BodyTorqueMonitor>) return "N m";
         if constexpr (std::is_same_v<Kind, cases::ContactCountMonitor>) return "-";
+        if constexpr (std::is_same_v<Kind, cases::WallForceMonitor>) return "N";
       },
       kind);
 }
@@ -73,7 +74,20 @@ MonitorSet::MonitorSet(std::vector<cases::MonitorDef> monitors, const sph::Domai
     : MonitorSeries(std::move(monitors)),
       domain_(domain),
       soundSpeed_(soundSpeed),
-      warnedEmpty_(monitors_.size()) {}
+      warnedEmpty_(monitors_.size()),
+      wallOf_(monitors_.size(), kNoWall) {}
+
+void MonitorSet::setWalls(std::size_t fluidCount, std::vector<FluidWallRange> walls) {
+  fluidCount_ = fluidCount;
+  walls_ = std::move(walls);
+  for (std::size_t i = 0; i < monitors_.size(); ++i) {
+    if (const auto* w = std::get_if<cases::WallForceMonitor>(&monitors_[i].kind)) {
+      const auto it = std::find_if(walls_.begin(), walls_.end(), [&](const FluidWallRange& r) { return r.name == w->wall; });
+      if (it == walls_.end()) throw std::invalid_argument("monitor \"" + monitors_[i].name + "\": no wall \"" + w->wall + "\"");
+      wallOf_[i] = static_cast<std::size_t>(it - walls_.begin());
+    }
+  }
+}
 
 DemMonitorSet::DemMonitorSet(std::vector<cases::MonitorDef> monitors, const std::vector<BodyGroup>& groups)
     : MonitorSeries(std::move(monitors)), members_(monitors_.size()) {

@@ -58,27 +58,45 @@ class MonitorSeries {
   std::vector<double> values_;  ///< samples × columns, row-major
 };
 
-/// The monitors of a fluid run.
+/// The particles of one boundary-particle wall (fluid.walls) in the solver's state: [first, first + count).
+struct FluidWallRange {
+  std::string name;
+  std::size_t first = 0, count = 0;
+};
+
+/// The monitors of a fluid run. The fluid monitors (kinetic_energy, total_momentum, density_range, max_mach,
+/// velocity_profile) see the fluid particles only, [0, fluidCount); wall_force sums m a over a wall's
+/// particles, a the pair accelerations the solver reports for its boundary particles.
 class MonitorSet : public MonitorSeries {
  public:
   /// `soundSpeed` c [m/s] (for max_mach).
   MonitorSet(std::vector<cases::MonitorDef> monitors, const sph::Domain& domain, double soundSpeed);
 
-  /// Evaluate every monitor on `state` at time t [s] and record the sample.
+  /// The state holds `fluidCount` fluid particles followed by the walls' (default: all particles are fluid).
+  /// std::invalid_argument if a wall_force monitor names a wall not in `walls`.
+  void setWalls(std::size_t fluidCount, std::vector<FluidWallRange> walls);
+
+  /// Evaluate every monitor on `state` at time t [s] and record the sample. `boundaryAccel`: the pair
+  /// accelerations of the boundary particles, index i − (first boundary particle) (FluidSolver).
   template <class Real>
-  void sample(double t, const sph::FluidState<Real>& state);
+  void sample(double t, const sph::FluidState<Real>& state, std::span<const sph::Vec3T<Real>> boundaryAccel = {});
 
   /// Bins of velocity profiles that were empty in some sample (their mean is written 0): one message each.
   const std::vector<std::string>& emptyBinMessages() const { return emptyBins_; }
 
  private:
   template <class Real>
-  void evaluate(const cases::MonitorDef& m, const sph::FluidState<Real>& s, double* out);
+  void evaluate(const cases::MonitorDef& m, const sph::FluidState<Real>& s, std::span<const sph::Vec3T<Real>> ba,
+                double* out);
 
+  static constexpr std::size_t kNoWall = std::size_t(-1);
   sph::Domain domain_;
   double soundSpeed_;
+  std::size_t fluidCount_ = std::size_t(-1);  ///< all particles unless setWalls
+  std::vector<FluidWallRange> walls_;
   std::vector<std::string> emptyBins_;
   std::vector<bool> warnedEmpty_;
+  std::vector<std::size_t> wallOf_;  ///< per monitor: index into walls_ (wall_force) or kNoWall
   std::vector<double> binSum_;
   std::vector<std::size_t> binCount_;
 };
@@ -141,42 +159,55 @@ class CoupledMonitorSet : public MonitorSeries {
 };
 
 template <class Real>
-void MonitorSet::sample(double t, const sph::FluidState<Real>& state) {
+void MonitorSet::sample(double t, const sph::FluidState<Real>& state, std::span<const sph::Vec3T<Real>> boundaryAccel) {
   double* row = newRow(t);
-  for (std::size_t i = 0; i < monitors_.size(); ++i) evaluate(monitors_[i], state, row + offsets_[i]);
+  for (std::size_t i = 0; i < monitors_.size(); ++i)
+    evaluate(monitors_[i], state, boundaryAccel, row + offsets_[i]);
 }
 
 template <class Real>
-void MonitorSet::evaluate(const cases::MonitorDef& m, const sph::FluidState<Real>& s, double* out) {
+void MonitorSet::evaluate(const cases::MonitorDef& m, const sph::FluidState<Real>& s,
+                          std::span<const sph::Vec3T<Real>> ba, double* out) {
   const double mass = double(s.mass);
+  const std::size_t nf = std::min(fluidCount_, s.size());  // the fluid particles come first
   std::visit(
       [&]<class Kind>(const Kind& kind) {
         if constexpr (std::is_same_v<Kind, cases::KineticEnergyMonitor>) {
           double e = 0.0;
-          for (const auto& v : s.v) e += 0.5 * mass * double(v.squaredNorm());
+          for (std::size_t i = 0; i < nf; ++i) e += 0.5 * mass * double(s.v[i].squaredNorm());
           out[0] = e;
         } else if constexpr (std::is_same_v<Kind, cases::TotalMomentumMonitor>) {
           double p[3] = {0.0, 0.0, 0.0};
-          for (const auto& v : s.v)
-            for (int k = 0; k < 3; ++k) p[k] += mass * double(v[k]);
+          for (std::size_t i = 0; i < nf; ++i)
+            for (int k = 0; k < 3; ++k) p[k] += mass * double(s.v[i][k]);
           for (int k = 0; k < 3; ++k) out[k] = p[k];
         } else if constexpr (std::is_same_v<Kind, cases::DensityRangeMonitor>) {
-          double lo = s.rho.empty() ? 0.0 : double(s.rho[0]), hi = lo;
-          for (Real r : s.rho) {
-            lo = std::min(lo, double(r));
-            hi = std::max(hi, double(r));
+          double lo = nf == 0 ? 0.0 : double(s.rho[0]), hi = lo;
+          for (std::size_t i = 0; i < nf; ++i) {
+            lo = std::min(lo, double(s.rho[i]));
+            hi = std::max(hi, double(s.rho[i]));
           }
           out[0] = lo;
           out[1] = hi;
         } else if constexpr (std::is_same_v<Kind, cases::MaxMachMonitor>) {
-          out[0] = maxSpeed(s) / soundSpeed_;
+          double vmax = 0.0;
+          for (std::size_t i = 0; i < nf; ++i) vmax = std::max(vmax, double(s.v[i].norm()));
+          out[0] = vmax / soundSpeed_;
+        } else if constexpr (std::is_same_v<Kind, cases::WallForceMonitor>) {
+          const FluidWallRange& w = walls_.at(wallOf_[static_cast<std::size_t>(&m - monitors_.data())]);
+          double f[3] = {0.0, 0.0, 0.0};
+          const std::size_t first = w.first - nf;  // boundary particles are indexed from the first one
+          if (first + w.count > ba.size())
+            throw std::logic_error("monitor \"" + m.name + "\": the solver reported no forces for wall \"" + w.name + "\"");
+          for (std::size_t i = first; i < first + w.count; ++i)
+            for (int k = 0; k < 3; ++k) f[k] += mass * double(ba[i][k]);
+          for (int k = 0; k < 3; ++k) out[k] = f[k];
         } else if constexpr (std::is_same_v<Kind, cases::VelocityProfileMonitor>) {
           const auto bins = static_cast<std::size_t>(kind.bins);
-          const double lo = domain_.lo[kind.axis];
-          const double width = (domain_.hi[kind.axis] - lo) / kind.bins;
+          const auto [lo, width] = kind.loAndWidth(domain_.lo[kind.axis], domain_.hi[kind.axis]);
           binSum_.assign(bins, 0.0);
           binCount_.assign(bins, 0);
-          for (std::size_t i = 0; i < s.size(); ++i) {
+          for (std::size_t i = 0; i < nf; ++i) {
             // Particles beyond an open boundary count in the edge bin.
             const long b = std::clamp(static_cast<long>(std::floor((double(s.x[i][kind.axis]) - lo) / width)), 0L,
                                       static_cast<long>(bins) - 1);

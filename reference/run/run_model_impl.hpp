@@ -56,7 +56,7 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
   Progress progress(log, options.quiet, options.progressAfter, scene.time.end);
 
   Solver solver(scene.params, viscosityParams(std::type_identity<Viscosity>{}, scene.fluid), scene.domain,
-                castState<Real>(scene.initial));
+                castState<Real>(scene.initial), scene.fluidCount);
   const auto& state = solver.state();
   const double c = solver.soundSpeed();
   const double rho0 = scene.fluid.density;
@@ -64,6 +64,8 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
   checkTimeStep(scene, limits, log);
 
   MonitorSet monitors(scene.monitors, scene.domain, c);
+  monitors.setWalls(scene.fluidCount, scene.walls);
+  const auto wallAccel = [&] { return std::span<const sph::Vec3T<Real>>(solver.boundaryAccelerations()); };
   RunOutput output(options.outDir, monitors.columns(), scene.output.vtk);
 
   RunResult result;
@@ -73,7 +75,7 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
   summary.eos = kernels::nameOf<Eos>();
   summary.viscosity = kernels::nameOf<Viscosity>();
   summary.scalar = kernels::nameOf<Real>();
-  summary.fluidParticles = state.size();
+  summary.fluidParticles = scene.fluidCount;  // the walls' particles not counted
   summary.bodies = 0;
 
   const double end = scene.time.end;
@@ -85,7 +87,7 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
   MachWatch mach(c, log);
   auto checkMach = [&] { mach.check(maxSpeed(state), t, steps); };
   checkMach();
-  monitors.sample(0.0, state);
+  monitors.sample(0.0, state, wallAccel());
   output.write(0.0, state, monitors.last());
 
   std::size_t nextOutput = 1;
@@ -113,7 +115,7 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
     t = tNew;
     ++steps;
     checkMach();
-    monitors.sample(t, state);
+    monitors.sample(t, state, wallAccel());
     if (lands) {
       output.write(t, state, monitors.last());
       tOut = outputTime(++nextOutput);

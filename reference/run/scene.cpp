@@ -77,9 +77,10 @@ void checkProfileBins(const cases::CaseDef& def, const FluidScene& scene) {
     const auto* profile = std::get_if<cases::VelocityProfileMonitor>(&m.kind);
     if (!profile) continue;
     const int axis = profile->axis;
-    const double lo = scene.domain.lo[axis], width = (scene.domain.hi[axis] - lo) / profile->bins;
+    const auto [lo, width] = profile->loAndWidth(scene.domain.lo[axis], scene.domain.hi[axis]);
     std::vector<std::size_t> count(static_cast<std::size_t>(profile->bins), 0);
-    for (const auto& p : scene.initial.x) {
+    for (std::size_t i = 0; i < scene.fluidCount; ++i) {  // the fluid's particles, not the walls'
+      const auto& p = scene.initial.x[i];
       const long b = std::clamp(static_cast<long>(std::floor((p[axis] - lo) / width)), 0L,
                                 static_cast<long>(profile->bins) - 1);
       ++count[static_cast<std::size_t>(b)];
@@ -117,13 +118,23 @@ FluidScene fluidPart(const cases::CaseDef& def) {
   scene.domain.hi = def.domain->hi;
   scene.domain.periodic = def.domain->periodic;
 
-  const std::vector<Eigen::Vector3d> x = latticePositions(f.region, f.spacing, scene.layers);
+  std::vector<Eigen::Vector3d> x = latticePositions(f.region, f.spacing, scene.layers);
+  scene.fluidCount = x.size();
+  for (const cases::FluidWallDef& w : f.walls) {
+    std::array<std::size_t, 3> wallLayers{};
+    const std::vector<Eigen::Vector3d> xw = latticePositions(w.region, f.spacing, wallLayers);
+    scene.walls.push_back(FluidWallRange{w.name, x.size(), xw.size()});
+    x.insert(x.end(), xw.begin(), xw.end());
+  }
   scene.initial.x = x;
   scene.initial.resize(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
     scene.initial.v[i] = initialVelocity(f.initialVelocity, x[i], scene.domain);
     scene.initial.rho[i] = f.density;
   }
+  for (std::size_t k = 0; k < f.walls.size(); ++k)
+    for (std::size_t i = scene.walls[k].first; i < scene.walls[k].first + scene.walls[k].count; ++i)
+      scene.initial.v[i] = f.walls[k].velocity;
   if (f.initialDensity == cases::InitialDensity::Hydrostatic) {
     // The reader checked: gravity along one axis k, not periodic. Depth below the region's upper face.
     int k = 0;
@@ -364,6 +375,7 @@ CoupledScene buildCoupledScene(const cases::CaseDef& def) {
   scene.removedParticles = st.size() - kept;
   st.x.resize(kept);
   st.resize(kept);
+  scene.fluid.fluidCount = kept;  // a coupled case has no boundary-particle walls (the reader refuses them)
   if (kept == 0) {
     throw CaseError(def.file + ": /fluid/region: every one of the " + std::to_string(scene.removedParticles) +
                     " lattice sites lies inside or within l/2 of a body: there is no fluid left");

@@ -28,6 +28,10 @@ struct FluidScene {
   sph::Domain domain;
   sph::FluidState<double> initial;    ///< positions, velocities, densities; index = (iz·ny + iy)·nx + ix
   std::array<std::size_t, 3> layers{};  ///< lattice layers along x, y, z [-]
+  /// The fluid particles are initial[0, fluidCount); the walls' (fluid.walls) follow, wall by wall, each on
+  /// the lattice of its region, moving at its velocity.
+  std::size_t fluidCount = 0;
+  std::vector<FluidWallRange> walls;
 };
 
 /// The lattice positions of the fluid region: lo + (i + ½) l along each axis, x fastest.

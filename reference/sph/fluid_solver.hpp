@@ -10,6 +10,11 @@
 // the cubic spline, Wendland C2, the quintic spline at h = 1.5 l); undamped sound grows by ~0.3 (ω dt)² per
 // step at any dt, and the viscosity keeps it bounded (verification/sph_physics/time_step_test.cpp).
 //
+// Boundary particles (the walls of LIGGGHTS and Morris et al. 1997; fluid.walls): particles [firstBoundary, n)
+// enter every pair sum and integrate their density like the fluid, but keep their velocity: after each rate
+// evaluation their pair accelerations (less gravity) are kept in boundaryAccelerations() and their a is set
+// to zero, so the step moves them at constant velocity with v_est = v (LIGGGHTS: fix setforce 0 0 0).
+//
 // Variants are template parameters: Kernel (kernels/smoothing), Eos (kernels/eos), Viscosity
 // (kernels/viscosity), Real (double or float). The pair terms are evaluated in one pass over the half pairs.
 //
@@ -71,9 +76,11 @@ class FluidSolver {
  public:
   using Vec = Vec3T<Real>;
 
+  /// Particles from `firstBoundary` on are boundary particles (default: none).
   FluidSolver(const FluidParams& params, const typename Viscosity::Params& viscosity, const Domain& domain,
-              FluidState<Real> initial)
+              FluidState<Real> initial, std::size_t firstBoundary = std::size_t(-1))
       : params_(params), visc_(viscosity), domain_(domain), state_(std::move(initial)) {
+    firstBoundary_ = std::min(firstBoundary, state_.x.size());
     state_.mass = Real(params_.mass());
     state_.resize(state_.x.size());
     for (auto& x : state_.x)
@@ -152,6 +159,12 @@ class FluidSolver {
     }
   }
 
+  /// The first boundary particle (= size(): none) [-].
+  std::size_t firstBoundary() const { return firstBoundary_; }
+  /// The pair accelerations of the boundary particles in the last rate evaluation (gravity excluded), index
+  /// i − firstBoundary() [m/s²]; m times their sum is the fluid's force on a wall.
+  const std::vector<Vec>& boundaryAccelerations() const { return boundaryAccel_; }
+
   /// Pair interactions evaluated in the last rate computation [-].
   std::size_t pairCount() const { return pairs_; }
 
@@ -177,7 +190,7 @@ class FluidSolver {
     const auto& s = state_;
     return sizeof(Vec) *
                (s.x.capacity() + s.v.capacity() + s.a.capacity() + vHalf_.capacity() + vEst_.capacity()) +
-           sizeof(Real) * (s.rho.capacity() + s.drho.capacity() + s.p.capacity() + rowColumns_.capacity() +
+           sizeof(Vec) * boundaryAccel_.capacity() + sizeof(Real) * (s.rho.capacity() + s.drho.capacity() + s.p.capacity() + rowColumns_.capacity() +
                            rhoCarry_.capacity()) +
            sizeof(Slot) * slots_.capacity() + sizeof(Rate) * rates_.capacity() +
            sizeof(std::uint32_t) * rowSlots_.capacity() + cells_.memoryBytes() + list_.memoryBytes();
@@ -202,6 +215,14 @@ class FluidSolver {
     else
       ratesReference(vel);
     external(state_, vel);
+    if (firstBoundary_ < n) {
+      const Vec g = params_.gravity.cast<Real>();
+      boundaryAccel_.resize(n - firstBoundary_);
+      for (std::size_t i = firstBoundary_; i < n; ++i) {
+        boundaryAccel_[i - firstBoundary_] = state_.a[i] - g;
+        state_.a[i] = Vec::Zero();
+      }
+    }
   }
 
   // The reference paths: the straightforward loop, one pair at a time through the visitor.
@@ -501,6 +522,8 @@ class FluidSolver {
   std::vector<Vec> vHalf_, vEst_;
   std::vector<Real> rhoCarry_;  ///< float only: the compensation of the density sums (addDensity) [kg/m³]
   std::size_t pairs_ = 0;
+  std::size_t firstBoundary_ = 0;  ///< set in the constructor
+  std::vector<Vec> boundaryAccel_;
 };
 
 }  // namespace demsph::sph
