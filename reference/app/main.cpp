@@ -1,6 +1,6 @@
-// demsph: the command-line tool. Verbs: inspect, run. Exit status: 0 success, 1 an error in the case or in
-// writing the output (message on stderr), 2 a usage error or a case file that does not exist, 3 a run the
-// watchdog stopped as unstable (its last good output is kept). No exception leaves main.
+// demsph: the command-line tool. Verbs: inspect, run, export liggghts. Exit status: 0 success, 1 an error in
+// the case or in writing the output (message on stderr), 2 a usage error or a case file that does not exist,
+// 3 a run the watchdog stopped as unstable (its last good output is kept). No exception leaves main.
 #include <charconv>
 #include <cmath>
 #include <exception>
@@ -14,6 +14,7 @@
 
 #include "cases/case_reader.hpp"
 #include "cases/inspect_report.hpp"
+#include "cases/liggghts_export.hpp"
 #include "io/number_format.hpp"
 #include "run/run_case.hpp"
 
@@ -47,6 +48,12 @@ constexpr std::string_view kUsage =
     "                      Progress goes to stderr once a run has taken SECONDS of wall time (default 2),\n"
     "                      at most once a second; --quiet silences it (warnings still show). Monitors\n"
     "                      with a \"reference\" value print their mean beside it on stdout at the end\n"
+    "  export liggghts CASE.json DIR\n"
+    "                      write DIR/in.liggghts, a LIGGGHTS 3.8 deck of a fluid case (no bodies; kernel\n"
+    "                      cubic_spline or wendland_c2, viscosity artificial_liggghts, a fixed time.dt;\n"
+    "                      each of fluid.walls an atom group at constant velocity, its force averaged into\n"
+    "                      wall_force_<wall>.txt); run it in DIR with 'liggghts -in in.liggghts'. A case\n"
+    "                      LIGGGHTS cannot represent is an error naming the key (docs/liggghts.md)\n"
     "\n"
     "Options:\n"
     "  -h, --help          print this help and exit\n"
@@ -174,6 +181,34 @@ int runVerb(const std::vector<std::string>& args) {
   return kOk;
 }
 
+/// `export liggghts CASE.json DIR`: DIR/in.liggghts, and how to run it on stdout.
+int exportVerb(const std::vector<std::string>& args) {
+  if (args.size() == 1 && (args[0] == "-h" || args[0] == "--help")) {
+    std::cout << kUsage;
+    return kOk;
+  }
+  if (args.empty()) return usageError("export needs a format: export liggghts CASE.json DIR");
+  if (args[0] != "liggghts") return usageError("export: unknown format '" + args[0] + "' (known: liggghts)");
+  if (args.size() != 3) return usageError("export liggghts takes a case file and a folder: export liggghts CASE.json DIR");
+  if (const auto bad = checkCaseFile(args[1])) return *bad;
+  if (args[2].empty()) return usageError("export liggghts: the folder name is empty");
+  const cases::CaseDef def = cases::readCase(args[1]);
+  const cases::LiggghtsDeck deck = cases::exportLiggghts(def);
+  const std::filesystem::path file = cases::writeLiggghtsDeck(deck, args[2]);
+  std::size_t atoms = 0;
+  for (const cases::LiggghtsGroup& g : deck.groups) atoms += g.atoms();
+  std::cout << "wrote " << file.string() << ": " << atoms << " atoms (" << deck.groups.size() << " type"
+            << (deck.groups.size() == 1 ? "" : "s") << "), " << deck.steps << " steps of " << deck.dt << " s\n"
+            << "run it serially:  cd " << args[2] << " && liggghts -in in.liggghts\n"
+            << "or under MPI:     cd " << args[2] << " && mpirun -np 4 liggghts -in in.liggghts\n";
+  if (!deck.files.empty()) {
+    std::cout << "it writes log.liggghts";
+    for (const std::string& f : deck.files) std::cout << ", " << f;
+    std::cout << " (formats in the deck's comments)\n";
+  }
+  return kOk;
+}
+
 int run(const std::vector<std::string>& args) {
   if (args.empty()) return usageError("no command given");
   const std::string& verb = args[0];
@@ -187,6 +222,7 @@ int run(const std::vector<std::string>& args) {
   }
   if (verb == "inspect") return inspect(std::vector<std::string>(args.begin() + 1, args.end()));
   if (verb == "run") return runVerb(std::vector<std::string>(args.begin() + 1, args.end()));
+  if (verb == "export") return exportVerb(std::vector<std::string>(args.begin() + 1, args.end()));
   return usageError("unknown command '" + verb + "'");
 }
 

@@ -48,9 +48,10 @@ TEST(ReadmeCommands, CommandOneInstallsBuildsAndRunsTheHeadline) {
   const auto readme = readLines(kSource + "/README.md");
   const std::string command1 = commandAfter(readme, "<!-- command-1 -->");
   ASSERT_FALSE(command1.empty()) << "README.md has no code block after <!-- command-1 -->";
-  // Every Debian package the build's find_package calls need (CMakeLists.txt) is installed by command 1.
+  // Every Debian package the build's find_package calls need (CMakeLists.txt) is installed by command 1, and
+  // LIGGGHTS, which the `liggghts` cross-check tests run (docs/liggghts.md).
   for (const char* pkg : {"g++", "cmake", "libeigen3-dev", "libboost-dev", "nlohmann-json3-dev", "libgtest-dev",
-                          "libbenchmark-dev"})
+                          "libbenchmark-dev", "liggghts"})
     EXPECT_NE(command1.find(std::string(" ") + pkg), std::string::npos) << "command 1 does not install " << pkg;
   // The headline: the paper's Couette flow, whose plate force the run prints beside η A V / s.
   EXPECT_NE(command1.find("demsph run data/cases/paper/couette_s10_l1.json --out "), std::string::npos);
