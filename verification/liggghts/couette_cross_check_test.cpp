@@ -1,6 +1,7 @@
-// The live cross-check (issue 6, docs/cross-check.md): data/cases/liggghts/couette_boundary_particles.json
-// exported to a LIGGGHTS deck, run by LIGGGHTS 3.8 and by demsph, the same numbers compared. Labels `liggghts`
-// and `paper` (about 45 s of CPU for LIGGGHTS, 25 s for demsph); skipped when `liggghts` is not on PATH.
+// The live cross-check (issue 6, docs/cross-check.md): the cases of data/cases/liggghts (Couette, Poiseuille
+// between boundary-particle walls) exported to LIGGGHTS decks, run by LIGGGHTS 3.8 and by demsph, the same
+// numbers compared. Labels `liggghts` and `paper` (per case about 45 s of CPU for LIGGGHTS, 25 s for demsph);
+// skipped when `liggghts` is not on PATH.
 //
 // Compared over the same window, the last 20 % of the run (the monitors' window; LIGGGHTS' averages of
 // deck.outputEvery steps whose end lies in it): the force on each wall within 2 % (issue 6), every bin of the
@@ -50,40 +51,59 @@ std::vector<double> profileAfter(const std::vector<std::vector<std::string>>& ro
   return out;
 }
 
+/// One case run by both codes: LIGGGHTS' output folder and deck, demsph's monitor means and final values.
+struct BothRuns {
+  fs::path liggghtsDir;
+  cases::LiggghtsDeck deck;
+  long long fromStep = 0;  ///< the last 20 % of the steps
+  std::map<std::string, std::vector<double>> mean, final;
+};
+
+BothRuns runBoth(const fs::path& liggghts, const std::string& caseName) {
+  const cases::CaseDef def = cases::readCase(verification::sourcePath("data/cases/liggghts/" + caseName + ".json"));
+  BothRuns both;
+  both.liggghtsDir = exportAndRun(liggghts, def, "cross_check_" + caseName, both.deck);
+  both.fromStep = both.deck.steps - both.deck.steps / 5;
+  const fs::path dir = verification::freshDir();
+  std::ostringstream log;
+  const run::RunResult r = run::runCase(def, run::RunOptions{dir, true, 2.0, &log});
+  EXPECT_FALSE(r.unstable) << r.summary.diagnostic;
+  for (const io::MonitorResult& m : r.summary.monitors) {
+    both.mean[m.name] = m.mean;
+    both.final[m.name] = m.final;
+  }
+  fs::remove_all(dir);
+  return both;
+}
+
+/// Each wall's force, x component, within `tolerance` relative; every profile bin within `binTolerance` m/s.
+void expectSameForcesAndProfile(const BothRuns& both, double tolerance, double binTolerance) {
+  for (const char* wall : {"lower", "upper"}) {
+    const double theirs = meanAfter(rows(both.liggghtsDir / (std::string("wall_force_") + wall + ".txt")), both.fromStep, 1);
+    const double mine = both.mean.at(std::string(wall) + "_force").at(0);
+    std::cout << wall << " wall force x: LIGGGHTS " << theirs << " N, demsph " << mine << " N\n";
+    EXPECT_NEAR(mine / theirs, 1.0, tolerance) << wall;
+  }
+  const std::vector<double> theirs =
+      profileAfter(rows(both.liggghtsDir / "velocity_profile_velocity_profile.txt"), both.fromStep);
+  const std::vector<double>& mine = both.mean.at("velocity_profile");
+  ASSERT_EQ(theirs.size(), mine.size());
+  for (std::size_t b = 0; b < mine.size(); ++b) {
+    std::cout << "bin " << b << ": LIGGGHTS " << theirs[b] << " m/s, demsph " << mine[b] << " m/s\n";
+    EXPECT_NEAR(mine[b], theirs[b], binTolerance) << "bin " << b;
+  }
+}
+
 TEST(LiggghtsCrossCheck, CouetteBetweenBoundaryParticleWallsGivesLiggghtsNumbers) {
   const fs::path liggghts = findLiggghts();
   if (liggghts.empty()) GTEST_SKIP() << "liggghts is not on PATH: the cross-check was not run";
-  const cases::CaseDef def =
-      cases::readCase(verification::sourcePath("data/cases/liggghts/couette_boundary_particles.json"));
-  cases::LiggghtsDeck deck;
-  const fs::path ldir = exportAndRun(liggghts, def, "cross_check_couette", deck);
-  ASSERT_EQ(deck.steps, 5000);
-  const long long from = deck.steps - deck.steps / 5;  // the last 20 %
-
-  const fs::path ddir = verification::freshDir();
-  std::ostringstream log;
-  const run::RunResult r = run::runCase(def, run::RunOptions{ddir, true, 2.0, &log});
-  ASSERT_FALSE(r.unstable) << r.summary.diagnostic;
-  std::map<std::string, std::vector<double>> ours, oursFinal;
-  for (const io::MonitorResult& m : r.summary.monitors) {
-    ours[m.name] = m.mean;
-    oursFinal[m.name] = m.final;
-  }
-
-  for (const char* wall : {"lower", "upper"}) {
-    const auto rows = demsph::rows(ldir / (std::string("wall_force_") + wall + ".txt"));
-    const double theirs = meanAfter(rows, from, 1);
-    const double mine = ours.at(std::string(wall) + "_force").at(0);
-    std::cout << wall << " wall force x: LIGGGHTS " << theirs << " N, demsph " << mine << " N\n";
-    EXPECT_NEAR(mine / theirs, 1.0, 0.02) << wall;
-  }
-  const std::vector<double> theirs = profileAfter(demsph::rows(ldir / "velocity_profile_velocity_profile.txt"), from);
-  const std::vector<double>& mine = ours.at("velocity_profile");
-  ASSERT_EQ(theirs.size(), mine.size());
-  for (std::size_t b = 0; b < mine.size(); ++b) EXPECT_NEAR(mine[b], theirs[b], 0.05) << "bin " << b;
+  const BothRuns both = runBoth(liggghts, "couette_boundary_particles");
+  ASSERT_EQ(both.deck.steps, 5000);
+  // Forces within 2 %, bins within 1 % of the 5 m/s wall speed (issue 6).
+  expectSameForcesAndProfile(both, 0.02, 0.05);
   // The fluid's density range at the end against LIGGGHTS' thermo columns c_rho_min, c_rho_max (5th and 6th)
   // of its last step, the line before "Loop time of".
-  const std::string llog = readFile(ldir / "log.liggghts");
+  const std::string llog = readFile(both.liggghtsDir / "log.liggghts");
   const std::size_t loop = llog.find("Loop time of");
   ASSERT_NE(loop, std::string::npos);
   const std::size_t lineStart = llog.rfind('\n', loop - 2) + 1;
@@ -92,10 +112,26 @@ TEST(LiggghtsCrossCheck, CouetteBetweenBoundaryParticleWallsGivesLiggghtsNumbers
   for (double x; last >> x;) thermo.push_back(x);
   ASSERT_GE(thermo.size(), 6u) << llog.substr(lineStart, loop - lineStart);
   ASSERT_EQ(thermo[0], 5000.0);
-  EXPECT_NEAR(oursFinal.at("density").at(0), thermo[4], 1.0);
-  EXPECT_NEAR(oursFinal.at("density").at(1), thermo[5], 1.0);
-  fs::remove_all(ddir);
-  fs::remove_all(ldir);
+  EXPECT_NEAR(both.final.at("density").at(0), thermo[4], 1.0);
+  EXPECT_NEAR(both.final.at("density").at(1), thermo[5], 1.0);
+  fs::remove_all(both.liggghtsDir);
+}
+
+// Poiseuille (the deck poiseuille.in, both walls fixed, g = 1.59292e7 m/s² on the fluid, α = 12): the
+// centreline bin (y = 5 µm) within 1 % of LIGGGHTS' (issue 6; measured 1e-4), every bin within 1 % of the
+// centreline speed (0.025 m/s) of LIGGGHTS' bin, the wall forces within 2 %; and each wall carries half the
+// fluid's weight, N m g / 2 = 1.62e-5 N (momentum balance of the steady flow; 2 %).
+TEST(LiggghtsCrossCheck, PoiseuilleBetweenFixedWallsGivesLiggghtsCentreline) {
+  const fs::path liggghts = findLiggghts();
+  if (liggghts.empty()) GTEST_SKIP() << "liggghts is not on PATH: the cross-check was not run";
+  const BothRuns both = runBoth(liggghts, "poiseuille_boundary_particles");
+  expectSameForcesAndProfile(both, 0.02, 0.025);
+  const std::vector<double> theirs = profileAfter(rows(both.liggghtsDir / "velocity_profile_velocity_profile.txt"), both.fromStep);
+  ASSERT_EQ(theirs.size(), 9u);
+  EXPECT_NEAR(both.mean.at("velocity_profile").at(4) / theirs[4], 1.0, 0.01);
+  const double halfWeight = 0.5 * 1800 * 1130e-18 * 1.59292e7;
+  EXPECT_NEAR(both.mean.at("lower_force").at(0) / halfWeight, 1.0, 0.02);
+  fs::remove_all(both.liggghtsDir);
 }
 
 }  // namespace
