@@ -7,24 +7,15 @@ target_link_libraries(liggghts_export_test PRIVATE demsph_cases demsph_run)
 demsph_add_test(liggghts_run_test SOURCES liggghts_run_test.cpp LABELS liggghts)
 target_link_libraries(liggghts_run_test PRIVATE demsph_cases)
 
-# The verb end to end (build/bin/demsph, through verification/cli/run_cli.cmake: exit code and a regular
-# expression on stderr): a Morris case is refused (exit 1, the key and the reason), a missing folder argument
-# is a usage error (exit 2).
-function(demsph_add_export_cli_test name)
-  cmake_parse_arguments(ARG "" "EXIT_CODE;STDERR_REGEX" "ARGS" ${ARGN})
-  string(REPLACE ";" "|" args "${ARG_ARGS}")
-  add_test(NAME ${name}
-           COMMAND ${CMAKE_COMMAND} -DDEMSPH=$<TARGET_FILE:demsph> "-DARGS=${args}" -DEXIT_CODE=${ARG_EXIT_CODE}
-                   "-DSTDOUT_REGEX=" "-DSTDERR_REGEX=${ARG_STDERR_REGEX}"
-                   -P ${PROJECT_SOURCE_DIR}/verification/cli/run_cli.cmake)
-  set_tests_properties(${name} PROPERTIES LABELS default TIMEOUT 30)
-endfunction()
-demsph_add_export_cli_test(cli_export_liggghts_refuses_morris
+# The verb end to end (demsph_add_cli_test of verification/cli: exit code and a regular expression on
+# stderr): a Morris case is refused (exit 1, the key and the reason), a missing folder argument is a usage
+# error (exit 2).
+demsph_add_cli_test(cli_export_liggghts_refuses_morris
                            ARGS export liggghts ${PROJECT_SOURCE_DIR}/data/cases/sph/shear_wave.json
                                 ${CMAKE_CURRENT_BINARY_DIR}/cli_export_morris
                            EXIT_CODE 1
                            STDERR_REGEX "shear_wave\\.json: /model/viscosity: \"morris\" is not representable in LIGGGHTS")
-demsph_add_export_cli_test(cli_export_liggghts_needs_a_folder
+demsph_add_cli_test(cli_export_liggghts_needs_a_folder
                            ARGS export liggghts ${PROJECT_SOURCE_DIR}/data/cases/sph/shear_wave.json
                            EXIT_CODE 2 STDERR_REGEX "export liggghts takes a case file and a folder")
 # The live cross-check (docs/cross-check.md): the shipped Couette case of data/cases/liggghts run by LIGGGHTS
