@@ -29,7 +29,8 @@ concept ContactDetector = requires(const geometry::ConvexPolyhedron& a, const ge
 };
 
 /// A normal force law (kernels/contact): stateless, Params mixed from the two bodies' materials, and the
-/// force magnitude Fn ≥ 0 [N] from the contact geometry and the approach rate ḋ [m/s] (positive while closing).
+/// normal force Fn [N] (positive: repulsive) from the contact geometry and the approach rate ḋ [m/s] (positive
+/// while closing). The paper's laws clip at Fn ≥ 0; hertz_liggghts, like LIGGGHTS, does not.
 /// contactTime(params, mass, radius, speed) estimates the duration of an impact, for the DEM time step.
 template <class L>
 concept NormalLaw = requires(const typename L::Params& p, const Material& m, const PairScale& s,

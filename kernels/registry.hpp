@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "kernels/contact/generalized_hertz.hpp"
+#include "kernels/contact/hertz_liggghts.hpp"
 #include "kernels/contact/linear_volume.hpp"
 #include "kernels/contact/smoothed_coulomb.hpp"
 #include "kernels/coupling/virtual_particle.hpp"
@@ -35,7 +36,7 @@ using SmoothingKernels = mp::mp_list<CubicSpline, QuinticSpline, WendlandC2>;
 using EquationsOfState = mp::mp_list<TaitEos, LinearEos>;
 using Viscosities = mp::mp_list<MorrisViscosity, ArtificialViscosityLiggghts>;
 using ContactDetectors = mp::mp_list<HalfspaceOverlap, BoundingSphere, SinglePlane>;
-using NormalLaws = mp::mp_list<GeneralizedHertz, LinearVolume>;
+using NormalLaws = mp::mp_list<GeneralizedHertz, LinearVolume, HertzLiggghts>;
 using FrictionLaws = mp::mp_list<SmoothedCoulomb, NoFriction>;
 using WallCouplings = mp::mp_list<VirtualParticleWall, WallIntegral>;
 

@@ -81,6 +81,15 @@ struct GeodesicSphereShape {
   int level = 1;          ///< subdivision level, 0 … 4 [-]
 };
 
+/// A true sphere: exact mass properties and, against another sphere, the exact lens contact
+/// (kernels/detectors/sphere_lens.hpp). Spheres meet only spheres (`run` refuses a sphere with a polyhedron
+/// and a sphere in a fluid); its picture (VTK output, `inspect`'s vertex counts) is the level-2
+/// geodesic_sphere of the same inradius.
+struct SphereShape {
+  static constexpr const char* kType = "sphere";
+  double radius = 1.0;  ///< [m]
+};
+
 /// The paper's random abrasive grain (geometry::shapes::randomGrain).
 struct RandomShape {
   static constexpr const char* kType = "random";
@@ -94,7 +103,7 @@ struct RandomShape {
 /// the reader replaces it by the shape object the file holds.
 using ShapeKind =
     std::variant<PlanesShape, HalfspacesShape, BoxShape, CubeShape, TetrahedronShape, OctahedronShape,
-                 IcosahedronShape, DodecahedronShape, GeodesicSphereShape, RandomShape>;
+                 IcosahedronShape, DodecahedronShape, GeodesicSphereShape, SphereShape, RandomShape>;
 
 /// JSON name of the "file" shape type (resolved while reading).
 inline constexpr const char* kFileShapeType = "file";
@@ -145,7 +154,8 @@ struct BodyDef {
   bool hasDensity = false;              ///< whether the file gave "density"
   Vec3 velocity = Vec3::Zero();         ///< initial velocity of the centroid, world [m/s] (free bodies)
   Vec3 angularVelocity = Vec3::Zero();  ///< initial angular velocity, world [rad/s] (free bodies)
-  /// Contact material: E [Pa] > 0, ν [-] in [0, 0.5), damping c [s/m] >= 0, friction μ [-] >= 0. Required by
+  /// Contact material: E [Pa] > 0, ν [-] in [0, 0.5), damping c [s/m] >= 0, restitution e [-] in (0, 1]
+  /// (hertz_liggghts only), friction μ [-] >= 0. Required by
   /// `run`; `inspect` reports the contact force only when both bodies of a pair have one.
   std::optional<kernels::Material> material;
   MotionDef motion = FreeMotion{};

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "geometry/shapes.hpp"
+#include "io/number_format.hpp"
 
 namespace demsph::cases {
 
@@ -75,6 +76,11 @@ DodecahedronShape parseKind(std::type_identity<DodecahedronShape>, const JsonVie
 GeodesicSphereShape parseKind(std::type_identity<GeodesicSphereShape>, const JsonView& v) {
   v.checkObject({"type", "description", "source", "inradius", "level"});
   return GeodesicSphereShape{v.requirePositive("inradius"), v.requireInt("level", 0, 4)};
+}
+
+SphereShape parseKind(std::type_identity<SphereShape>, const JsonView& v) {
+  v.checkObject({"type", "radius", "description", "source"});
+  return SphereShape{v.requirePositive("radius")};
 }
 
 RandomShape parseKind(std::type_identity<RandomShape>, const JsonView& v) {
@@ -143,8 +149,9 @@ double optionalNonNegative(const JsonView& v, std::string_view key, double fallb
 
 kernels::Material parseMaterial(const JsonView& v) {
   if (!v.json().is_object())
-    v.expected("a material object {\"E\": [Pa], \"nu\": [-], \"damping\": [s/m], \"friction\": [-]}");
-  v.checkObject({"E", "nu", "damping", "friction"});
+    v.expected("a material object {\"E\": [Pa], \"nu\": [-], \"damping\": [s/m], \"restitution\": [-], "
+               "\"friction\": [-]}");
+  v.checkObject({"E", "nu", "damping", "restitution", "friction"});
   kernels::Material m;
   m.E = v.requirePositive("E");
   const JsonView nu = v.at("nu");
@@ -152,6 +159,10 @@ kernels::Material parseMaterial(const JsonView& v) {
   if (!(m.nu >= 0.0 && m.nu < 0.5)) nu.expected("a Poisson's ratio in [0, 0.5)");
   m.damping = optionalNonNegative(v, "damping", 0.0, "a damping coefficient c >= 0 [s/m]");
   m.friction = optionalNonNegative(v, "friction", 0.0, "a friction coefficient >= 0");
+  if (const auto e = v.find("restitution")) {
+    m.restitution = e->asDouble();
+    if (!(m.restitution > 0.0 && m.restitution <= 1.0)) e->expected("a coefficient of restitution in (0, 1]");
+  }
   return m;
 }
 
@@ -797,6 +808,9 @@ ConvexPolyhedron build(const DodecahedronShape& s, const std::string&) {
 ConvexPolyhedron build(const GeodesicSphereShape& s, const std::string&) {
   return shapes::geodesicSphere(s.inradius, s.level);
 }
+ConvexPolyhedron build(const SphereShape& s, const std::string&) {
+  return shapes::geodesicSphere(s.radius, 2);  // the picture; the DEM uses the sphere itself
+}
 ConvexPolyhedron build(const RandomShape& s, const std::string&) {
   return shapes::randomGrain(shapes::RandomGrainParams{s.planes, s.seed, s.radius, s.minRatio});
 }
@@ -832,6 +846,11 @@ ShapeDef parseShape(const JsonView& v, const fs::path& baseDir, bool allowFile) 
   return shape;
 }
 
+std::optional<double> sphereRadius(const ShapeDef& shape) {
+  if (const auto* s = std::get_if<SphereShape>(&shape.kind)) return s->radius;
+  return std::nullopt;
+}
+
 const char* shapeTypeName(const ShapeDef& shape) {
   return std::visit([](const auto& kind) { return std::decay_t<decltype(kind)>::kType; }, shape.kind);
 }
@@ -854,6 +873,31 @@ geometry::ConvexPolyhedron buildShape(const ShapeDef& shape, const std::string& 
   }
 }
 
+namespace {
+
+/// The damping of the paper's laws (c) and LIGGGHTS' restitution (e) are different parameters: a material
+/// may not give the one the case's normal law ignores (a value no law reads would be silently dropped).
+void checkMaterialsFitLaw(const CaseDef& def, const std::map<std::string, std::string>& pathOf) {
+  const std::string law(choiceName(def.model.normalLaw));
+  const bool liggghts = law == kernels::HertzLiggghts::name;
+  for (const BodyDef& b : def.bodies) {
+    if (!b.material) continue;
+    const std::string at = def.file + ": " + pathOf.at(b.name) + "/material/";
+    if (liggghts && b.material->damping != 0.0) {
+      throw CaseError(at + "damping: the normal law \"" + law + "\" takes no damping c; it damps through " +
+                      "\"restitution\" e (LIGGGHTS' coefficient of restitution); found damping " +
+                      io::formatNumber(b.material->damping) + " s/m");
+    }
+    if (!liggghts && b.material->restitution != 1.0) {
+      throw CaseError(at + "restitution: only the normal law \"hertz_liggghts\" reads a restitution; \"" + law +
+                      "\" damps through \"damping\" c [s/m]; found restitution " +
+                      io::formatNumber(b.material->restitution));
+    }
+  }
+}
+
+}  // namespace
+
 CaseDef parseCase(const nlohmann::json& document, const std::string& fileName, const fs::path& baseDir) {
   const JsonView root(document, fileName);
   root.checkObject({"name", "description", "bodies", "model", "dem", "fluid", "domain", "gravity", "time",
@@ -875,6 +919,7 @@ CaseDef parseCase(const nlohmann::json& document, const std::string& fileName, c
   }
 
   if (const auto m = root.find("model")) def.model = parseModel(*m);
+  checkMaterialsFitLaw(def, firstPath);
   if (const auto d = root.find("dem")) def.dem = parseDem(*d);
   def.gravity = root.optionalVec3("gravity", Vec3::Zero());
   const auto fluidView = root.find("fluid");

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,5 +47,8 @@ const char* axisName(Axis axis);
 /// The polyhedron of `shape` in its own frame. A GeometryError (empty, unbounded, flat, ...) becomes a
 /// CaseError "<file>: <path of the shape>: body "<bodyName>": <geometry message>".
 geometry::ConvexPolyhedron buildShape(const ShapeDef& shape, const std::string& bodyName);
+
+/// The radius of a "sphere" shape [m]; nullopt for every polyhedral shape.
+std::optional<double> sphereRadius(const ShapeDef& shape);
 
 }  // namespace demsph::cases

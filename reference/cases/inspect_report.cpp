@@ -8,6 +8,7 @@
 #include "cases/case_reader.hpp"
 #include "geometry/mass_properties.hpp"
 #include "geometry/overlap.hpp"
+#include "kernels/detectors/sphere_lens.hpp"
 
 namespace demsph::cases {
 
@@ -45,6 +46,9 @@ struct BodyState {
   const BodyDef* def = nullptr;
   Vec3 centroid = Vec3::Zero();  ///< world [m]
   BodyVelocities velocities;
+  double radius = 0.0;       ///< bounding radius, or a sphere's radius [m]
+  double contactMass = 0.0;  ///< mass, infinite unless free (dem::DemBody::contactMass) [kg]
+  bool sphere = false;       ///< a true sphere
 
   Vec3 velocityAt(const Vec3& point) const {
     return velocities.velocity + velocities.angularVelocity.cross(point - centroid);
@@ -56,18 +60,21 @@ struct NormalForce {
   double approachRate = 0.0;  ///< ḋ [m/s]
 };
 
-/// Fn of the model's normal law on the model's detector's contact geometry of two world-placed bodies, with
-/// ḋ = (v_A(Co) − v_B(Co))·n (the contact loop's formula, reference/dem/dem_solver.hpp).
+/// Fn of the model's normal law on the model's detector's contact geometry of two world-placed bodies (two
+/// spheres: their lens), with ḋ = (v_A(Co) − v_B(Co))·n (the contact loop's formula,
+/// reference/dem/dem_solver.hpp).
 NormalForce normalForce(const ModelDef& model, const geometry::ConvexPolyhedron& a,
                         const geometry::ConvexPolyhedron& b, const BodyState& sa, const BodyState& sb) {
   return std::visit(
       [&](auto detectorTag, auto lawTag) {
         using Detector = typename decltype(detectorTag)::type;
         using Law = typename decltype(lawTag)::type;
-        const kernels::ContactGeometry g = Detector::detect(a, b);
+        const kernels::ContactGeometry g = sa.sphere && sb.sphere
+                                               ? kernels::sphereLens(sa.centroid, sa.radius, sb.centroid, sb.radius)
+                                               : Detector::detect(a, b);
         if (!g.touching) return NormalForce{};
         const double rate = (sa.velocityAt(g.point) - sb.velocityAt(g.point)).dot(g.normal);
-        const kernels::PairScale scale{a.boundingRadius(), b.boundingRadius()};
+        const kernels::PairScale scale{sa.radius, sb.radius, sa.contactMass, sb.contactMass};
         const auto params = Law::mix(*sa.def->material, *sb.def->material, scale);
         return NormalForce{Law::force(params, g, rate), rate};
       },
@@ -90,11 +97,15 @@ nlohmann::ordered_json inspectReport(const CaseDef& def) {
     world.push_back(shape.transformed(pose));
     // Mass properties in the shape's own frame, then placed: keeps full relative precision for bodies far
     // from the world origin (a world-frame integration loses eps·|position|/size).
-    geometry::MassProperties mp = geometry::massProperties(shape, body.density);
+    const std::optional<double> sphere = sphereRadius(body.shape);
+    geometry::MassProperties mp = sphere ? geometry::sphereMassProperties(*sphere, body.density)
+                                         : geometry::massProperties(shape, body.density);
     const geometry::Mat3 r = body.orientation.normalized().toRotationMatrix();
     mp.centroid = pose.toWorld(mp.centroid);
     mp.inertia = (r * mp.inertia * r.transpose()).eval();
-    states.push_back(BodyState{&body, mp.centroid, initialVelocities(body)});
+    const bool free = std::holds_alternative<FreeMotion>(body.motion);
+    states.push_back(BodyState{&body, mp.centroid, initialVelocities(body), mp.boundingRadius,
+                               free ? mp.mass : INFINITY, sphere.has_value()});
     const std::string of = "body \"" + body.name + "\": ";
     Json b;
     b["name"] = body.name;
@@ -124,7 +135,14 @@ nlohmann::ordered_json inspectReport(const CaseDef& def) {
   Json contacts = Json::array();
   for (std::size_t i = 0; i < world.size(); ++i) {
     for (std::size_t j = i + 1; j < world.size(); ++j) {
-      const geometry::OverlapResult o = geometry::overlap(world[i], world[j]);
+      geometry::OverlapResult o;
+      if (states[i].sphere && states[j].sphere) {  // two true spheres: their lens
+        const kernels::ContactGeometry g =
+            kernels::sphereLens(states[i].centroid, states[i].radius, states[j].centroid, states[j].radius);
+        o = geometry::OverlapResult{g.touching, g.volume, g.point, g.normal, g.depth, false};
+      } else {
+        o = geometry::overlap(world[i], world[j]);
+      }
       if (!o.overlapping || !(o.volume > 0.0)) continue;
       const std::string of = "contact \"" + def.bodies[i].name + "\" and \"" + def.bodies[j].name + "\": ";
       Json c;

@@ -3,8 +3,9 @@
 //
 //   broad phase (bounding spheres in a cell grid, broad_phase.hpp)
 //   → Detector::detect(A, B): Vo, Co, n (A into B), d          (kernels/detectors)
+//     (two true spheres: their exact lens, kernels::sphereLens, whatever the detector)
 //   → ḋ = (v_A(Co) − v_B(Co))·n, positive while closing
-//   → Fn = NormalLaw::force(params, geometry, ḋ) ≥ 0          (kernels/contact)
+//   → Fn = NormalLaw::force(params, geometry, ḋ)              (kernels/contact; ≥ 0 but for hertz_liggghts)
 //   → F_t = Friction::force(params, Fn, v_t) on A, v_t the tangential part of v_A(Co) − v_B(Co)
 //   → on B: +Fn n − F_t, on A: −Fn n + F_t, both at Co, with the torques (Co − x)×F about each centroid.
 //
@@ -15,6 +16,7 @@
 // (a few flops; no per-pair state: the laws are history-free).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -26,15 +28,25 @@
 #include "geometry/convex_polyhedron.hpp"
 #include "kernels/concepts.hpp"
 #include "kernels/contact/smoothed_coulomb.hpp"
+#include "kernels/detectors/sphere_lens.hpp"
 
 namespace demsph::dem {
 
 /// One DEM body: its rigid-body state, its shape in its principal frame, its material.
+/// A true sphere (sphereRadius > 0) meets another true sphere through their exact lens; its `local`
+/// polyhedron is only its picture (VTK output); `run` (run/scene.cpp) lets spheres meet only spheres.
 struct DemBody {
   std::string name;
   RigidBody body;
   geometry::ConvexPolyhedron local;  ///< centroid at the origin, axes principal
   kernels::Material material;
+  double sphereRadius = 0.0;  ///< > 0: a true sphere of this radius [m]; 0: the polyhedron `local`
+
+  bool isSphere() const { return sphereRadius > 0.0; }
+  /// The radius of the body's bounding sphere about its centroid [m] (a sphere's own radius).
+  double radius() const { return isSphere() ? sphereRadius : local.boundingRadius(); }
+  /// Its mass as the laws see it: infinite for a body that forces do not move [kg].
+  double contactMass() const { return body.motion == Motion::Free ? body.mass : INFINITY; }
 };
 
 struct DemParams {
@@ -117,10 +129,10 @@ class DemSolver {
     double dt = std::numeric_limits<double>::infinity();
     for (const DemBody& a : bodies_) {
       if (a.body.motion != Motion::Free) continue;
-      const double r = 0.5 * a.local.boundingRadius(), m = 0.5 * a.body.mass;
+      const double r = 0.5 * a.radius(), m = 0.5 * a.body.mass;
       for (const DemBody& b : bodies_) {
         if (&b != &a && b.material.E == a.material.E && b.material.nu == a.material.nu) continue;
-        const typename Law::Params p = Law::mix(a.material, b.material, kernels::PairScale{r, r});
+        const typename Law::Params p = Law::mix(a.material, b.material, kernels::PairScale{r, r, m, m});
         dt = std::min(dt, Law::contactTime(p, m, r, speed) / kStepsPerContact);
       }
     }
@@ -147,24 +159,32 @@ class DemSolver {
   void updateWorldShapes() {
     for (std::size_t i = 0; i < bodies_.size(); ++i) {
       world_[i].assignTransformed(bodies_[i].local, bodies_[i].body.pose());
-      spheres_[i] = dem::BoundingSphere{bodies_[i].body.x, bodies_[i].local.boundingRadius(),
+      spheres_[i] = dem::BoundingSphere{bodies_[i].body.x, bodies_[i].radius(),
                                         bodies_[i].body.motion == Motion::Free};
     }
+  }
+
+  /// The contact geometry of a candidate pair (b met through its periodic image shifted by pair.shift).
+  kernels::ContactGeometry geometryOf(const CandidatePair& pair) {
+    const DemBody& A = bodies_[pair.a];
+    const DemBody& B = bodies_[pair.b];
+    if (A.isSphere() && B.isSphere())
+      return kernels::sphereLens(A.body.x, A.sphereRadius, B.body.x + pair.shift, B.sphereRadius);
+    const bool shifted = pair.shift.squaredNorm() > 0.0;
+    if (shifted) image_.assignTransformed(world_[pair.b], geometry::Pose{pair.shift, geometry::Quat::Identity()});
+    return Detector::detect(world_[pair.a], shifted ? image_ : world_[pair.b]);
   }
 
   void contact(const CandidatePair& pair) {
     DemBody& A = bodies_[pair.a];
     DemBody& B = bodies_[pair.b];
-    const bool shifted = pair.shift.squaredNorm() > 0.0;
-    if (shifted) image_.assignTransformed(world_[pair.b], geometry::Pose{pair.shift, geometry::Quat::Identity()});
-    const geometry::ConvexPolyhedron& wb = shifted ? image_ : world_[pair.b];
-    const kernels::ContactGeometry g = Detector::detect(world_[pair.a], wb);
+    const kernels::ContactGeometry g = geometryOf(pair);
     if (!g.touching) return;
     const Vec3 vA = A.body.v + omega_[pair.a].cross(g.point - A.body.x);
     const Vec3 vB = B.body.v + omega_[pair.b].cross(g.point - pair.shift - B.body.x);
     const Vec3 vrel = vA - vB;
     const double rate = vrel.dot(g.normal);
-    const kernels::PairScale scale{A.local.boundingRadius(), B.local.boundingRadius()};
+    const kernels::PairScale scale{A.radius(), B.radius(), A.contactMass(), B.contactMass()};
     const double Fn = Law::force(Law::mix(A.material, B.material, scale), g, rate);
     Vec3 Ft = Vec3::Zero();
     if constexpr (!std::is_same_v<Friction, kernels::NoFriction>) {

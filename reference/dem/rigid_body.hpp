@@ -128,6 +128,23 @@ inline RigidBody makeRigidBody(const geometry::ConvexPolyhedron& shapeInShapeFra
   return body;
 }
 
+/// A free true sphere at rest of `radius` [m] and uniform `density` [kg/m³] centred at `centre` [m]: the
+/// exact mass properties (geometry::sphereMassProperties), orientation `orientation` (which only turns its
+/// picture). Throws std::invalid_argument for a radius or density that is not positive and finite.
+inline RigidBody makeSphereBody(double radius, double density, const Vec3& centre,
+                                const Quat& orientation = Quat::Identity()) {
+  if (!(radius > 0.0) || !std::isfinite(radius) || !(density > 0.0) || !std::isfinite(density))
+    throw std::invalid_argument("makeSphereBody: radius and density must be positive and finite, got " +
+                                std::to_string(radius) + " m, " + std::to_string(density) + " kg/m^3");
+  const geometry::MassProperties mp = geometry::sphereMassProperties(radius, density);
+  RigidBody body;
+  body.mass = mp.mass;
+  body.inertia = mp.principalMoments;
+  body.x = centre;
+  body.q = orientation.normalized();
+  return body;
+}
+
 /// Exact rotation about body axis `axis` (0, 1, 2) over `tau` [s] of the free rotor: q ← q·AngleAxis(φ, e_i),
 /// Lb ← AngleAxis(−φ, e_i)·Lb with φ = τ Lb_i / I_i (nothing for I_i <= 0).
 inline void freeRotorAxisFlow(Quat& q, Vec3& Lb, const Vec3& inertia, int axis, double tau) {

@@ -1,6 +1,8 @@
 // Exact mass properties by tetrahedral decomposition; see mass_properties.hpp for the formulas.
 #include "geometry/mass_properties.hpp"
 
+#include <numbers>
+
 #include <Eigen/Eigenvalues>
 
 namespace demsph::geometry {
@@ -77,6 +79,18 @@ MassProperties massProperties(const ConvexPolyhedron& poly, double density) {
   m.principalAxes = eig.eigenvectors();
   for (const Vec3& v : poly.vertices()) m.boundingRadius = std::max(m.boundingRadius, (v - m.centroid).norm());
   return m;
+}
+
+MassProperties sphereMassProperties(double radius, double density) {
+  MassProperties mp;
+  mp.volume = 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+  mp.area = 4.0 * std::numbers::pi * radius * radius;
+  mp.mass = density * mp.volume;
+  const double i = 0.4 * mp.mass * radius * radius;
+  mp.inertia = i * Mat3::Identity();
+  mp.principalMoments = Vec3::Constant(i);
+  mp.boundingRadius = radius;
+  return mp;
 }
 
 }  // namespace demsph::geometry

@@ -24,6 +24,10 @@ struct MassProperties {
 /// Mass properties for a uniform `density` [kg/m³] (1 gives the geometric moments).
 MassProperties massProperties(const ConvexPolyhedron& poly, double density = 1.0);
 
+/// The exact mass properties of a solid sphere of `radius` [m] centred on the origin: V = 4/3 π R³,
+/// A = 4 π R², I = 2/5 m R² about every axis (principal axes: the frame's).
+MassProperties sphereMassProperties(double radius, double density = 1.0);
+
 /// Volume [m³] and volume centroid [m] only (the cheap part, used by the overlap).
 struct VolumeCentroid {
   double volume = 0.0;

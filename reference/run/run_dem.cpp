@@ -1,5 +1,5 @@
-// runDem for every combination of the DEM registries (kernels/registry.hpp): 3 detectors × 2 normal laws ×
-// 2 friction laws = 12. The dispatch in run_case.cpp visits every combination, so a registry member missing
+// runDem for every combination of the DEM registries (kernels/registry.hpp): 3 detectors × 3 normal laws ×
+// 2 friction laws = 18. The dispatch in run_case.cpp visits every combination, so a registry member missing
 // here is a link error; the static_assert says so at compile time first. Also the DEM time-step check.
 #include <limits>
 #include <sstream>
@@ -21,7 +21,7 @@ void checkDemTimeStep(const DemScene& scene, double limit, std::string_view law,
 namespace detail {
 namespace mp = boost::mp11;
 static_assert(mp::mp_size<kernels::ContactDetectors>::value == 3 &&
-                  mp::mp_size<kernels::NormalLaws>::value == 2 &&
+                  mp::mp_size<kernels::NormalLaws>::value == 3 &&
                   mp::mp_size<kernels::FrictionLaws>::value == 2,
               "a DEM registry changed: list its new member in DEMSPH_INSTANTIATE_RUN_DEM (run_dem.cpp)");
 }  // namespace detail
@@ -37,7 +37,8 @@ static_assert(mp::mp_size<kernels::ContactDetectors>::value == 3 &&
   DEMSPH_RUN_DEM_ONE(D, L, NoFriction)
 #define DEMSPH_RUN_DEM_LAW(D)                  \
   DEMSPH_RUN_DEM_FRICTION(D, GeneralizedHertz) \
-  DEMSPH_RUN_DEM_FRICTION(D, LinearVolume)
+  DEMSPH_RUN_DEM_FRICTION(D, LinearVolume)     \
+  DEMSPH_RUN_DEM_FRICTION(D, HertzLiggghts)
 #define DEMSPH_INSTANTIATE_RUN_DEM()   \
   DEMSPH_RUN_DEM_LAW(HalfspaceOverlap) \
   DEMSPH_RUN_DEM_LAW(BoundingSphere)   \

@@ -203,11 +203,18 @@ DemScene demPart(const cases::CaseDef& def) {
           "\"nu\" [-])");
     }
     const geometry::ConvexPolyhedron shape = cases::buildShape(d.shape, d.name);
+    const std::optional<double> sphereRadius = cases::sphereRadius(d.shape);
     dem::DemBody b;
     b.name = d.name;
     b.material = *d.material;
     try {
-      b.body = dem::makeRigidBody(shape, d.density, geometry::Pose{d.position, d.orientation}, &b.local);
+      if (sphereRadius) {  // a true sphere: its own mass properties; `shape` (centred) is its picture
+        b.body = dem::makeSphereBody(*sphereRadius, d.density, d.position, d.orientation);
+        b.local = shape;
+        b.sphereRadius = *sphereRadius;
+      } else {
+        b.body = dem::makeRigidBody(shape, d.density, geometry::Pose{d.position, d.orientation}, &b.local);
+      }
     } catch (const std::invalid_argument& e) {
       throw CaseError(at + ": body \"" + d.name + "\": " + e.what());
     }
@@ -249,6 +256,18 @@ DemScene demPart(const cases::CaseDef& def) {
     scene.groups.push_back(std::move(group));
   }
 
+  // The exact sphere contact is sphere–sphere only: a sphere never meets a polyhedron.
+  const auto sphere = std::find_if(def.bodies.begin(), def.bodies.end(),
+                                   [](const cases::BodyDef& d) { return cases::sphereRadius(d.shape).has_value(); });
+  const auto poly = std::find_if(def.bodies.begin(), def.bodies.end(),
+                                 [](const cases::BodyDef& d) { return !cases::sphereRadius(d.shape).has_value(); });
+  if (sphere != def.bodies.end() && poly != def.bodies.end()) {
+    throw CaseError(def.file + ": /bodies/" + std::to_string(poly - def.bodies.begin()) + "/shape: body \"" +
+                    poly->name + "\" is a polyhedron (\"" + cases::shapeTypeName(poly->shape) + "\") and body \"" +
+                    sphere->name + "\" a \"sphere\": demsph's sphere contact is exact between two spheres only; " +
+                    "make every body a sphere, or use \"geodesic_sphere\" polyhedra");
+  }
+
   // Minimum image: a body meets one image of each other body when every periodic length is at least the sum
   // of the two bounding diameters (broad_phase.hpp); twice that is required, for a margin.
   if (def.domain) {
@@ -259,7 +278,7 @@ DemScene demPart(const cases::CaseDef& def) {
           scene.bodies[j].body.motion != dem::Motion::Free)
         return;
       const double sum =
-          2.0 * (scene.bodies[i].local.boundingRadius() + scene.bodies[j].local.boundingRadius());
+          2.0 * (scene.bodies[i].radius() + scene.bodies[j].radius());
       if (sum > largest) {
         largest = sum;
         ia = i;
@@ -302,7 +321,7 @@ DemScene demPart(const cases::CaseDef& def) {
       const Eigen::Vector3d down = def.gravity / g;
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
       for (const dem::DemBody& b : scene.bodies) {
-        const double r = b.local.boundingRadius(), h = down.dot(b.body.x);
+        const double r = b.radius(), h = down.dot(b.body.x);
         lo = std::min(lo, h - r);
         hi = std::max(hi, h + r);
       }
@@ -346,6 +365,13 @@ CoupledScene buildCoupledScene(const cases::CaseDef& def) {
     throw CaseError(def.file + ": /model/viscosity: expected \"morris\" in a coupled case (the wall couplings " +
                     "take the fluid's dynamic viscosity η), found \"" +
                     std::string(cases::choiceName(def.model.viscosity)) + "\"");
+  }
+  for (std::size_t i = 0; i < def.bodies.size(); ++i) {
+    if (cases::sphereRadius(def.bodies[i].shape)) {
+      throw CaseError(def.file + ": /bodies/" + std::to_string(i) + "/shape: body \"" + def.bodies[i].name +
+                      "\" is a \"sphere\", which is DEM-only: the fluid couples to polyhedra (use " +
+                      "\"geodesic_sphere\")");
+    }
   }
   CoupledScene scene;
   scene.fluid = fluidPart(def);

@@ -61,7 +61,7 @@ struct DemScene {
 
 /// |v| + |ω| r_bounding of a body [m/s]: a bound on the speed of its surface points.
 inline double surfaceSpeed(const dem::DemBody& b) {
-  return b.body.v.norm() + b.body.omega().norm() * b.local.boundingRadius();
+  return b.body.v.norm() + b.body.omega().norm() * b.radius();
 }
 
 /// The scene of a coupled case (a fluid and bodies): the two parts, with the fluid particles inside or

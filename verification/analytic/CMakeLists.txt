@@ -3,3 +3,6 @@
 # the geometry library, and the numbers of method.md §5.
 demsph_add_test(analytic_test SOURCES analytic_test.cpp)
 target_link_libraries(analytic_test PRIVATE Boost::headers)
+# Head-on collision oracle (collision.hpp) against Hertz's closed form, the damped oscillator, quadrature.
+demsph_add_test(collision_test SOURCES collision_test.cpp)
+target_link_libraries(collision_test PRIVATE Boost::headers)

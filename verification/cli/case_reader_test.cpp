@@ -221,7 +221,7 @@ TEST(CaseErrors, UnknownShapeTypeListsTheTypes) {
       contains(badCase("unknown_shape_type.json"),
                "unknown_shape_type.json: /bodies/0/shape/type: expected a shape type, one of \"planes\", "
                "\"halfspaces\", \"box\", \"cube\", \"tetrahedron\", \"octahedron\", \"icosahedron\", "
-               "\"dodecahedron\", \"geodesic_sphere\", \"random\", \"file\", found \"sphere\""));
+               "\"dodecahedron\", \"geodesic_sphere\", \"sphere\", \"random\", \"file\", found \"ellipsoid\""));
 }
 
 TEST(CaseErrors, MissingRequiredKeyIsNamed) {

@@ -210,6 +210,32 @@ TEST(InspectTwoBoxes, NormalForceFollowsTheModelsLaw) {
   EXPECT_NEAR(c["normal_force"].get<double>(), expected, 1e-12 * expected);  // bounding radii: ~1e-15 round-off
 }
 
+TEST(InspectSpheres, TwoSpheresReportTheirExactMassAndLensAndHertz) {
+  // Equal spheres R = 1 m at D = 1.9 m: the lens π (4R + D)(2R − D)²/12 (the equal-sphere closed form), its
+  // middle at x = D/2, depth 0.1 m; mass ρ 4/3 π R³; hertz_liggghts without damping is Hertz,
+  // (4/3) E* sqrt(R* δ) δ with R* = R/2. Round-off only.
+  const nlohmann::json doc = nlohmann::json::parse(R"({"name": "spheres", "model": {"normal_law": "hertz_liggghts"},
+      "bodies": [
+      {"name": "a", "shape": {"type": "sphere", "radius": 1}, "density": 2, "material": {"E": 1e9, "nu": 0.25}},
+      {"name": "b", "shape": {"type": "sphere", "radius": 1}, "position": [1.9, 0, 0], "density": 2,
+       "material": {"E": 1e9, "nu": 0.25}}]})");
+  const Json report = inspectReport(parseCase(doc, "spheres.json", "."));
+  const double pi = std::numbers::pi, D = 1.9, d = 0.1;
+  EXPECT_NEAR(report["bodies"][0]["mass"].get<double>(), 2.0 * 4.0 / 3.0 * pi, 1e-14);
+  EXPECT_NEAR(report["bodies"][0]["principal_moments"][2].get<double>(), 0.4 * 2.0 * 4.0 / 3.0 * pi, 1e-14);
+  EXPECT_EQ(report["bodies"][1]["bounding_radius"].get<double>(), 1.0);
+  ASSERT_EQ(report["contacts"].size(), 1u);
+  const Json c = report["contacts"][0];
+  const double lens = pi * (4.0 + D) * (2.0 - D) * (2.0 - D) / 12.0;
+  EXPECT_NEAR(c["overlap_volume"].get<double>(), lens, 1e-13 * lens);
+  EXPECT_NEAR(c["depth"].get<double>(), d, 1e-14);
+  EXPECT_NEAR(c["overlap_centroid"][0].get<double>(), 0.5 * D, 1e-14);
+  EXPECT_EQ(c["normal"], (nlohmann::json{1.0, 0.0, 0.0}));
+  const double Estar = 1e9 / (2.0 * (1.0 - 0.25 * 0.25));
+  const double hertz = 4.0 / 3.0 * Estar * std::sqrt(0.5 * d) * d;
+  EXPECT_NEAR(c["normal_force"].get<double>(), hertz, 1e-12 * hertz);
+}
+
 TEST(InspectTwoBoxes, NormalForceIsNullWithAReasonWithoutAMaterial) {
   CaseDef def = twoBoxesWithMaterial(kernels::Material{1e9, 0.25, 0.0, 0.0});
   def.bodies[1].material.reset();
@@ -260,6 +286,10 @@ TEST(InspectAllShapes, EveryShapeTypeHasItsClosedFormVolume) {
   EXPECT_GT(volume("geodesic_sphere"), 4.0 / 3.0 * std::numbers::pi * r * r * r);
   EXPECT_LT(volume("geodesic_sphere"), 4.0 / 3.0 * std::numbers::pi * rb * rb * rb);
   EXPECT_EQ(geo["faces"], 320);  // 20 · 4²
+  // A true sphere: its own volume, not its picture's (the level-2 geodesic sphere above).
+  EXPECT_NEAR(volume("sphere"), 4.0 / 3.0 * std::numbers::pi * r * r * r, kShapeRelTol * 3.4e-17);
+  EXPECT_EQ(bodyNamed(report, "sphere")["bounding_radius"].get<double>(), r);
+  EXPECT_EQ(bodyNamed(report, "sphere")["faces"], 320);
   // Random grain: every plane is at least min_ratio · radius = 0.7 µm from the centre.
   const Json& grain = bodyNamed(report, "random");
   const double gr = grain["bounding_radius"].get<double>();

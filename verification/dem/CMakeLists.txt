@@ -31,3 +31,10 @@ target_link_libraries(dem_pile_test_slow PRIVATE demsph_dem)
 demsph_add_test(dem_incline_test SOURCES incline_test.cpp)
 target_include_directories(dem_incline_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(dem_incline_test PRIVATE demsph_dem)
+
+# True spheres (shape "sphere"): the lens against two caps, the mass properties against bracketing polyhedra,
+# and two-sphere collisions under hertz_liggghts and generalized_hertz against Hertz theory and the ODE oracle
+# of verification/analytic/collision.hpp (Boost.Odeint).
+demsph_add_test(dem_sphere_test SOURCES sphere_test.cpp)
+target_include_directories(dem_sphere_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
+target_link_libraries(dem_sphere_test PRIVATE demsph_dem Boost::headers)

@@ -150,7 +150,12 @@ TEST(DemCaseErrors, MaterialValuesOutOfRangeAreRejected) {
   doc["bodies"][0]["material"] = {{"E", 1e8}, {"nu", 0.3}, {"G", 1e7}};
   expectError(
       doc,
-      "/bodies/0/material/G: unknown key; allowed keys here are \"E\", \"nu\", \"damping\", \"friction\"");
+      "/bodies/0/material/G: unknown key; allowed keys here are \"E\", \"nu\", \"damping\", \"restitution\", "
+      "\"friction\"");
+  doc["bodies"][0]["material"] = {{"E", 1e8}, {"nu", 0.3}, {"restitution", 0}};
+  expectError(doc, "/bodies/0/material/restitution: expected a coefficient of restitution in (0, 1], found 0");
+  doc["bodies"][0]["material"] = {{"E", 1e8}, {"nu", 0.3}, {"restitution", 1.5}};
+  expectError(doc, "/bodies/0/material/restitution: expected a coefficient of restitution in (0, 1], found 1.5");
   doc["bodies"][0]["material"] = "glass";
   expectError(doc, "/bodies/0/material: expected a material object");
 }
@@ -195,7 +200,8 @@ TEST(DemCaseErrors, ModelAndDemSectionsAreChecked) {
               "\"single_plane\", found \"gjk\"");
   doc["model"] = {{"normal_law", "hooke"}};
   expectError(doc,
-              "/model/normal_law: expected one of \"generalized_hertz\", \"linear_volume\", found \"hooke\"");
+              "/model/normal_law: expected one of \"generalized_hertz\", \"linear_volume\", \"hertz_liggghts\", "
+              "found \"hooke\"");
   doc["model"] = {{"friction", "coulomb"}};
   expectError(doc, "/model/friction: expected one of \"smoothed_coulomb\", \"none\", found \"coulomb\"");
   doc = ballOnFloor();
@@ -207,6 +213,36 @@ TEST(DemCaseErrors, ModelAndDemSectionsAreChecked) {
   expectError(
       doc,
       "/dem/restitution: unknown key; allowed keys here are \"friction_regularization\", \"impact_speed\"");
+}
+
+TEST(DemCaseErrors, EachLawTakesOnlyItsOwnDamping) {
+  // The paper's laws damp through c, hertz_liggghts through e: a value the chosen law would not read is an
+  // error, not dropped.
+  json doc = ballOnFloor();
+  doc["bodies"][1]["material"]["restitution"] = 0.9;
+  expectError(doc,
+              "inline.json: /bodies/1/material/restitution: only the normal law \"hertz_liggghts\" reads a "
+              "restitution; \"generalized_hertz\" damps through \"damping\" c [s/m]; found restitution 0.9");
+  doc["model"] = {{"normal_law", "hertz_liggghts"}};
+  EXPECT_EQ(parseInline(doc).bodies[1].material->restitution, 0.9);
+  EXPECT_EQ(parseInline(doc).bodies[0].material->restitution, 1.0);  // the default: undamped
+  doc["bodies"][0]["material"]["damping"] = 0.2;
+  expectError(doc,
+              "inline.json: /bodies/0/material/damping: the normal law \"hertz_liggghts\" takes no damping c; it "
+              "damps through \"restitution\" e (LIGGGHTS' coefficient of restitution); found damping 0.2 s/m");
+}
+
+TEST(DemCaseFormat, ASphereIsReadWithItsRadius) {
+  json doc = ballOnFloor();
+  doc["bodies"][0]["shape"] = {{"type", "sphere"}, {"radius", 2e-3}};
+  const CaseDef def = parseInline(doc);
+  EXPECT_EQ(sphereRadius(def.bodies[0].shape), std::optional<double>(2e-3));
+  EXPECT_EQ(sphereRadius(def.bodies[1].shape), std::nullopt);
+  EXPECT_STREQ(shapeTypeName(def.bodies[0].shape), "sphere");
+  doc["bodies"][0]["shape"] = {{"type", "sphere"}, {"radius", -1}};
+  expectError(doc, "inline.json: /bodies/0/shape/radius: expected a positive finite number, found -1");
+  doc["bodies"][0]["shape"] = {{"type", "sphere"}, {"inradius", 1}};
+  expectError(doc, "/bodies/0/shape/inradius: unknown key");
 }
 
 TEST(DemCaseErrors, MonitorsMustFitTheCase) {

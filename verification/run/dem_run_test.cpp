@@ -1,4 +1,4 @@
-// `demsph run` on DEM cases (reference/run/run_dem_impl.hpp): the dispatch reaches every one of the 12
+// `demsph run` on DEM cases (reference/run/run_dem_impl.hpp): the dispatch reaches every one of the 18
 // instantiations; the bodies' VTK files read back (through mini_xml.hpp) as the bodies' world surfaces with
 // the rigid-body velocity field; the monitors follow free flight under gravity and prescribed motion exactly;
 // two balls collide across a periodic boundary and exchange their velocities; the run is deterministic; the
@@ -117,7 +117,7 @@ TEST(DemRunDispatch, EveryModelCombinationReachesItsOwnInstantiation) {
         fs::remove_all(dir);
         ++combinations;
       }
-  EXPECT_EQ(combinations, 3 * 2 * 2);
+  EXPECT_EQ(combinations, 3 * 3 * 2);
 }
 
 // ---- output files -----------------------------------------------------------------------------------------
@@ -476,6 +476,22 @@ TEST(DemRunRefuses, CasesTheDemCannotRun) {
   EXPECT_TRUE(
       contains(caseErrorOfRun(parseInline({{"name", "empty"}, {"time", {{"end", 1.0}}}})),
                "inline.json: /fluid: missing (`run` needs a fluid or bodies: there is nothing to run)"));
+  // A true sphere meets only spheres, and is DEM-only (the fluid couples to polyhedra).
+  json mixed = twoCubes();
+  mixed["bodies"][1]["shape"] = {{"type", "sphere"}, {"radius", 1e-3}};
+  EXPECT_TRUE(contains(caseErrorOfRun(parseInline(mixed)),
+                       "inline.json: /bodies/0/shape: body \"" + mixed["bodies"][0]["name"].get<std::string>() +
+                           "\" is a polyhedron (\"cube\") and body \"" +
+                           mixed["bodies"][1]["name"].get<std::string>() +
+                           "\" a \"sphere\": demsph's sphere contact is exact between two spheres only"))
+      << caseErrorOfRun(parseInline(mixed));
+  json wet = json::parse(readText(sourcePath("data/cases/sph/fluid_with_body.json")));
+  wet["bodies"][0]["shape"] = {{"type", "sphere"}, {"radius", 1e-6}};
+  wet["bodies"][0]["material"] = material();
+  EXPECT_TRUE(contains(caseErrorOfRun(parseInline(wet)),
+                       "inline.json: /bodies/0/shape: body \"" + wet["bodies"][0]["name"].get<std::string>() +
+                           "\" is a \"sphere\", which is DEM-only"))
+      << caseErrorOfRun(parseInline(wet));
   // With a dt, a case without free bodies runs (the prescribed body moves) and the limit is "none": null.
   json doc = twoCubes();
   doc["bodies"][0]["motion"] = {{"type", "prescribed"}, {"velocity", {1.0, 0.0, 0.0}}};
