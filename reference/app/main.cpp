@@ -1,6 +1,7 @@
 // demsph: the command-line tool. Verbs: inspect, run, export liggghts. Exit status: 0 success, 1 an error in
 // the case or in writing the output (message on stderr), 2 a usage error or a case file that does not exist,
 // 3 a run the watchdog stopped as unstable (its last good output is kept). No exception leaves main.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <exception>
@@ -196,9 +197,13 @@ int exportVerb(const std::vector<std::string>& args) {
   const cases::LiggghtsDeck deck = cases::exportLiggghts(def);
   const std::filesystem::path file = cases::writeLiggghtsDeck(deck, args[2]);
   std::size_t atoms = 0;
-  for (const cases::LiggghtsGroup& g : deck.groups) atoms += g.atoms();
-  std::cout << "wrote " << file.string() << ": " << atoms << " atoms (" << deck.groups.size() << " type"
-            << (deck.groups.size() == 1 ? "" : "s") << "), " << deck.steps << " steps of " << deck.dt << " s\n"
+  int types = 0;
+  for (const cases::LiggghtsGroup& g : deck.groups) {
+    atoms += g.atoms();
+    types = std::max(types, g.type);
+  }
+  std::cout << "wrote " << file.string() << ": " << atoms << " atoms (" << types << " type"
+            << (types == 1 ? "" : "s") << "), " << deck.steps << " steps of " << deck.dt << " s\n"
             << "run it serially:  cd " << args[2] << " && liggghts -in in.liggghts\n"
             << "or under MPI:     cd " << args[2] << " && mpirun -np 4 liggghts -in in.liggghts\n";
   if (!deck.files.empty()) {

@@ -71,8 +71,9 @@ ArtificialViscosityDef artificialViscosity(const CaseDef& def, const FluidDef& f
 void checkRepresentable(const CaseDef& def) {
   if (!def.bodies.empty()) {
     refuse(def, "/bodies",
-           "a case with bodies is not representable in LIGGGHTS: LIGGGHTS has no convex polyhedra (its "
-           "particles are spheres and multispheres) and no SPH-polyhedron coupling; export a fluid-only case");
+           "a case with a fluid and bodies is not representable in LIGGGHTS: LIGGGHTS has no convex polyhedra "
+           "(its particles are spheres and multispheres) and no SPH-body coupling; export a fluid-only case "
+           "or a case of \"sphere\" bodies without a fluid");
   }
   if (!def.fluid || !def.domain || !def.time) {
     refuse(def, "(root)", "the LIGGGHTS export needs a fluid case (\"fluid\", \"domain\" and \"time\")");
@@ -371,9 +372,235 @@ void writeRun(std::ostream& o, const DeckInputs& in, const LiggghtsDeck& deck) {
   o << '\n';
 }
 
+// ---- a DEM case of true spheres ---------------------------------------------------------------------------
+
+/// The LIGGGHTS atom type of each body: one per distinct contact material (E, ν, e), 1-based.
+struct SphereTypes {
+  std::vector<int> typeOf;                 ///< per body
+  std::vector<kernels::Material> materials;  ///< per type
+};
+
+SphereTypes sphereTypes(const CaseDef& def) {
+  SphereTypes t;
+  for (const BodyDef& b : def.bodies) {
+    const kernels::Material& m = *b.material;
+    auto same = [&](const kernels::Material& o) { return o.E == m.E && o.nu == m.nu && o.restitution == m.restitution; };
+    const auto it = std::find_if(t.materials.begin(), t.materials.end(), same);
+    t.typeOf.push_back(int(it - t.materials.begin()) + 1);
+    if (it == t.materials.end()) t.materials.push_back(m);
+  }
+  return t;
+}
+
+void checkSpheresRepresentable(const CaseDef& def) {
+  const std::string law(choiceName(def.model.normalLaw));
+  if (law != kernels::HertzLiggghts::name) {
+    refuse(def, "/model/normal_law",
+           "\"" + law + "\" is not representable in LIGGGHTS: LIGGGHTS' `pair gran model hertz` is demsph's "
+           "\"hertz_liggghts\" (Hertz with its restitution damping); the paper's laws act on the overlap volume");
+  }
+  if (!def.time) refuse(def, "(root)", "the LIGGGHTS export of a DEM case needs a \"time\" section");
+  if (!def.time->dt) {
+    refuse(def, "/time",
+           "the LIGGGHTS export needs a fixed \"dt\": LIGGGHTS runs one timestep, demsph's automatic DEM step is "
+           "t_c/50 at the impact speed (`demsph run` reports it in summary.json)");
+  }
+  for (std::size_t i = 0; i < def.bodies.size(); ++i) {
+    const BodyDef& b = def.bodies[i];
+    const std::string at = "/bodies/" + std::to_string(i);
+    if (!std::holds_alternative<SphereShape>(b.shape.kind)) {
+      refuse(def, at + "/shape",
+             std::string("body \"") + b.name + "\" is a \"" +
+                 std::visit([](const auto& k) { return std::decay_t<decltype(k)>::kType; }, b.shape.kind) +
+                 "\": LIGGGHTS has no convex polyhedra; only \"sphere\" bodies are exported");
+    }
+    if (!b.material) refuse(def, at + "/material", "missing (LIGGGHTS needs E, nu and the restitution)");
+    if (!std::holds_alternative<FreeMotion>(b.motion)) {
+      refuse(def, at + "/motion",
+             std::string("body \"") + b.name + "\" is \"" + motionName(b.motion) +
+                 "\": the export writes free spheres only (fixed and prescribed spheres are not mapped yet)");
+    }
+    if (b.tile) refuse(def, at + "/tile", "a tiled body is not exported (one atom per body)");
+    if (b.angularVelocity.norm() > 0.0) {
+      refuse(def, at + "/angular_velocity", "an initial spin is not exported (LIGGGHTS' omega is not mapped yet)");
+    }
+    const bool frictionless = std::holds_alternative<boost::mp11::mp_identity<kernels::NoFriction>>(def.model.friction) ||
+                              b.material->friction == 0.0;
+    if (!frictionless) {
+      refuse(def, at + "/material/friction",
+             "friction is not representable: LIGGGHTS' tangential history model is not demsph's history-free "
+             "smoothed Coulomb law; give friction 0 or model.friction \"none\"");
+    }
+  }
+}
+
+bool isLiggghtsId(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
+}
+
+/// The LIGGGHTS quantity of a body monitor, or nullptr for a monitor the deck does not write.
+const char* atomQuantity(const MonitorKind& kind) {
+  if (std::holds_alternative<BodyForceMonitor>(kind)) return "f";
+  if (std::holds_alternative<BodyVelocityMonitor>(kind)) return "v";
+  if (std::holds_alternative<BodyPositionMonitor>(kind)) return "";
+  return nullptr;
+}
+
+std::string bodyOf(const MonitorKind& kind) {
+  return std::visit(
+      [](const auto& k) -> std::string {
+        if constexpr (requires { k.body; }) return k.body;
+        else return {};
+      },
+      kind);
+}
+
+LiggghtsDeck exportSpheres(const CaseDef& def) {
+  checkSpheresRepresentable(def);
+  for (const MonitorDef& m : def.monitors) {
+    if (atomQuantity(m.kind) && !isLiggghtsId(m.name)) {
+      refuse(def, m.path, "monitor name \"" + m.name + "\" cannot name a LIGGGHTS variable (letters, digits and '_' only)");
+    }
+  }
+  LiggghtsDeck deck;
+  deck.dt = *def.time->dt;
+  deck.steps = stepsOf(def.time->end, deck.dt);
+  deck.outputEvery = stepsOf(def.output.interval > 0.0 ? def.output.interval : def.time->end / 100.0, deck.dt);
+  const SphereTypes types = sphereTypes(def);
+  const int nt = int(types.materials.size());
+
+  // The box: the domain, or the bodies' reach over the run (|v| end + |g| end²/2 beyond each sphere) plus 10 %.
+  Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
+  double rMax = 0.0;
+  const double end = def.time->end;
+  for (const BodyDef& b : def.bodies) {
+    const double r = std::get<SphereShape>(b.shape.kind).radius;
+    rMax = std::max(rMax, r);
+    const double reach = r + b.velocity.norm() * end + 0.5 * def.gravity.norm() * end * end;
+    lo = lo.cwiseMin(b.position - Vec3::Constant(reach));
+    hi = hi.cwiseMax(b.position + Vec3::Constant(reach));
+  }
+  const Vec3 pad = 0.1 * (hi - lo);
+  std::array<bool, 3> periodic{false, false, false};
+  if (def.domain) {
+    lo = def.domain->lo;
+    hi = def.domain->hi;
+    periodic = def.domain->periodic;
+  } else {
+    lo -= pad;
+    hi += pad;
+  }
+
+  std::ostringstream o;
+  o << "# LIGGGHTS 3.8 deck of the demsph case \"" << def.name << "\" (" << def.file
+    << "), written by `demsph export liggghts`.\n"
+    << "# Run: liggghts -in " << kDeckName << "   (MPI: mpirun -np 4 liggghts -in " << kDeckName << ")\n"
+    << "# SI units. Mapping and refusals: docs/liggghts.md. demsph model: normal_law "
+    << choiceName(def.model.normalLaw) << " (LIGGGHTS pair gran model hertz), friction "
+    << choiceName(def.model.friction) << " (all friction coefficients 0 here).\n"
+    << "# Atom i is body i of the case (1-based, case order); one atom type per distinct material.\n"
+    << "# Output files (every " << deck.outputEvery << " steps = output.interval " << num(def.output.interval)
+    << " s / dt):\n";
+  for (const MonitorDef& m : def.monitors) {
+    const char* q = atomQuantity(m.kind);
+    if (!q) {
+      o << "#   (monitor \"" << m.name << "\" has no LIGGGHTS counterpart here and is not written)\n";
+      continue;
+    }
+    deck.files.push_back("monitor_" + m.name + ".txt");
+    o << "#   monitor_" << m.name << ".txt: '# Fix print output for fix p_" << m.name
+      << "', then one row per output: t [s], then x, y, z of body \"" << bodyOf(m.kind) << "\"'s "
+      << (std::string(q) == "f" ? "force [N]" : std::string(q) == "v" ? "velocity [m/s]" : "position [m]") << '\n';
+  }
+  o << "#   log.liggghts: thermo columns step, v_time [s], atoms, ke [J]\n\n";
+
+  o << "atom_style    granular\n"
+    << "atom_modify   map array\n"
+    << "communicate   single vel yes\n"
+    << "units         si\n"
+    << "newton        off\n"
+    << "boundary     ";
+  for (int k = 0; k < 3; ++k) o << ' ' << (periodic[k] ? 'p' : 'f');
+  o << "   # domain.periodic; open axes are fixed boundaries (atoms leaving are lost)\n"
+    << "region        box block";
+  for (int k = 0; k < 3; ++k) o << ' ' << num(lo[k]) << ' ' << num(hi[k]);
+  o << " units box   # " << (def.domain ? "domain.box" : "the bodies' reach over the run, plus 10 %") << '\n'
+    << "create_box    " << nt << " box   # one atom type per distinct material (E, nu, restitution)\n"
+    << "neighbor      " << num(0.1 * rMax) << " bin   # skin 0.1 x the largest radius; affects speed only\n"
+    << "neigh_modify  delay 0\n\n";
+
+  auto perType = [&](const char* id, const char* name, auto value, const char* comment) {
+    o << "fix           " << id << " all property/global " << name << " peratomtype";
+    for (const kernels::Material& m : types.materials) o << ' ' << num(value(m));
+    o << "   # " << comment << '\n';
+  };
+  auto perPair = [&](const char* id, const char* name, auto value, const char* comment) {
+    o << "fix           " << id << " all property/global " << name << " peratomtypepair " << nt;
+    for (const kernels::Material& a : types.materials)
+      for (const kernels::Material& b : types.materials) o << ' ' << num(value(a, b));
+    o << "   # " << comment << '\n';
+  };
+  perType("m1", "youngsModulus", [](const kernels::Material& m) { return m.E; }, "material E [Pa]");
+  perType("m2", "poissonsRatio", [](const kernels::Material& m) { return m.nu; }, "material nu [-]");
+  perPair("m3", "coefficientRestitution",
+          [](const kernels::Material& a, const kernels::Material& b) { return kernels::pairMean(a.restitution, b.restitution); },
+          "the pair's mean restitution, as demsph mixes it");
+  perPair("m4", "coefficientFriction", [](const kernels::Material&, const kernels::Material&) { return 0.0; },
+          "no friction");
+  o << "pair_style    gran model hertz tangential history   # Fn = kn d + gamma_n d' (not clipped), "
+       "kernels/contact/hertz_liggghts.hpp\n"
+    << "pair_coeff    * *\n\n";
+
+  for (std::size_t i = 0; i < def.bodies.size(); ++i) {
+    const BodyDef& b = def.bodies[i];
+    const std::size_t id = i + 1;
+    const double r = std::get<SphereShape>(b.shape.kind).radius;
+    o << "create_atoms  " << types.typeOf[i] << " single " << num(b.position[0]) << ' ' << num(b.position[1]) << ' '
+      << num(b.position[2]) << " units box   # body \"" << b.name << "\"\n"
+      << "set           atom " << id << " diameter " << num(2.0 * r) << " density " << num(b.density) << '\n'
+      << "group         b" << id << " id " << id << '\n'
+      << "velocity      b" << id << " set " << num(b.velocity[0]) << ' ' << num(b.velocity[1]) << ' '
+      << num(b.velocity[2]) << " units box\n";
+    deck.groups.push_back({std::string("b").append(std::to_string(id)), types.typeOf[i], {1, 1, 1}});
+  }
+  o << '\n' << "timestep      " << num(deck.dt) << "   # time.dt [s]\n";
+  const Vec3& g = def.gravity;
+  if (g.norm() > 0.0) {
+    o << "fix           gravity all gravity " << num(g.norm()) << " vector " << num(g[0] / g.norm()) << ' '
+      << num(g[1] / g.norm()) << ' ' << num(g[2] / g.norm()) << "   # gravity [m/s^2]\n";
+  }
+  o << "fix           integr all nve/sphere   # velocity Verlet, as demsph's kick-drift-kick\n"
+    << "variable      time equal step*dt\n";
+  for (const MonitorDef& m : def.monitors) {
+    const char* q = atomQuantity(m.kind);
+    if (!q) continue;
+    const std::string body = bodyOf(m.kind);
+    const auto it = std::find_if(def.bodies.begin(), def.bodies.end(), [&](const BodyDef& b) { return b.name == body; });
+    const std::size_t id = std::size_t(it - def.bodies.begin()) + 1;
+    o << "variable      " << m.name << "_x equal " << q << "x[" << id << "]\n"
+      << "variable      " << m.name << "_y equal " << q << "y[" << id << "]\n"
+      << "variable      " << m.name << "_z equal " << q << "z[" << id << "]\n"
+      << "fix           p_" << m.name << " all print " << deck.outputEvery << " \"${time} ${" << m.name << "_x} ${"
+      << m.name << "_y} ${" << m.name << "_z}\" file monitor_" << m.name << ".txt screen no\n";
+  }
+  o << "thermo_style  custom step v_time atoms ke\n"
+    << "thermo        " << deck.outputEvery << '\n'
+    << "thermo_modify lost warn norm no flush yes\n\n";
+  const double reached = double(deck.steps) * deck.dt;
+  o << "run           " << deck.steps << "   # round(time.end / dt) = round(" << num(end) << " / " << num(deck.dt)
+    << ")";
+  if (std::abs(reached - end) > 1e-9 * end) o << "; ends at " << num(reached) << " s";
+  o << '\n';
+  deck.text = o.str();
+  return deck;
+}
+
 }  // namespace
 
 LiggghtsDeck exportLiggghts(const CaseDef& def) {
+  if (!def.fluid && !def.bodies.empty()) return exportSpheres(def);
   checkRepresentable(def);
   const FluidDef& f = *def.fluid;
   DeckInputs in{def, f, kernelName(def), taitConstants(def, f), artificialViscosity(def, f)};

@@ -3,6 +3,10 @@
 // issue 6. The mapping, key by key, and what is refused and why, are in docs/liggghts.md; the deck's own
 // comments say where each number comes from and the format of each file it writes.
 //
+// Also a DEM case of free true spheres (shape "sphere") under normal_law hertz_liggghts without friction:
+// atom_style granular, pair gran model hertz, fix nve/sphere, and a `fix print` file per body_force,
+// body_velocity and body_position monitor (exportSpheres in the .cpp; docs/liggghts.md, "Spheres").
+//
 // Representable: a fluid-only case (no bodies) with kernel cubic_spline or wendland_c2 (LIGGGHTS cubicspline,
 // wendland: the same functions, support 2h), eos tait or linear (both are LIGGGHTS' Tait law, the linear one
 // with γ = 1 and B = χ B), viscosity artificial_liggghts, any scalar (LIGGGHTS computes in double), a box
@@ -25,9 +29,10 @@
 
 namespace demsph::cases {
 
-/// One group of atoms the deck creates on a lattice: the fluid (type 1) or a wall (types 2, 3, ...).
+/// One group of atoms the deck creates: on a lattice, the fluid (type 1) or a wall (types 2, 3, ...); or one
+/// sphere (layers 1 x 1 x 1, its material's type).
 struct LiggghtsGroup {
-  std::string name;                     ///< LIGGGHTS group ID: "fluid" or "wall_<wall name>"
+  std::string name;                     ///< LIGGGHTS group ID: "fluid", "wall_<wall name>", or "b<atom id>" (a sphere)
   int type = 1;                         ///< LIGGGHTS atom type [-]
   std::array<std::size_t, 3> layers{};  ///< lattice layers along x, y, z [-]
   std::size_t atoms() const { return layers[0] * layers[1] * layers[2]; }

@@ -22,3 +22,8 @@ demsph_add_cli_test(cli_export_liggghts_needs_a_folder
 # and by demsph, compared (labels `liggghts` and `paper`: a minute; skipped without liggghts).
 demsph_add_test(liggghts_cross_check_test SOURCES couette_cross_check_test.cpp LABELS liggghts paper)
 target_link_libraries(liggghts_cross_check_test PRIVATE demsph_cases demsph_run)
+# The Hertz sphere collisions (data/cases/liggghts/sphere_collision.json at e = 1, 0.9, 0.5 and 1, 5 m/s) by
+# LIGGGHTS, demsph's hertz_liggghts and the paper's generalized_hertz, against Hertz theory and the ODE oracle
+# of verification/analytic/collision.hpp (label `liggghts`: ~10 s; skipped without liggghts).
+demsph_add_test(liggghts_sphere_cross_check_test SOURCES sphere_cross_check_test.cpp LABELS liggghts)
+target_link_libraries(liggghts_sphere_cross_check_test PRIVATE demsph_cases demsph_run Boost::headers)

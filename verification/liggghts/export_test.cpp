@@ -387,5 +387,142 @@ TEST(LiggghtsExportRefuses, AWallNameThatIsNoLiggghtsId) {
   expectRefused(def, "case.json: /fluid/walls/0/name: ", "cannot name a LIGGGHTS group");
 }
 
+// ---- a DEM case of true spheres (docs/liggghts.md, "Spheres") -------------------------------------------
+
+/// Three free spheres of two materials: a (E 1e8, e 0.9) and b, c (E 2e8, e 0.5); c in a different density.
+cases::CaseDef threeSpheres() {
+  cases::CaseDef def;
+  def.file = "spheres.json";
+  def.name = "three_spheres";
+  def.model.normalLaw = kernels::byName<kernels::NormalLaws>("hertz_liggghts");
+  def.model.friction = kernels::byName<kernels::FrictionLaws>("none");
+  auto sphere = [&](const char* name, double r, const Vec3& x, const Vec3& v, double E, double e, double rho) {
+    cases::BodyDef b;
+    b.name = name;
+    b.shape.kind = cases::SphereShape{r};
+    b.position = x;
+    b.velocity = v;
+    b.density = rho;
+    kernels::Material m;
+    m.E = E;
+    m.nu = 0.3;
+    m.restitution = e;
+    b.material = m;
+    def.bodies.push_back(b);
+  };
+  sphere("a", 1e-3, Vec3(-2e-3, 0, 0), Vec3(1, 0, 0), 1e8, 0.9, 2500);
+  sphere("b", 0.5e-3, Vec3(0, 0, 0), Vec3(0, 0, 0), 2e8, 0.5, 2500);
+  sphere("c", 0.5e-3, Vec3(2e-3, 1e-3, 0), Vec3(0, -2, 0.5), 2e8, 0.5, 4000);
+  def.time = cases::TimeDef{};
+  def.time->end = 1e-4;
+  def.time->dt = 1e-8;
+  def.output.interval = 1e-6;
+  cases::MonitorDef f;
+  f.name = "fa";
+  f.path = "/monitors/fa";
+  f.kind = cases::BodyForceMonitor{"a"};
+  cases::MonitorDef v;
+  v.name = "vc";
+  v.path = "/monitors/vc";
+  v.kind = cases::BodyVelocityMonitor{"c"};
+  cases::MonitorDef n;
+  n.name = "n";
+  n.path = "/monitors/n";
+  n.kind = cases::ContactCountMonitor{};
+  def.monitors = {f, n, v};
+  return def;
+}
+
+TEST(LiggghtsExportSpheres, EachSphereIsAnAtomOfItsMaterialsTypeWithItsSizeDensityAndVelocity) {
+  const cases::LiggghtsDeck deck = cases::exportLiggghts(threeSpheres());
+  EXPECT_EQ(one(deck.text, {"atom_style"}), (Tokens{"atom_style", "granular"}));
+  EXPECT_EQ(one(deck.text, {"create_box"}), (Tokens{"create_box", "2", "box"}));  // two distinct materials
+  const auto atoms = find(deck.text, {"create_atoms"});
+  ASSERT_EQ(atoms.size(), 3u);
+  EXPECT_EQ(atoms[0], (Tokens{"create_atoms", "1", "single", "-0.002", "0", "0", "units", "box"}));
+  EXPECT_EQ(atoms[1][1], "2");
+  EXPECT_EQ(atoms[2], (Tokens{"create_atoms", "2", "single", "0.002", "0.001", "0", "units", "box"}));
+  EXPECT_EQ(one(deck.text, {"set", "atom", "1"}), (Tokens{"set", "atom", "1", "diameter", "0.002", "density", "2500"}));
+  EXPECT_EQ(one(deck.text, {"set", "atom", "3"}), (Tokens{"set", "atom", "3", "diameter", "0.001", "density", "4000"}));
+  EXPECT_EQ(one(deck.text, {"velocity", "b3"}), (Tokens{"velocity", "b3", "set", "0", "-2", "0.5", "units", "box"}));
+  EXPECT_EQ(one(deck.text, {"group", "b2"}), (Tokens{"group", "b2", "id", "2"}));
+  ASSERT_EQ(deck.groups.size(), 3u);
+  EXPECT_EQ(deck.groups[2].type, 2);
+  EXPECT_EQ(deck.groups[2].atoms(), 1u);
+  // Materials per type; the pair's restitution the mean of the two (kernels/contact/material.hpp).
+  EXPECT_EQ(one(deck.text, {"fix", "m1"}), (Tokens{"fix", "m1", "all", "property/global", "youngsModulus", "peratomtype", "1e+08", "2e+08"}));
+  EXPECT_EQ(one(deck.text, {"fix", "m3"}),
+            (Tokens{"fix", "m3", "all", "property/global", "coefficientRestitution", "peratomtypepair", "2", "0.9", "0.7",
+                    "0.7", "0.5"}));
+  EXPECT_EQ(one(deck.text, {"pair_style"}), (Tokens{"pair_style", "gran", "model", "hertz", "tangential", "history"}));
+  EXPECT_EQ(one(deck.text, {"fix", "integr"}), (Tokens{"fix", "integr", "all", "nve/sphere"}));
+  EXPECT_EQ(one(deck.text, {"timestep"}), (Tokens{"timestep", "1e-08"}));
+  EXPECT_EQ(one(deck.text, {"run"}), (Tokens{"run", "10000"}));
+  EXPECT_TRUE(find(deck.text, {"fix", "gravity"}).empty());
+}
+
+TEST(LiggghtsExportSpheres, BodyMonitorsBecomePrintFilesEveryOutputInterval) {
+  const cases::LiggghtsDeck deck = cases::exportLiggghts(threeSpheres());
+  EXPECT_EQ(deck.files, (std::vector<std::string>{"monitor_fa.txt", "monitor_vc.txt"}));
+  EXPECT_EQ(one(deck.text, {"variable", "fa_x"}), (Tokens{"variable", "fa_x", "equal", "fx[1]"}));
+  EXPECT_EQ(one(deck.text, {"variable", "vc_z"}), (Tokens{"variable", "vc_z", "equal", "vz[3]"}));
+  const Tokens print = one(deck.text, {"fix", "p_vc"});
+  ASSERT_GE(print.size(), 5u);
+  EXPECT_EQ(print[3], "print");
+  EXPECT_EQ(print[4], "100");  // output.interval / dt
+  EXPECT_NE(deck.text.find("file monitor_vc.txt"), std::string::npos);
+  EXPECT_NE(deck.text.find("monitor \"n\" has no LIGGGHTS counterpart"), std::string::npos);
+}
+
+TEST(LiggghtsExportSpheres, TheBoxIsTheBodiesReachOrTheDomain) {
+  cases::CaseDef def = threeSpheres();
+  // Without a domain: the reach r + |v| end beyond each centre, widened by 10 % of the extent. Along x: a
+  // reaches down to −2e-3 − 1e-3 − 1e-4 = −3.1e-3; c up to 2e-3 + 0.5e-3 + |v_c| 1e-4 = 2.7062e-3.
+  const double vc = std::sqrt(4.0 + 0.25), xlo = -3.1e-3, xhi = 2.5e-3 + vc * 1e-4;
+  const Tokens region = one(cases::exportLiggghts(def).text, {"region", "box"});
+  ASSERT_EQ(region.size(), 11u);
+  EXPECT_NEAR(number(region[3]), xlo - 0.1 * (xhi - xlo), 1e-15);
+  EXPECT_NEAR(number(region[4]), xhi + 0.1 * (xhi - xlo), 1e-15);
+  EXPECT_EQ(one(cases::exportLiggghts(def).text, {"boundary"}), (Tokens{"boundary", "f", "f", "f"}));
+  def.domain = cases::DomainDef{};
+  def.domain->lo = Vec3(-5e-3, -5e-3, -5e-3);
+  def.domain->hi = Vec3(5e-3, 5e-3, 5e-3);
+  def.domain->periodic = {true, false, false};
+  const std::string text = cases::exportLiggghts(def).text;
+  EXPECT_EQ(one(text, {"region", "box"}),
+            (Tokens{"region", "box", "block", "-0.005", "0.005", "-0.005", "0.005", "-0.005", "0.005", "units", "box"}));
+  EXPECT_EQ(one(text, {"boundary"}), (Tokens{"boundary", "p", "f", "f"}));
+  def.gravity = Vec3(0, 0, -9.81);
+  EXPECT_EQ(one(cases::exportLiggghts(def).text, {"fix", "gravity"}),
+            (Tokens{"fix", "gravity", "all", "gravity", "9.81", "vector", "0", "0", "-1"}));
+}
+
+TEST(LiggghtsExportRefuses, WhatTheSphereDeckCannotSay) {
+  cases::CaseDef def = threeSpheres();
+  def.model.normalLaw = kernels::byName<kernels::NormalLaws>("generalized_hertz");
+  expectRefused(def, "spheres.json: /model/normal_law: ", "LIGGGHTS' `pair gran model hertz` is demsph's \"hertz_liggghts\"");
+  def = threeSpheres();
+  def.bodies[1].shape.kind = cases::CubeShape{1e-3};
+  expectRefused(def, "spheres.json: /bodies/1/shape: ", "body \"b\" is a \"cube\": LIGGGHTS has no convex polyhedra");
+  def = threeSpheres();
+  def.bodies[2].motion = cases::FixedMotion{};
+  expectRefused(def, "spheres.json: /bodies/2/motion: ", "free spheres only");
+  def = threeSpheres();
+  def.bodies[0].angularVelocity = Vec3(0, 0, 1);
+  expectRefused(def, "spheres.json: /bodies/0/angular_velocity: ", "an initial spin is not exported");
+  def = threeSpheres();
+  def.model.friction = kernels::byName<kernels::FrictionLaws>("smoothed_coulomb");
+  def.bodies[0].material->friction = 0.3;
+  expectRefused(def, "spheres.json: /bodies/0/material/friction: ", "not demsph's history-free smoothed Coulomb");
+  def.bodies[0].material->friction = 0.0;  // smoothed_coulomb with mu = 0 everywhere is frictionless
+  EXPECT_NO_THROW((void)cases::exportLiggghts(def));
+  def = threeSpheres();
+  def.time->dt.reset();
+  expectRefused(def, "spheres.json: /time: ", "the LIGGGHTS export needs a fixed \"dt\"");
+  def = threeSpheres();
+  def.monitors[0].name = "force-a";
+  expectRefused(def, "spheres.json: /monitors/fa: ", "cannot name a LIGGGHTS variable");
+}
+
 }  // namespace
 }  // namespace demsph
