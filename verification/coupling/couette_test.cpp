@@ -4,7 +4,8 @@
 //
 // Default set: couette_s5_l1 shortened (a 9 × 9 µm periodic cross-section instead of 20 × 10, 0.5 µs instead
 // of 5 µs, so 3 × t99 = 0.168 µs; 405 particles, 142 steps: about 25 s under AddressSanitizer) for both wall
-// couplings. With DEMSPH_PAPER (label `paper`): the five cases in full, for both wall couplings.
+// couplings. With DEMSPH_PAPER (label `paper`): the five cases in full, for both wall couplings; and the
+// Poiseuille flow between the same plates (poiseuille_s10_l1.json), the paper's model of docs/cross-check.md.
 //
 // Targets (the coupling issue): the paper's coupling ("virtual_particle") within +0 … +12 % of η A V / s for
 // s >= 2 µm (the paper measured +5 … +10 %); ours ("wall_integral") within 2 % for s/l >= 5 and a velocity
@@ -167,6 +168,39 @@ TEST_P(CouettePaper, BothWallCouplingsAgainstTheTargets) {
     EXPECT_NEAR(vp.force, 0.444, 0.0444);
     EXPECT_GT(wi.force, 0.7);
     EXPECT_LT(wi.force, 0.9);
+  }
+}
+
+// Poiseuille between the two fixed plates of couette_s10_l1 (data/cases/paper/poiseuille_s10_l1.json, g =
+// 1.59292e7 m/s² along x on the fluid): the paper's model beside the LIGGGHTS cross-check of
+// docs/cross-check.md. Each plate carries half the fluid's weight (momentum balance of the steady flow: the
+// window mean within 1e-3; measured 1e-5 with both couplings); ours gives the centreline u(4.5 µm) =
+// g y (s − y)/(2ν) = 2.475 m/s within 2 % (the Couette force target; measured +0.94 %); the paper's coupling
+// slips (first layer +56 %, centreline −2.5 % measured), reported in docs/cross-check.md, not a target.
+TEST(PoiseuillePaper, ThePlatesCarryTheWeightAndOurCouplingGivesTheCentreline) {
+  const double g = 1.59292e7, nu = kEta / kRho, s = 10e-6, y = 4.5e-6;
+  const double half = 0.5 * 2000 * kRho * 1e-18 * g;  // 2000 particles of ρ0 l³
+  const double centre = g * y * (s - y) / (2.0 * nu);
+  for (const char* wall : {"virtual_particle", "wall_integral"}) {
+    json doc = json::parse(readText(sourcePath("data/cases/paper/poiseuille_s10_l1.json")));
+    doc["model"]["wall_coupling"] = wall;
+    const cases::CaseDef def = cases::parseCase(doc, "poiseuille_s10_l1.json", sourcePath("data/cases/paper"));
+    const fs::path dir = freshDir(std::string("_poiseuille_") + wall);
+    std::ostringstream log;
+    const run::RunResult r = run::runCase(def, run::RunOptions{dir, true, 2.0, &log});
+    ASSERT_FALSE(r.unstable) << r.summary.diagnostic;
+    std::map<std::string, io::MonitorResult> m;
+    for (const io::MonitorResult& x : r.summary.monitors) m[x.name] = x;
+    EXPECT_NEAR(m["bottom_force"].mean.at(0) / half, 1.0, 1e-3) << wall;
+    EXPECT_NEAR(m["top_force"].mean.at(0) / half, 1.0, 1e-3) << wall;
+    const std::vector<double>& u = m["velocity_profile"].mean;
+    ASSERT_EQ(u.size(), 10u);
+    std::cout << "poiseuille_s10_l1 " << wall << ": u(4.5 um)/analytic = " << u[4] / centre
+              << ", first layer/analytic = " << u[0] / (g * 0.5e-6 * (s - 0.5e-6) / (2.0 * nu)) << "\n";
+    if (std::string(wall) == "wall_integral") {
+      EXPECT_NEAR(u[4] / centre, 1.0, 0.02);
+    }
+    fs::remove_all(dir);
   }
 }
 
