@@ -38,3 +38,16 @@ add_test(NAME bench_dem_smoke
          COMMAND demsph_bench_dem --benchmark_min_time=0.01 "--benchmark_filter=BM_Detect|BM_DemBed<.*>/n:4$")
 set_tests_properties(bench_dem_smoke PROPERTIES LABELS bench TIMEOUT 120
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")
+
+# The accuracy-versus-cost grids of data/studies/ (one benchmark per run, counters rel_error, particle_steps/s,
+# cost; docs/accuracy-vs-cost.md). Smoke run: the cheapest shear-wave point (~1 s).
+add_executable(demsph_bench_study study_bench.cpp)
+target_link_libraries(demsph_bench_study PRIVATE demsph_run demsph_warnings benchmark::benchmark)
+target_compile_definitions(demsph_bench_study PRIVATE DEMSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(demsph_bench_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_test(NAME bench_study_smoke
+         COMMAND demsph_bench_study
+                 "--benchmark_filter=^BM_Study/shear_wave/kernel=cubic_spline,h_ratio=1.2,spacing=1um,scalar=double/"
+                 ${PROJECT_SOURCE_DIR}/data/studies/shear_wave.json)
+set_tests_properties(bench_study_smoke PROPERTIES LABELS bench TIMEOUT 300
+                     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")

@@ -1,4 +1,4 @@
-// demsph: the command-line tool. Verbs: inspect, run, export liggghts. Exit status: 0 success, 1 an error in
+// demsph: the command-line tool. Verbs: inspect, run, export liggghts, study. Exit status: 0 success, 1 an error in
 // the case or in writing the output (message on stderr), 2 a usage error or a case file that does not exist,
 // 3 a run the watchdog stopped as unstable (its last good output is kept). No exception leaves main.
 #include <algorithm>
@@ -18,6 +18,7 @@
 #include "cases/liggghts_export.hpp"
 #include "io/number_format.hpp"
 #include "run/run_case.hpp"
+#include "run/study.hpp"
 
 #ifndef DEMSPH_VERSION
 #error "DEMSPH_VERSION must be defined by the build (PROJECT_VERSION)"
@@ -55,6 +56,12 @@ constexpr std::string_view kUsage =
     "                      each of fluid.walls an atom group at constant velocity, its force averaged into\n"
     "                      wall_force_<wall>.txt); run it in DIR with 'liggghts -in in.liggghts'. A case\n"
     "                      LIGGGHTS cannot represent is an error naming the key (docs/liggghts.md)\n"
+    "  study STUDY.json --out DIR\n"
+    "                      run the study's case over the grid of its axes (each a list of settings of\n"
+    "                      case keys); write DIR/study.csv and DIR/study.json, one row per run: wall\n"
+    "                      time, cost per simulated time, particle-steps/s, the monitor's value, its\n"
+    "                      reference and the relative error; each run's output in DIR/runs/NNN\n"
+    "                      (docs/study-format.md). An unstable run is a row, not an error\n"
     "\n"
     "Options:\n"
     "  -h, --help          print this help and exit\n"
@@ -214,6 +221,38 @@ int exportVerb(const std::vector<std::string>& args) {
   return kOk;
 }
 
+/// `study STUDY.json --out DIR`.
+int studyVerb(const std::vector<std::string>& args) {
+  std::optional<std::string> studyFile, outDir;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "-h" || a == "--help") {
+      std::cout << kUsage;
+      return kOk;
+    }
+    if (a == "--out") {
+      if (i + 1 == args.size() || args[i + 1].empty()) return usageError("study: --out needs a folder");
+      if (outDir) return usageError("study: --out given twice");
+      outDir = args[++i];
+    } else if (a.starts_with("-") && a.size() > 1) {
+      return usageError("study: unknown option '" + a + "'");
+    } else {
+      if (studyFile) return usageError("study takes one study file, found '" + *studyFile + "' and '" + a + "'");
+      studyFile = a;
+    }
+  }
+  if (!studyFile) return usageError("study: no study file given");
+  if (!outDir) return usageError("study: --out DIR is required (the folder for study.csv, study.json, runs/)");
+  if (const auto bad = checkCaseFile(*studyFile)) return *bad;
+  const run::StudyDef study = run::readStudy(*studyFile);
+  const std::vector<run::StudyRun> runs = run::runStudy(study, *outDir, std::cerr);
+  std::size_t unstable = 0;
+  for (const run::StudyRun& r : runs) unstable += r.status != "ok";
+  std::cout << "study " << study.name << ": " << runs.size() << " runs (" << unstable << " unstable); "
+            << *outDir << "/study.csv\n";
+  return kOk;
+}
+
 int run(const std::vector<std::string>& args) {
   if (args.empty()) return usageError("no command given");
   const std::string& verb = args[0];
@@ -228,6 +267,7 @@ int run(const std::vector<std::string>& args) {
   if (verb == "inspect") return inspect(std::vector<std::string>(args.begin() + 1, args.end()));
   if (verb == "run") return runVerb(std::vector<std::string>(args.begin() + 1, args.end()));
   if (verb == "export") return exportVerb(std::vector<std::string>(args.begin() + 1, args.end()));
+  if (verb == "study") return studyVerb(std::vector<std::string>(args.begin() + 1, args.end()));
   return usageError("unknown command '" + verb + "'");
 }
 

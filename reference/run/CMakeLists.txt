@@ -1,7 +1,8 @@
 # Running a case: the scene built from a CaseDef, the dispatch from the model's names to one instantiation of
 # the SPH solver or of the DEM (run_case.cpp), the step loops with their monitors, watchdog and progress
 # (run_model_impl.hpp, instantiated for every fluid registry combination in the two run_model_*.cpp, one per
-# scalar type; run_dem_impl.hpp, instantiated for every DEM combination in run_dem.cpp).
+# scalar type; run_dem_impl.hpp, instantiated for every DEM combination in run_dem.cpp); `demsph study`
+# (study.cpp: one case over a grid of settings, cost and error per run).
 add_library(demsph_run STATIC
   scene.cpp
   monitors.cpp
@@ -13,6 +14,7 @@ add_library(demsph_run STATIC
   run_dem.cpp
   run_coupled_double.cpp
   run_coupled_float.cpp
-  run_coupled_dem.cpp)
+  run_coupled_dem.cpp
+  study.cpp)
 target_include_directories(demsph_run PUBLIC ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(demsph_run PUBLIC demsph_cases demsph_dem demsph_io demsph_kernels demsph_warnings)

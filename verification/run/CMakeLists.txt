@@ -151,3 +151,13 @@ demsph_add_run_cli_test(cli_run_headline_couette ARGS run ${PROJECT_SOURCE_DIR}/
   SUMMARY "case=couette_s10_l1" "status=ok" "model/wall_coupling=virtual_particle" "coupling/fluid_particles_inside_solids=0"
           "monitors/plate_force/reference/source=eta A V / s, paper Eq. 39, A = 200 um^2")
 set_tests_properties(cli_run_headline_couette PROPERTIES LABELS paper)
+
+# `demsph study` (run/study.cpp): the product of the axes, each row from its run's own summary.json, an
+# unstable run as a row, and the errors of a study file (a few seconds: 6 shear-wave runs of ~10 steps).
+demsph_add_test(run_study_test SOURCES study_test.cpp)
+target_link_libraries(run_study_test PRIVATE demsph_run)
+# The verb's usage errors: --out is required, a study file that is not there (exit 2 both).
+demsph_add_cli_test(cli_study_needs_out ARGS study ${PROJECT_SOURCE_DIR}/data/studies/shear_wave.json EXIT_CODE 2
+                    STDERR_REGEX "study: --out DIR is required")
+demsph_add_cli_test(cli_study_missing_file ARGS study ${PROJECT_SOURCE_DIR}/data/studies/none.json --out x EXIT_CODE 2
+                    STDERR_REGEX "none\\.json: no such file")

@@ -1,0 +1,306 @@
+#include "run/study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "cases/case_reader.hpp"
+#include "cases/json_reader.hpp"
+#include "io/number_format.hpp"
+#include "io/summary.hpp"
+#include "run/run_case.hpp"
+
+namespace demsph::run {
+
+namespace fs = std::filesystem;
+using cases::CaseError;
+using cases::JsonView;
+using nlohmann::json;
+
+namespace {
+
+/// A JSON pointer into the case document ("/model/kernel"), checked for syntax.
+std::string parsePointer(const JsonView& where, const std::string& pointer) {
+  try {
+    (void)json::json_pointer(pointer);
+  } catch (const json::exception&) {
+    where.expected("a JSON pointer into the case (\"/model/kernel\", \"/fluid/spacing\", ...)");
+  }
+  if (pointer.empty()) where.expected("a JSON pointer below the case's root (\"/model/kernel\", ...)");
+  return pointer;
+}
+
+std::string labelOf(const json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
+
+StudyAxis parseAxis(const JsonView& v) {
+  if (!v.json().is_object()) v.expected("an axis {\"name\": ..., \"pointer\": ..., \"values\": [...]}");
+  v.checkObject({"name", "pointer", "values"});
+  StudyAxis axis;
+  axis.name = v.at("name").asNonEmptyString();
+  const std::optional<JsonView> pointer = v.find("pointer");
+  const std::string ptr = pointer ? parsePointer(*pointer, pointer->asString()) : std::string();
+  for (const JsonView& value : v.at("values").items(1)) {
+    StudySetting s;
+    if (pointer) {
+      // Shorthand: every value goes to the one pointer, labelled by itself.
+      s.label = labelOf(value.json());
+      s.set.emplace_back(ptr, value.json());
+    } else {
+      if (!value.json().is_object())
+        value.expected("a setting {\"label\": ..., \"set\": {\"/json/pointer\": value, ...}} (or give the axis a "
+                       "\"pointer\" and plain values)");
+      value.checkObject({"label", "set"});
+      s.label = value.at("label").asNonEmptyString();
+      const JsonView set = value.at("set");
+      if (!set.json().is_object() || set.json().empty())
+        set.expected("an object of at least one JSON pointer → value");
+      for (const auto& [key, val] : set.json().items()) {
+        const JsonView entry = set.at(key);
+        s.set.emplace_back(parsePointer(entry, key), val);
+      }
+    }
+    axis.settings.push_back(std::move(s));
+  }
+  std::set<std::string> labels;
+  for (const StudySetting& s : axis.settings)
+    if (!labels.insert(s.label).second) v.at("values").fail("two values of axis \"" + axis.name + "\" have the label \"" + s.label + "\"");
+  return axis;
+}
+
+std::string number(double x) { return io::formatNumber(x); }
+
+/// The labels of a run, "axis=label, axis=label".
+std::string describe(const StudyDef& s, const std::vector<std::string>& labels) {
+  std::string out;
+  for (std::size_t a = 0; a < labels.size(); ++a) out += (a ? ", " : "") + s.axes[a].name + "=" + labels[a];
+  return out;
+}
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+void writeTables(const StudyDef& s, const std::vector<StudyRun>& runs, const fs::path& dir) {
+  std::ostringstream csv;
+  csv << "run";
+  for (const StudyAxis& a : s.axes) csv << ',' << csvField(a.name);
+  csv << ",status,steps,sim_time_s,wall_s,cost,particle_steps_per_s,value,reference,rel_error\n";
+  json rows = json::array();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const StudyRun& r = runs[i];
+    csv << i;
+    for (const std::string& l : r.labels) csv << ',' << csvField(l);
+    const double cost = r.simTime > 0.0 ? r.wallSeconds / r.simTime : 0.0;
+    csv << ',' << r.status << ',' << r.steps << ',' << number(r.simTime) << ',' << number(r.wallSeconds) << ','
+        << number(cost) << ',' << number(r.particleStepsPerSecond) << ',' << (std::isfinite(r.value) ? number(r.value) : std::string()) << ','
+        << number(r.reference) << ',' << (r.relError ? number(*r.relError) : std::string()) << '\n';
+    json row;
+    row["run"] = i;
+    json labels = json::object();
+    for (std::size_t a = 0; a < s.axes.size(); ++a) labels[s.axes[a].name] = r.labels[a];
+    row["labels"] = labels;
+    row["status"] = r.status;
+    if (!r.diagnostic.empty()) row["diagnostic"] = r.diagnostic;
+    row["steps"] = r.steps;
+    row["sim_time_s"] = r.simTime;
+    row["wall_s"] = r.wallSeconds;
+    row["cost"] = cost;
+    row["particle_steps_per_s"] = r.particleStepsPerSecond;
+    row["value"] = std::isfinite(r.value) ? json(r.value) : json(nullptr);
+    row["reference"] = r.reference;
+    row["rel_error"] = r.relError ? json(*r.relError) : json(nullptr);
+    rows.push_back(row);
+  }
+  json out;
+  out["study"] = s.name;
+  out["case"] = s.caseFile.string();
+  out["monitor"] = s.monitor;
+  out["component"] = s.component;
+  out["statistic"] = s.statistic == StudyStatistic::Mean ? "mean" : "final";
+  out["runs"] = rows;
+  io::writeFileAtomically(dir / "study.csv", csv.str());
+  io::writeFileAtomically(dir / "study.json", out.dump(2) + "\n");
+}
+
+/// The reference of the study's monitor and component in a run's case.
+double referenceOf(const StudyDef& s, const cases::CaseDef& def, const std::string& run) {
+  const auto it = std::find_if(def.monitors.begin(), def.monitors.end(),
+                               [&](const cases::MonitorDef& m) { return m.name == s.monitor; });
+  if (it == def.monitors.end()) {
+    std::string names;
+    for (const cases::MonitorDef& m : def.monitors) names += (names.empty() ? "\"" : ", \"") + m.name + "\"";
+    throw CaseError(s.file + ": /monitor: " + run + ": the case has no monitor \"" + s.monitor + "\" (its monitors: " +
+                    (names.empty() ? std::string("none") : names) + ")");
+  }
+  const std::size_t columns = cases::monitorColumns(*it).size();
+  if (std::size_t(s.component) >= columns) {
+    throw CaseError(s.file + ": /component: monitor \"" + s.monitor + "\" has " + std::to_string(columns) +
+                    " value(s), so component " + std::to_string(s.component) + " does not exist");
+  }
+  if (s.reference) return *s.reference;
+  if (!it->reference) {
+    throw CaseError(s.file + ": /reference: missing: monitor \"" + s.monitor +
+                    "\" of the case has no \"reference\"; give the study one, {\"value\": ..., \"source\": ...}");
+  }
+  if (std::size_t(s.component) >= it->reference->value.size()) {
+    throw CaseError(s.file + ": /component: the reference of monitor \"" + s.monitor + "\" has no component " +
+                    std::to_string(s.component));
+  }
+  return it->reference->value[std::size_t(s.component)];
+}
+
+}  // namespace
+
+StudyDef readStudy(const fs::path& file) {
+  const json doc = cases::loadJsonFile(file);
+  const JsonView root(doc, file.string());
+  if (!doc.is_object()) root.expected("a study object {\"name\", \"case\", \"monitor\", \"axes\", ...}");
+  root.checkObject({"name", "description", "case", "monitor", "component", "statistic", "reference", "set", "axes"});
+  StudyDef s;
+  s.file = file.string();
+  s.name = root.at("name").asNonEmptyString();
+  const JsonView caseView = root.at("case");
+  s.caseFile = file.parent_path() / caseView.asNonEmptyString();
+  std::error_code ec;
+  if (!fs::is_regular_file(s.caseFile, ec)) caseView.fail("no such case file: " + s.caseFile.string());
+  s.monitor = root.at("monitor").asNonEmptyString();
+  s.component = root.optionalInt("component", 0, 0, 1 << 20);
+  if (const auto st = root.find("statistic")) {
+    const std::string v = st->asString();
+    if (v == "mean") s.statistic = StudyStatistic::Mean;
+    else if (v == "final") s.statistic = StudyStatistic::Final;
+    else st->expected("\"mean\" (the monitor's window mean) or \"final\" (its value at the end)");
+  }
+  if (const auto ref = root.find("reference")) {
+    if (!ref->json().is_object()) ref->expected("a reference {\"value\": [number], \"source\": [text]}");
+    ref->checkObject({"value", "source"});
+    s.reference = ref->at("value").asDouble();
+    s.referenceSource = ref->optionalString("source", "");
+    if (*s.reference == 0.0) ref->at("value").fail("a relative error needs a reference other than 0");
+  }
+  if (const auto set = root.find("set")) {
+    if (!set->json().is_object()) set->expected("an object of JSON pointer → value, made in every run");
+    for (const auto& [key, val] : set->json().items()) s.common.set.emplace_back(parsePointer(set->at(key), key), val);
+  }
+  std::set<std::string> names;
+  for (const JsonView& a : root.at("axes").items(1)) {
+    StudyAxis axis = parseAxis(a);
+    if (!names.insert(axis.name).second) a.at("name").fail("duplicate axis name \"" + axis.name + "\"");
+    s.axes.push_back(std::move(axis));
+  }
+  return s;
+}
+
+namespace {
+
+/// The labels and the case document of run i, the last axis fastest.
+std::pair<std::vector<std::string>, json> runCaseDoc(const StudyDef& s, const json& base, std::size_t i) {
+  std::vector<std::size_t> index(s.axes.size());
+  std::size_t rest = i;
+  for (std::size_t a = s.axes.size(); a-- > 0;) {
+    index[a] = rest % s.axes[a].settings.size();
+    rest /= s.axes[a].settings.size();
+  }
+  std::vector<std::string> labels;
+  json doc = base;
+  for (const auto& [pointer, value] : s.common.set) doc[json::json_pointer(pointer)] = value;
+  for (std::size_t a = 0; a < s.axes.size(); ++a) {
+    const StudySetting& setting = s.axes[a].settings[index[a]];
+    labels.push_back(setting.label);
+    for (const auto& [pointer, value] : setting.set) doc[json::json_pointer(pointer)] = value;
+  }
+  return {labels, doc};
+}
+
+std::size_t runCount(const StudyDef& s) {
+  std::size_t total = 1;
+  for (const StudyAxis& a : s.axes) total *= a.settings.size();
+  return total;
+}
+
+std::string runName(const StudyDef& s, std::size_t i, const std::vector<std::string>& labels) {
+  return "run " + std::to_string(i) + " (" + describe(s, labels) + ")";
+}
+
+cases::CaseDef readRunCase(const StudyDef& s, const json& doc, const std::string& what) {
+  try {
+    return cases::parseCase(doc, s.caseFile.string(), s.caseFile.parent_path());
+  } catch (const CaseError& e) {
+    throw CaseError(s.file + ": " + what + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+std::vector<json> studyCases(const StudyDef& s) {
+  const json base = cases::loadJsonFile(s.caseFile);
+  std::vector<json> docs;
+  for (std::size_t i = 0; i < runCount(s); ++i) {
+    auto [labels, doc] = runCaseDoc(s, base, i);
+    const std::string what = runName(s, i, labels);
+    (void)referenceOf(s, readRunCase(s, doc, what), what);
+    docs.push_back(std::move(doc));
+  }
+  return docs;
+}
+
+std::size_t studyRunCount(const StudyDef& s) { return runCount(s); }
+
+StudyRun runStudyPoint(const StudyDef& s, const json& caseDoc, std::size_t i, const fs::path& runDir,
+                       std::ostream& log) {
+  StudyRun row;
+  const json base = cases::loadJsonFile(s.caseFile);
+  row.labels = runCaseDoc(s, base, i).first;
+  const std::string what = runName(s, i, row.labels);
+  const cases::CaseDef def = readRunCase(s, caseDoc, what);
+  row.reference = referenceOf(s, def, what);
+  RunResult r;
+  try {
+    r = runCase(def, RunOptions{runDir, true, 2.0, &log});
+  } catch (const CaseError& e) {
+    throw CaseError(s.file + ": " + what + ": " + e.what());
+  }
+  const io::RunSummary& sum = r.summary;
+  row.status = sum.status;
+  row.diagnostic = sum.diagnostic;
+  row.steps = sum.steps;
+  row.simTime = sum.simTime;
+  row.wallSeconds = sum.wallSeconds;
+  row.particleStepsPerSecond =
+      sum.wallSeconds > 0.0 ? double(sum.fluidParticles + sum.bodies) * double(sum.steps) / sum.wallSeconds : 0.0;
+  row.value = NAN;
+  for (const io::MonitorResult& m : sum.monitors) {
+    if (m.name != s.monitor) continue;
+    const std::vector<double>& v = s.statistic == StudyStatistic::Mean ? m.mean : m.final;
+    if (std::size_t(s.component) < v.size()) row.value = v[std::size_t(s.component)];
+  }
+  if (!r.unstable && std::isfinite(row.value)) row.relError = std::abs(row.value - row.reference) / std::abs(row.reference);
+  return row;
+}
+
+std::vector<StudyRun> runStudy(const StudyDef& s, const fs::path& outDir, std::ostream& log) {
+  const std::vector<json> docs = studyCases(s);  // every run's case, checked before the first run
+  const std::size_t total = docs.size();
+  std::error_code ec;
+  fs::create_directories(outDir / "runs", ec);
+  if (ec) throw io::OutputError((outDir / "runs").string() + ": cannot create the folder: " + ec.message());
+
+  std::vector<StudyRun> runs;
+  for (std::size_t i = 0; i < total; ++i) {
+    std::string name = std::to_string(i);
+    if (name.size() < 3) name.insert(0, 3 - name.size(), '0');  // runs/000, runs/001, ...
+    runs.push_back(runStudyPoint(s, docs[i], i, outDir / "runs" / name, log));
+    writeTables(s, runs, outDir);
+    const StudyRun& row = runs.back();
+    log << "study " << s.name << ": " << runName(s, i, row.labels) << ": " << row.status;
+    if (row.relError) log << ", rel_error " << number(*row.relError);
+    log << ", " << number(row.wallSeconds) << " s wall (" << i + 1 << "/" << total << ")\n";
+  }
+  return runs;
+}
+
+}  // namespace demsph::run
