@@ -7,7 +7,7 @@
 #   STUDY_OUT/NAME.md           a Markdown table, one row per run sorted by cost, with "Pareto" marking the runs
 #                               no other run beats in both cost and error
 #   IMG_DIR/study_NAME.png      rel_error against cost (wall seconds per simulated second), log-log, one point
-#                               per ok run labelled by its axes, the Pareto front as a line
+#                               per ok run, the Pareto front as a line with its runs labelled by their axes
 # IMG_DIR defaults to docs/img of this repository. Needs bash, awk and gnuplot (Debian: gnuplot-nox).
 set -euo pipefail
 
@@ -32,8 +32,8 @@ awk -F, -v tmp="$tmp" '
     header = "| run |"
     sep = "|---|"
     for (i = 2; i < col["status"]; ++i) { header = header " " $i " |"; sep = sep "---|" }
-    print header " status | steps | wall [s] | cost [wall s / simulated s] | particle-steps/s | value | reference | rel. error | Pareto |" > (tmp "/header")
-    print sep "---|---|---|---|---|---|---|---|---|" > (tmp "/header")
+    print header " status | steps | simulated [s] | wall [s] | cost [wall s / simulated s] | particle-steps/s | value | reference | rel. error | Pareto |" > (tmp "/header")
+    print sep "---|---|---|---|---|---|---|---|---|---|" > (tmp "/header")
     next
   }
   {
@@ -66,7 +66,7 @@ awk 'BEGIN { best = 1e300 } { if ($2 < best) { best = $2; print } }' "$tmp/point
 } > "$out/$name.md"
 
 gnuplot <<EOF
-set terminal pngcairo size 900,650 font ",10"
+set terminal pngcairo size 900,650 font ",10" noenhanced
 set output "$img/study_$name.png"
 set logscale xy
 set xlabel "cost: wall seconds per simulated second"
@@ -74,8 +74,8 @@ set ylabel "relative error against the reference"
 set title "demsph study $name: error against cost (one point per run; line: Pareto front)"
 set key top right
 set grid
-plot "$tmp/points_sorted" using 1:2 with points pt 7 ps 1.2 title "runs", \
-     "" using 1:2:3 with labels font ",7" offset char 0,0.8 notitle, \
-     "$tmp/front" using 1:2 with linespoints lw 2 pt 6 ps 1.8 title "Pareto front"
+plot "$tmp/points_sorted" using 1:2 with points pt 7 ps 1.2 title "runs (all labels: NAME.md)", \
+     "$tmp/front" using 1:2 with linespoints lw 2 pt 6 ps 1.8 title "Pareto front", \
+     "" using 1:2:3 with labels font ",8" left offset char 1,0.3 notitle
 EOF
 echo "wrote $out/$name.md and $img/study_$name.png"

@@ -24,6 +24,7 @@ demsph_add_test(liggghts_cross_check_test SOURCES couette_cross_check_test.cpp L
 target_link_libraries(liggghts_cross_check_test PRIVATE demsph_cases demsph_run)
 # The Hertz sphere collisions (data/cases/liggghts/sphere_collision.json at e = 1, 0.9, 0.5 and 1, 5 m/s) by
 # LIGGGHTS, demsph's hertz_liggghts and the paper's generalized_hertz, against Hertz theory and the ODE oracle
-# of verification/analytic/collision.hpp (label `liggghts`: ~10 s; skipped without liggghts).
-demsph_add_test(liggghts_sphere_cross_check_test SOURCES sphere_cross_check_test.cpp LABELS liggghts)
+# of verification/analytic/collision.hpp (labels `liggghts` and `long`: 6 s in Release, minutes under the
+# sanitizers, which leave it out; skipped without liggghts).
+demsph_add_test(liggghts_sphere_cross_check_test SOURCES sphere_cross_check_test.cpp LABELS liggghts long)
 target_link_libraries(liggghts_sphere_cross_check_test PRIVATE demsph_cases demsph_run Boost::headers)

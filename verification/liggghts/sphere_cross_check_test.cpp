@@ -1,7 +1,8 @@
 // The Hertz collision cross-check (issue 6, docs/cross-check.md): data/cases/liggghts/sphere_collision.json,
 // two equal true spheres head-on, with restitution e = 1, 0.9, 0.5 at relative speeds 1 and 5 m/s, exported
 // to a LIGGGHTS deck (pair gran model hertz, fix nve/sphere) and run by LIGGGHTS 3.8 and by demsph
-// (normal_law hertz_liggghts). Label `liggghts`; skipped when `liggghts` is not on PATH.
+// (normal_law hertz_liggghts). Labels `liggghts` and `long` (6 s in Release, many minutes under the sanitizers:
+// the oracle's bisection); skipped when `liggghts` is not on PATH.
 //
 // Three columns per case, each quantity (contact time = steps with a force × dt, peak |F|, rebound speed):
 //   analytic: Hertz theory (e = 1) or the ODE oracle of verification/analytic/collision.hpp for LIGGGHTS'
@@ -117,14 +118,17 @@ double Estar() {
 }
 double mStar() { return 0.5 * geometry::sphereMassProperties(kR, kRho).mass; }
 
-/// The paper's damping c [s/m] whose collision at v rebounds at e v (bisection on the oracle, to 1e-7 in e).
+/// The paper's damping c [s/m] whose collision at v rebounds at e v (bisection on the oracle at 1e-8, to
+/// 1e-6 relative in c: the test compares the run with the oracle at the c found, so c need not be exact).
 double paperDampingFor(double e, double v) {
   auto restitution = [&](double c) {
-    return analytic::collide(mStar(), v, analytic::generalizedHertzSphereForce(Estar(), kR, kR, c)).reboundSpeed / v;
+    return analytic::collide(mStar(), v, analytic::generalizedHertzSphereForce(Estar(), kR, kR, c), 1e-8)
+               .reboundSpeed /
+           v;
   };
   double lo = 0.0, hi = 1.0 / v;
   while (restitution(hi) > e) hi *= 2.0;
-  for (int i = 0; i < 60 && hi - lo > 1e-9 * hi; ++i) {
+  for (int i = 0; i < 60 && hi - lo > 1e-6 * hi; ++i) {
     const double mid = 0.5 * (lo + hi);
     (restitution(mid) > e ? lo : hi) = mid;
   }
