@@ -34,14 +34,9 @@ void registerStudy(const fs::path& file) {
   auto study = std::make_shared<const StudyDef>(demsph::run::readStudy(file));
   const std::vector<nlohmann::json> docs = demsph::run::studyCases(*study);
   for (std::size_t i = 0; i < docs.size(); ++i) {
-    // The labels of run i, from the grid (the last axis fastest), for the benchmark's name.
     std::string name = "BM_Study/" + study->name + "/";
-    std::size_t rest = i, stride = docs.size();
-    for (std::size_t a = 0; a < study->axes.size(); ++a) {
-      stride /= study->axes[a].settings.size();
-      name += (a ? "," : "") + study->axes[a].name + "=" + study->axes[a].settings[rest / stride].label;
-      rest %= stride;
-    }
+    const std::vector<std::string> labels = demsph::run::studyRunLabels(*study, i);
+    for (std::size_t a = 0; a < labels.size(); ++a) name += (a ? "," : "") + study->axes[a].name + "=" + labels[a];
     benchmark::RegisterBenchmark(name.c_str(), [study, doc = docs[i], i](benchmark::State& state) {
       const fs::path dir = fs::temp_directory_path() / ("demsph_bench_study_" + std::to_string(i));
       for (auto _ : state) {

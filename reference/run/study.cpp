@@ -197,30 +197,40 @@ StudyDef readStudy(const fs::path& file) {
 
 namespace {
 
-/// The labels and the case document of run i, the last axis fastest.
-std::pair<std::vector<std::string>, json> runCaseDoc(const StudyDef& s, const json& base, std::size_t i) {
-  std::vector<std::size_t> index(s.axes.size());
-  std::size_t rest = i;
+/// The settings of run i, one per axis, the last axis fastest.
+std::vector<const StudySetting*> settingsOf(const StudyDef& s, std::size_t i) {
+  std::vector<const StudySetting*> out(s.axes.size());
   for (std::size_t a = s.axes.size(); a-- > 0;) {
-    index[a] = rest % s.axes[a].settings.size();
-    rest /= s.axes[a].settings.size();
+    out[a] = &s.axes[a].settings[i % s.axes[a].settings.size()];
+    i /= s.axes[a].settings.size();
   }
-  std::vector<std::string> labels;
-  json doc = base;
-  for (const auto& [pointer, value] : s.common.set) doc[json::json_pointer(pointer)] = value;
-  for (std::size_t a = 0; a < s.axes.size(); ++a) {
-    const StudySetting& setting = s.axes[a].settings[index[a]];
-    labels.push_back(setting.label);
-    for (const auto& [pointer, value] : setting.set) doc[json::json_pointer(pointer)] = value;
-  }
-  return {labels, doc};
+  return out;
 }
 
-std::size_t runCount(const StudyDef& s) {
+/// The case document of run i: the common settings, then the axes'.
+json runCaseDoc(const StudyDef& s, const json& base, std::size_t i) {
+  json doc = base;
+  for (const auto& [pointer, value] : s.common.set) doc[json::json_pointer(pointer)] = value;
+  for (const StudySetting* setting : settingsOf(s, i))
+    for (const auto& [pointer, value] : setting->set) doc[json::json_pointer(pointer)] = value;
+  return doc;
+}
+
+}  // namespace
+
+std::size_t studyRunCount(const StudyDef& s) {
   std::size_t total = 1;
   for (const StudyAxis& a : s.axes) total *= a.settings.size();
   return total;
 }
+
+std::vector<std::string> studyRunLabels(const StudyDef& s, std::size_t i) {
+  std::vector<std::string> labels;
+  for (const StudySetting* setting : settingsOf(s, i)) labels.push_back(setting->label);
+  return labels;
+}
+
+namespace {
 
 std::string runName(const StudyDef& s, std::size_t i, const std::vector<std::string>& labels) {
   return "run " + std::to_string(i) + " (" + describe(s, labels) + ")";
@@ -239,22 +249,19 @@ cases::CaseDef readRunCase(const StudyDef& s, const json& doc, const std::string
 std::vector<json> studyCases(const StudyDef& s) {
   const json base = cases::loadJsonFile(s.caseFile);
   std::vector<json> docs;
-  for (std::size_t i = 0; i < runCount(s); ++i) {
-    auto [labels, doc] = runCaseDoc(s, base, i);
-    const std::string what = runName(s, i, labels);
+  for (std::size_t i = 0; i < studyRunCount(s); ++i) {
+    json doc = runCaseDoc(s, base, i);
+    const std::string what = runName(s, i, studyRunLabels(s, i));
     (void)referenceOf(s, readRunCase(s, doc, what), what);
     docs.push_back(std::move(doc));
   }
   return docs;
 }
 
-std::size_t studyRunCount(const StudyDef& s) { return runCount(s); }
-
 StudyRun runStudyPoint(const StudyDef& s, const json& caseDoc, std::size_t i, const fs::path& runDir,
                        std::ostream& log) {
   StudyRun row;
-  const json base = cases::loadJsonFile(s.caseFile);
-  row.labels = runCaseDoc(s, base, i).first;
+  row.labels = studyRunLabels(s, i);
   const std::string what = runName(s, i, row.labels);
   const cases::CaseDef def = readRunCase(s, caseDoc, what);
   row.reference = referenceOf(s, def, what);

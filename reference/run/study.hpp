@@ -71,6 +71,9 @@ std::vector<nlohmann::json> studyCases(const StudyDef& study);
 /// The number of runs: the product of the axes' sizes.
 std::size_t studyRunCount(const StudyDef& study);
 
+/// The labels of run i, one per axis (the last axis fastest).
+std::vector<std::string> studyRunLabels(const StudyDef& study, std::size_t i);
+
 /// Run i of the grid (its case from studyCases) into `runDir`, quietly (warnings to `log`), and measure it.
 StudyRun runStudyPoint(const StudyDef& study, const nlohmann::json& caseDoc, std::size_t i,
                        const std::filesystem::path& runDir, std::ostream& log);
