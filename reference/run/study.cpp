@@ -207,12 +207,25 @@ std::vector<const StudySetting*> settingsOf(const StudyDef& s, std::size_t i) {
   return out;
 }
 
+/// doc[pointer] = value, or a CaseError naming the study file, `who` (the setting) and the pointer when the
+/// case has no place for it (the pointer goes through a number, a string or an array index out of range).
+void setAt(const StudyDef& s, json& doc, const std::string& pointer, const json& value, const std::string& who) {
+  try {
+    doc[json::json_pointer(pointer)] = value;
+  } catch (const json::exception&) {
+    throw CaseError(s.file + ": " + who + ": cannot set " + pointer + " in the case " + s.caseFile.string() +
+                    ": the pointer goes through a value that is not an object (or past an array's end)");
+  }
+}
+
 /// The case document of run i: the common settings, then the axes'.
 json runCaseDoc(const StudyDef& s, const json& base, std::size_t i) {
   json doc = base;
-  for (const auto& [pointer, value] : s.common.set) doc[json::json_pointer(pointer)] = value;
-  for (const StudySetting* setting : settingsOf(s, i))
-    for (const auto& [pointer, value] : setting->set) doc[json::json_pointer(pointer)] = value;
+  for (const auto& [pointer, value] : s.common.set) setAt(s, doc, pointer, value, "/set");
+  const std::vector<const StudySetting*> settings = settingsOf(s, i);
+  for (std::size_t a = 0; a < settings.size(); ++a)
+    for (const auto& [pointer, value] : settings[a]->set)
+      setAt(s, doc, pointer, value, "axis \"" + s.axes[a].name + "\", value \"" + settings[a]->label + "\"");
   return doc;
 }
 

@@ -190,6 +190,13 @@ TEST(StudyErrors, EachNamesTheFileAndThePathOrTheRun) {
   doc = studyDoc();
   doc.erase("reference");
   expectError(doc, file + ": /reference: missing: monitor \"energy\" of the case has no \"reference\"", true);
+  // A pointer through a number (fluid.spacing is one) names the setting, not an internal error.
+  doc = studyDoc();
+  doc["axes"][1]["values"][1]["set"] = {{"/fluid/spacing/x", 1e-6}};
+  expectError(doc, file + ": axis \"h\", value \"1.5\": cannot set /fluid/spacing/x in the case", true);
+  doc = studyDoc();
+  doc["set"] = {{"/time/end/0", 1.0}};
+  expectError(doc, file + ": /set: cannot set /time/end/0 in the case", true);
   fs::remove_all(dir);
 }
 
