@@ -29,6 +29,8 @@ class DemSide {
   virtual void addLoad(std::size_t i, const Vec3& force, const Vec3& torque) = 0;
   virtual double contactTimeStep(double speed) const = 0;
   virtual std::size_t contactCount() const = 0;
+  /// The contacts of the last force evaluation.
+  virtual std::span<const dem::Contact> contacts() const = 0;
   /// Broad-phase pairs (overlapping bounding spheres, one body free) of the last force evaluation [-].
   virtual std::size_t candidateCount() const = 0;
   virtual double kineticEnergy() const = 0;
@@ -53,6 +55,7 @@ class DemSideOf final : public DemSide {
   }
   double contactTimeStep(double speed) const override { return solver_.contactTimeStep(speed); }
   std::size_t contactCount() const override { return solver_.contacts().size(); }
+  std::span<const dem::Contact> contacts() const override { return solver_.contacts(); }
   std::size_t candidateCount() const override { return solver_.candidateCount(); }
   double kineticEnergy() const override { return solver_.kineticEnergy(); }
   std::string_view detectorName() const override { return kernels::nameOf<Detector>(); }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <ostream>
 
 #include "coupling/dem_side.hpp"
 #include "run/run_case.hpp"
@@ -14,6 +15,26 @@ namespace demsph::run {
 
 template <class Kernel, class Eos, class Wall, class Real>
 RunResult runCoupled(const CoupledScene& scene, const RunOptions& options);
+
+/// A free body lighter than this × the fluid's density gets a warning at the start of a coupled run [-]. The
+/// explicit coupling has an added-mass instability: a 2 µm cube started at 5 m/s in PEG300 (l = 1 µm, the
+/// automatic step) decelerates smoothly at 1.5 × ρ_fluid and above, goes wrong at 1.24 × (stalls at 0.56 m/s)
+/// and 1 × (reverses to −12.6 m/s), and blows up in one step at 0.1 × (verification/extremes/
+/// fluid_extremes_test.cpp). A smaller step (time.safety_factor) helps near 1 ×, not at 0.1 ×.
+inline constexpr double kLightBodyRatio = 1.5;
+
+/// One warning on `log` per free body of density below kLightBodyRatio × `fluidDensity` [kg/m³].
+inline void warnLightBodies(const DemScene& scene, double fluidDensity, std::ostream& log) {
+  for (const dem::DemBody& b : scene.bodies) {
+    if (b.body.motion != dem::Motion::Free || b.isSphere()) continue;
+    const double ratio = b.body.mass / b.local.volume() / fluidDensity;
+    if (ratio >= kLightBodyRatio) continue;
+    log << "demsph: warning: body \"" << b.name << "\": its density is " << ratio
+        << " × the fluid's, below " << kLightBodyRatio
+        << " ×: the explicit coupling can be unstable for light bodies (added mass); check the result against "
+           "a smaller time.safety_factor\n";
+  }
+}
 
 /// The DEM of a scene, as DemSolver<Detector, Law, Friction> for the scene's model.
 std::unique_ptr<coupling::DemSide> makeDemSide(const DemScene& scene);

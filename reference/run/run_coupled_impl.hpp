@@ -64,6 +64,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
   sph::TimeStepLimits limits = fluid.limits();
   checkTimeStep(fs, limits, log);
   if (dem->candidateCount() > 0) checkDemTimeStep(ds, demLimit, dem->lawName(), log);
+  warnLightBodies(ds, rho0, log);
   auto demStep = [&] { return dem->candidateCount() > 0 ? demLimit : std::numeric_limits<double>::infinity(); };
 
   CoupledMonitorSet monitors(fs.monitors, fs.domain, c, ds.groups);
@@ -94,6 +95,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
   double t = 0.0;
   std::uint64_t steps = 0;
   MachWatch mach(c, log);
+  DeepOverlapWatch overlap(log);
   mach.check(maxSpeed(state), t, steps);
   std::uint64_t contactsMax = dem->contactCount(), insideMax = coupling.insideCount(),
                 couplingMax = coupling.contactCount();
@@ -122,7 +124,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
     dem->kick(dt);
     const double tNew = lands ? tOut : t + dt;
     std::optional<std::string> bad = checkState(state, rho0);
-    if (!bad) bad = checkBodies(dem->bodies(), ds.impactSpeed);
+    if (!bad) bad = checkBodies(dem->bodies(), ds.impactSpeed, dt);
     if (bad) {
       summary.diagnostic = "step " + std::to_string(steps + 1) + " (t = " + formatSeconds(tNew) + " s, dt = " +
                            formatSeconds(dt) + " s): " + *bad;
@@ -131,6 +133,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
     t = tNew;
     ++steps;
     mach.check(maxSpeed(state), t, steps);
+    overlap.check(dem->contacts(), dem->bodies(), t, steps);
     contactsMax = std::max<std::uint64_t>(contactsMax, dem->contactCount());
     insideMax = std::max<std::uint64_t>(insideMax, coupling.insideCount());
     couplingMax = std::max<std::uint64_t>(couplingMax, coupling.contactCount());

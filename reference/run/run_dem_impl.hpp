@@ -4,8 +4,9 @@
 //   t = 0: the contact limit t_c/50 at the impact speed (DemSolver::contactTimeStep, computed once); check
 //          the step against it (refuse above kStepMargin = 1.1 ×); sample the monitors; write output 0.
 //   every step: dt = time.dt, or safety_factor × the limit, shortened (or lengthened by at most 1e-6) to land
-//          exactly on the next output time; step; the watchdog (checkBodies); sample the monitors; at an
-//          output time write the series.csv row and, with VTK, bodies_NNNNNN.vtp + bodies.pvd.
+//          exactly on the next output time; step; the watchdog (checkBodies: finite state, speed, travel per
+//          step); sample the monitors; at an output time write the series.csv row and, with VTK,
+//          bodies_NNNNNN.vtp + bodies.pvd.
 //   end:   summary.json (also when the watchdog stops the run: status "unstable", the outputs written so far
 //          are the last good ones and are kept).
 #pragma once
@@ -85,6 +86,7 @@ RunResult runDem(const DemScene& scene, const RunOptions& options) {
 
   std::size_t nextOutput = 1;
   double tOut = outputTime(nextOutput);
+  DeepOverlapWatch overlap(log);
   progress.begin(t);
   while (t < end) {
     double dt = dtChosen;
@@ -92,13 +94,14 @@ RunResult runDem(const DemScene& scene, const RunOptions& options) {
     if (lands) dt = tOut - t;
     solver.step(dt);
     const double tNew = lands ? tOut : t + dt;
-    if (const auto bad = checkBodies(solver.bodies(), scene.impactSpeed)) {
+    if (const auto bad = checkBodies(solver.bodies(), scene.impactSpeed, dt)) {
       summary.diagnostic = "step " + std::to_string(steps + 1) + " (t = " + formatSeconds(tNew) +
                            " s, dt = " + formatSeconds(dt) + " s): " + *bad;
       break;
     }
     t = tNew;
     ++steps;
+    overlap.check(solver.contacts(), solver.bodies(), t, steps);
     contactsMax = std::max<std::uint64_t>(contactsMax, solver.contacts().size());
     monitors.sample(t, solver.bodies(), solver.contacts().size());
     if (lands) {

@@ -1,12 +1,21 @@
 // The watchdog run after every step. A fluid state is good when every position, velocity and density is
-// finite and every density lies in [0.5 ρ0, 2 ρ0] (a weakly compressible fluid stays within about 1 % of ρ0;
-// a factor 2 means the integration has blown up, typically from a step above the stability limit). A DEM
+// finite and every density lies in [0.7 ρ0, 1.3 ρ0] (a weakly compressible fluid is set up to stay within
+// about 1 % of ρ0, Ma² at Ma = 0.1; 30 % is thirty times that, where the model means nothing: either the
+// integration is blowing up, typically from a step above the stability limit, or Ma approaches 1). A DEM
 // state is good when every body's position, velocity and angular velocity is finite and no free body is
 // faster (|v| + |ω| r) than 100 × the impact speed (energy comes from nowhere when a step misses a contact's
-// stiffness: the overlap grows deep in one step and pushes back hard).
+// stiffness: the overlap grows deep in one step and pushes back hard), and no free body's surface moved
+// further in the step, (|v| + |ω| r) dt with v the half-step velocity that drifted it, than half its bounding
+// radius r (kMaxStepTravel): beyond that a step
+// can carry a grain through a thin plate or past another grain before any overlap is seen (tunnelling), and
+// no later check would notice. The travel rule uses the bounding radius, so it does not see a flat grain
+// crossing a plate edge-first faster than its thickness per step.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <ostream>
 #include <optional>
 #include <span>
 #include <sstream>
@@ -17,10 +26,12 @@
 
 namespace demsph::run {
 
-inline constexpr double kMinDensityRatio = 0.5;  ///< ρ / ρ0 below this stops the run [-]
-inline constexpr double kMaxDensityRatio = 2.0;  ///< ρ / ρ0 above this stops the run [-]
+inline constexpr double kMinDensityRatio = 0.7;  ///< ρ / ρ0 below this stops the run [-]
+inline constexpr double kMaxDensityRatio = 1.3;  ///< ρ / ρ0 above this stops the run [-]
 inline constexpr double kMaxSpeedRatio =
     100.0;  ///< a free body faster than this × the impact speed stops a DEM run [-]
+inline constexpr double kMaxStepTravel = 0.5;  ///< a free body whose surface moved more than this × its
+                                               ///< bounding radius in one step stops a run [-]
 
 namespace detail {
 template <class V>
@@ -38,8 +49,13 @@ bool finite3(const V& v) {
 
 /// Nothing if every body is good; otherwise what is wrong with the first bad body (in case order), e.g.
 /// "body "ball": speed |v| + |ω| r = 212.3 m/s exceeds 100 × the impact speed 1 m/s". `impactSpeed` [m/s]:
-/// 0 means no speed limit.
-inline std::optional<std::string> checkBodies(std::span<const dem::DemBody> bodies, double impactSpeed) {
+/// 0 means no speed limit. `dt` [s], the step just taken (the bodies' forces those of its closing kick): a
+/// free body whose surface moved more than kMaxStepTravel × its bounding radius in it is bad (tunnelling),
+/// e.g. "body "grain": its surface moved (|v| + |ω| r) dt = 0.0005 m in one step (|v| = 10 m/s at the half
+/// step), more than 0.5 × its bounding radius r = 0.000173205 m: contacts can be missed (tunnelling); lower
+/// the step"; 0 means no travel limit.
+inline std::optional<std::string> checkBodies(std::span<const dem::DemBody> bodies, double impactSpeed,
+                                              double dt = 0.0) {
   for (const dem::DemBody& b : bodies) {
     const std::string who = "body \"" + b.name + "\": ";
     if (!detail::finite3(b.body.x))
@@ -49,9 +65,9 @@ inline std::optional<std::string> checkBodies(std::span<const dem::DemBody> bodi
     const Eigen::Vector3d w = b.body.omega();
     if (!detail::finite3(w))
       return who + "angular velocity " + detail::vectorText(w) + " rad/s is not finite";
-    if (b.body.motion != dem::Motion::Free || !(impactSpeed > 0.0)) continue;
+    if (b.body.motion != dem::Motion::Free) continue;
     const double speed = surfaceSpeed(b);
-    if (speed > kMaxSpeedRatio * impactSpeed) {
+    if (impactSpeed > 0.0 && speed > kMaxSpeedRatio * impactSpeed) {
       std::ostringstream out;
       out.precision(6);
       out << who << "speed |v| + |ω| r = " << speed << " m/s exceeds " << kMaxSpeedRatio
@@ -59,12 +75,59 @@ inline std::optional<std::string> checkBodies(std::span<const dem::DemBody> bodi
           << " m/s, angular velocity " << detail::vectorText(w) << " rad/s)";
       return out.str();
     }
+    // The step's drift used the half-step velocity: v − ½ dt F/m with the force of the closing kick.
+    const Eigen::Vector3d vHalf = b.body.v - (0.5 * dt / b.body.mass) * b.body.force;
+    const double travel = (vHalf.norm() + w.norm() * b.radius()) * dt;
+    if (dt > 0.0 && travel > kMaxStepTravel * b.radius()) {
+      std::ostringstream out;
+      out.precision(6);
+      out << who << "its surface moved (|v| + |ω| r) dt = " << travel
+          << " m in one step (|v| = " << vHalf.norm() << " m/s at the half step), more than "
+          << kMaxStepTravel << " × its bounding radius r = " << b.radius()
+          << " m: contacts can be missed (tunnelling); lower the step";
+      return out.str();
+    }
   }
   return std::nullopt;
 }
 
+/// A contact deeper than this × the smaller body's bounding radius gets a warning, once per run [-]. The laws
+/// are small-strain models (Hertz: d ≪ R); at 0.1 R they describe the model, not a solid, and above the
+/// escape depth a sphere passes through another one without a diagnostic (docs/stability.md).
+inline constexpr double kDeepOverlapWarning = 0.1;
+
+/// The deepest overlap of a run, d / min(r_a, r_b), and its one warning on `log` the first time a contact is
+/// deeper than kDeepOverlapWarning × the smaller bounding radius.
+class DeepOverlapWatch {
+ public:
+  explicit DeepOverlapWatch(std::ostream& log) : log_(log) {}
+  void check(std::span<const dem::Contact> contacts, std::span<const dem::DemBody> bodies, double t,
+             std::uint64_t step) {
+    for (const dem::Contact& c : contacts) {
+      const double r = std::min(bodies[c.a].radius(), bodies[c.b].radius());
+      const double ratio = c.depth / r;
+      max_ = std::max(max_, ratio);
+      if (!(ratio > kDeepOverlapWarning) || warned_) continue;
+      warned_ = true;
+      std::ostringstream w;
+      w.precision(4);
+      w << "demsph: warning: bodies \"" << bodies[c.a].name << "\" and \"" << bodies[c.b].name
+        << "\" overlap by d = " << c.depth << " m = " << ratio << " × the smaller bounding radius " << r
+        << " m at t = " << t << " s (step " << step << "), above " << kDeepOverlapWarning
+        << ": the contact laws assume small overlaps; a stiffer material or a slower impact keeps them valid\n";
+      log_ << w.str() << std::flush;
+    }
+  }
+  double max() const { return max_; }
+
+ private:
+  std::ostream& log_;
+  double max_ = 0.0;
+  bool warned_ = false;
+};
+
 /// Nothing if the state is good; otherwise what is wrong with the first bad particle (lowest index), e.g.
-/// "particle 17: density 2405.2 kg/m^3 is outside [565, 2260] kg/m^3 (0.5 rho0 .. 2 rho0)".
+/// "particle 17: density 1505.2 kg/m^3 is outside [791, 1469] kg/m^3 (0.7 rho0 .. 1.3 rho0)".
 template <class Real>
 std::optional<std::string> checkState(const sph::FluidState<Real>& s, double rho0) {
   const double lo = kMinDensityRatio * rho0, hi = kMaxDensityRatio * rho0;
@@ -90,7 +153,7 @@ std::optional<std::string> checkState(const sph::FluidState<Real>& s, double rho
       std::ostringstream out;
       out.precision(9);
       out << who << "density " << rho << " kg/m^3 is outside [" << lo << ", " << hi
-          << "] kg/m^3 (0.5 rho0 .. 2 rho0)";
+          << "] kg/m^3 (" << kMinDensityRatio << " rho0 .. " << kMaxDensityRatio << " rho0)";
       return out.str();
     }
   }

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "coupling/fluid_body_coupling.hpp"
+#include "coupling/static_bodies.hpp"
 #include "dem/dem_scenes.hpp"
 #include "geometry/shapes.hpp"
 #include "kernels/registry.hpp"
@@ -22,6 +23,7 @@ namespace {
 using geometry::Vec3;
 using kernels::CubicSpline;
 using kernels::WallFluid;
+using verification::StaticBodies;
 
 // The paper's fluid at l = 1 µm (method.md §5).
 WallFluid paperFluid() {
@@ -141,36 +143,6 @@ TEST(WallIntegralTable, CarriesTheStressTheMorrisTermCarriesInsideTheFluid) {
 }
 
 // ---- the coupling loop ---------------------------------------------------------------------------------
-
-/// A DemSide over plain bodies with their world shapes (the loop reads nothing else).
-class StaticBodies final : public coupling::DemSide {
- public:
-  explicit StaticBodies(std::vector<dem::DemBody> b) : bodies_(std::move(b)) {
-    for (const dem::DemBody& d : bodies_) world_.push_back(d.local.transformed(d.body.pose()));
-    load_.assign(bodies_.size(), {Vec3::Zero(), Vec3::Zero()});
-  }
-  void kickDrift(double) override {}
-  void computeForces() override {}
-  void kick(double) override {}
-  std::span<const dem::DemBody> bodies() const override { return bodies_; }
-  const geometry::ConvexPolyhedron& worldShape(std::size_t i) const override { return world_[i]; }
-  void addLoad(std::size_t i, const Vec3& f, const Vec3& t) override {
-    load_[i].first += f;
-    load_[i].second += t;
-  }
-  double contactTimeStep(double) const override { return 0.0; }
-  std::size_t contactCount() const override { return 0; }
-  std::size_t candidateCount() const override { return 0; }
-  double kineticEnergy() const override { return 0.0; }
-  std::string_view detectorName() const override { return ""; }
-  std::string_view lawName() const override { return ""; }
-  std::string_view frictionName() const override { return ""; }
-  std::vector<std::pair<Vec3, Vec3>> load_;
-
- private:
-  std::vector<dem::DemBody> bodies_;
-  std::vector<geometry::ConvexPolyhedron> world_;
-};
 
 const kernels::Material kMaterial{1e9, 0.3, 0.0, 0.0};
 
