@@ -51,3 +51,15 @@ add_test(NAME bench_study_smoke
                  ${PROJECT_SOURCE_DIR}/data/studies/shear_wave.json)
 set_tests_properties(bench_study_smoke PROPERTIES LABELS bench TIMEOUT 300
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")
+
+# "Model only what a scene requires": a fluid-only and a DEM-only scene through their own path and through the
+# coupled path with the absent physics empty, and a coupled scene (counters particle_steps/s, peak_heap_bytes,
+# allocations; alloc_counter.cpp replaces operator new of this executable). Smoke run: each scene once.
+add_executable(demsph_bench_scene scene_bench.cpp ${PROJECT_SOURCE_DIR}/verification/run/alloc_counter.cpp)
+target_link_libraries(demsph_bench_scene PRIVATE demsph_run demsph_warnings benchmark::benchmark)
+target_include_directories(demsph_bench_scene PRIVATE ${PROJECT_SOURCE_DIR}/verification)
+target_compile_definitions(demsph_bench_scene PRIVATE DEMSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(demsph_bench_scene PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_test(NAME bench_scene_smoke COMMAND demsph_bench_scene --benchmark_min_time=0.001)
+set_tests_properties(bench_scene_smoke PROPERTIES LABELS bench TIMEOUT 300
+                     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")

@@ -161,3 +161,9 @@ demsph_add_cli_test(cli_study_needs_out ARGS study ${PROJECT_SOURCE_DIR}/data/st
                     STDERR_REGEX "study: --out DIR is required")
 demsph_add_cli_test(cli_study_missing_file ARGS study ${PROJECT_SOURCE_DIR}/data/studies/none.json --out x EXIT_CODE 2
                     STDERR_REGEX "none\\.json: no such file")
+
+# "Model only what a scene requires": a fluid-only and a DEM-only scene through their own path and through the
+# coupled path with the absent physics empty, the same results, less peak heap on the own path
+# (alloc_counter.cpp replaces this executable's operator new; the timing is in benchmarks/scene_bench.cpp).
+demsph_add_test(run_scene_memory_test SOURCES scene_memory_test.cpp alloc_counter.cpp)
+target_link_libraries(run_scene_memory_test PRIVATE demsph_run)
