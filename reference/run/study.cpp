@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -84,6 +85,57 @@ std::string csvField(const std::string& text) {
   return out + "\"";
 }
 
+const char* statisticName(StudyStatistic st) {
+  switch (st) {
+    case StudyStatistic::Mean: return "mean";
+    case StudyStatistic::Final: return "final";
+    case StudyStatistic::Slope: return "slope";
+  }
+  return "";
+}
+
+/// The least-squares slope d/dt of the study's monitor column in a run's series.csv over the monitor's
+/// window (the rows at t >= (1 − window) × the last row's time); NaN if fewer than two rows are there (a run
+/// the watchdog stopped early).
+double seriesSlope(const StudyDef& s, const cases::CaseDef& def, const fs::path& file) {
+  const auto it = std::find_if(def.monitors.begin(), def.monitors.end(),
+                               [&](const cases::MonitorDef& m) { return m.name == s.monitor; });
+  const std::string column = cases::monitorColumns(*it).at(std::size_t(s.component));
+  std::ifstream in(file);
+  if (!in) throw io::OutputError(file.string() + ": cannot open the run's series");
+  std::string line, cell;
+  std::getline(in, line);
+  std::size_t col = 0, found = std::string::npos;
+  for (std::istringstream header(line); std::getline(header, cell, ','); ++col)
+    if (cell == column) found = col;
+  if (found == std::string::npos) throw io::OutputError(file.string() + ": no column \"" + column + "\"");
+  std::vector<double> t, y;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    double time = NAN, value = NAN;
+    for (std::size_t c = 0; std::getline(row, cell, ','); ++c) {
+      if (c == 0) time = std::stod(cell);
+      if (c == found) value = std::stod(cell);
+    }
+    t.push_back(time);
+    y.push_back(value);
+  }
+  if (t.empty()) return NAN;
+  const double from = (1.0 - it->window) * t.back() * (1.0 - 1e-9);
+  double n = 0, st = 0, sy = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= from) n += 1, st += t[i], sy += y[i];
+  if (n < 2) return NAN;
+  const double tm = st / n, ym = sy / n;
+  double stt = 0, sty = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < from) continue;
+    stt += (t[i] - tm) * (t[i] - tm);
+    sty += (t[i] - tm) * (y[i] - ym);
+  }
+  return sty / stt;
+}
+
 void writeTables(const StudyDef& s, const std::vector<StudyRun>& runs, const fs::path& dir) {
   std::ostringstream csv;
   csv << "run";
@@ -120,7 +172,7 @@ void writeTables(const StudyDef& s, const std::vector<StudyRun>& runs, const fs:
   out["case"] = s.caseFile.string();
   out["monitor"] = s.monitor;
   out["component"] = s.component;
-  out["statistic"] = s.statistic == StudyStatistic::Mean ? "mean" : "final";
+  out["statistic"] = statisticName(s.statistic);
   out["runs"] = rows;
   io::writeFileAtomically(dir / "study.csv", csv.str());
   io::writeFileAtomically(dir / "study.json", out.dump(2) + "\n");
@@ -140,6 +192,22 @@ double referenceOf(const StudyDef& s, const cases::CaseDef& def, const std::stri
   if (std::size_t(s.component) >= columns) {
     throw CaseError(s.file + ": /component: monitor \"" + s.monitor + "\" has " + std::to_string(columns) +
                     " value(s), so component " + std::to_string(s.component) + " does not exist");
+  }
+  if (s.statistic == StudyStatistic::Slope) {
+    // The fit needs two output times in the window [(1 − window) end, end]: the outputs are k × interval.
+    const double end = def.time->end, from = (1.0 - it->window) * end, interval = def.output.interval;
+    int outputs = 1;  // the end
+    for (double k = std::ceil(from / interval - 1e-9); k * interval < end * (1.0 - 1e-9) && outputs < 2; k += 1.0)
+      ++outputs;
+    if (outputs < 2) {
+      throw CaseError(s.file + ": /statistic: " + run + ": \"slope\" needs at least 2 output times in monitor \"" +
+                      s.monitor + "\"'s window (the last " + number(it->window * end) + " s of the run), found " +
+                      std::to_string(outputs) + "; lower output.interval or widen the window");
+    }
+    if (!s.reference) {
+      throw CaseError(s.file + ": /reference: missing: the statistic \"slope\" needs the study's own reference "
+                      "(a monitor's reference is for its mean)");
+    }
   }
   if (s.reference) return *s.reference;
   if (!it->reference) {
@@ -173,7 +241,9 @@ StudyDef readStudy(const fs::path& file) {
     const std::string v = st->asString();
     if (v == "mean") s.statistic = StudyStatistic::Mean;
     else if (v == "final") s.statistic = StudyStatistic::Final;
-    else st->expected("\"mean\" (the monitor's window mean) or \"final\" (its value at the end)");
+    else if (v == "slope") s.statistic = StudyStatistic::Slope;
+    else st->expected("\"mean\" (the monitor's window mean), \"final\" (its value at the end) or \"slope\" (the "
+                      "least-squares d/dt of its output series over its window)");
   }
   if (const auto ref = root.find("reference")) {
     if (!ref->json().is_object()) ref->expected("a reference {\"value\": [number], \"source\": [text]}");
@@ -293,10 +363,14 @@ StudyRun runStudyPoint(const StudyDef& s, const json& caseDoc, std::size_t i, co
   row.particleStepsPerSecond =
       sum.wallSeconds > 0.0 ? double(sum.fluidParticles + sum.bodies) * double(sum.steps) / sum.wallSeconds : 0.0;
   row.value = NAN;
-  for (const io::MonitorResult& m : sum.monitors) {
-    if (m.name != s.monitor) continue;
-    const std::vector<double>& v = s.statistic == StudyStatistic::Mean ? m.mean : m.final;
-    if (std::size_t(s.component) < v.size()) row.value = v[std::size_t(s.component)];
+  if (s.statistic == StudyStatistic::Slope) {
+    row.value = seriesSlope(s, def, runDir / "series.csv");
+  } else {
+    for (const io::MonitorResult& m : sum.monitors) {
+      if (m.name != s.monitor) continue;
+      const std::vector<double>& v = s.statistic == StudyStatistic::Mean ? m.mean : m.final;
+      if (std::size_t(s.component) < v.size()) row.value = v[std::size_t(s.component)];
+    }
   }
   if (!r.unstable && std::isfinite(row.value)) row.relError = std::abs(row.value - row.reference) / std::abs(row.reference);
   return row;

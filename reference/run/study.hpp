@@ -34,7 +34,9 @@ struct StudyAxis {
   std::vector<StudySetting> settings;
 };
 
-enum class StudyStatistic { Mean, Final };
+/// What a run's value is: the monitor's window mean, its final value, or the least-squares slope d/dt of its
+/// series.csv column over the monitor's window (an acceleration from a velocity, ...).
+enum class StudyStatistic { Mean, Final, Slope };
 
 struct StudyDef {
   std::string file;                     ///< the study file, for messages

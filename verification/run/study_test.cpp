@@ -110,7 +110,7 @@ TEST(Study, RunsTheProductOfTheAxesAndMeasuresEachFromItsOwnSummary) {
 
 TEST(Study, AnUnstableRunIsARowAndTheStudyGoesOn) {
   // dt = 1e-7 s, 28 × the viscous limit (3.5e-9 s), allowed, over 1 µs: the watchdog stops that run at step 9
-  // (a density outside [ρ0/2, 2ρ0]).
+  // (a density outside [0.7 ρ0, 1.3 ρ0]).
   const fs::path dir = freshDir();
   writeShortShearWave(dir);
   json doc = studyDoc();
@@ -128,6 +128,61 @@ TEST(Study, AnUnstableRunIsARowAndTheStudyGoesOn) {
   EXPECT_EQ(runs[1].status, "ok");
   EXPECT_TRUE(runs[1].relError.has_value());
   EXPECT_TRUE(json::parse(readText(dir / "out" / "study.json"))["runs"][0]["rel_error"].is_null());
+  fs::remove_all(dir);
+}
+
+/// A true sphere falling freely under g = 9.81 m/s² for 10 ms, its velocity sampled every 1 ms, written into
+/// `dir` as free_fall.json.
+fs::path writeFreeFall(const fs::path& dir) {
+  const json doc = {{"name", "free_fall"},
+                    {"bodies",
+                     {{{"name", "ball"},
+                       {"shape", {{"type", "sphere"}, {"radius", 1e-3}}},
+                       {"position", {0.0, 0.0, 0.0}},
+                       {"density", 2500},
+                       {"material", {{"E", 1e8}, {"nu", 0.3}}}}}},
+                    {"gravity", {0.0, 0.0, -9.81}},
+                    {"time", {{"end", 0.01}, {"dt", 1e-4}, {"allow_unstable_dt", true}}},  // no contact to resolve
+                    {"output", {{"interval", 1e-3}, {"vtk", false}}},
+                    {"monitors", {{"v", {{"type", "body_velocity"}, {"body", "ball"}, {"window", 0.5}}}}}};
+  const fs::path file = dir / "free_fall.json";
+  std::ofstream(file) << doc.dump(2);
+  return file;
+}
+
+TEST(Study, TheSlopeStatisticIsTheLeastSquaresRateOfTheSeriesOverTheWindow) {
+  // Velocity Verlet integrates a constant force exactly: v_z(t_n) = −g t_n at every step, so the slope of
+  // the sampled v_z over the last half (6 rows, t = 5 … 10 ms) is −g to round-off (1e-12 relative), at any step.
+  const fs::path dir = freshDir();
+  writeFreeFall(dir);
+  const json doc = {{"name", "fall"},
+                    {"case", "free_fall.json"},
+                    {"monitor", "v"},
+                    {"component", 2},
+                    {"statistic", "slope"},
+                    {"reference", {{"value", -9.81}, {"source", "g"}}},
+                    {"axes", {{{"name", "dt"}, {"pointer", "/time/dt"}, {"values", {1e-4, 2.5e-5}}}}}};
+  std::ostringstream log;
+  const std::vector<run::StudyRun> runs = run::runStudy(run::readStudy(writeStudy(dir, doc)), dir / "out", log);
+  ASSERT_EQ(runs.size(), 2u);
+  for (const run::StudyRun& r : runs) {
+    EXPECT_NEAR(r.value, -9.81, 1e-12 * 9.81);
+    ASSERT_TRUE(r.relError.has_value());
+    EXPECT_LT(*r.relError, 1e-12);
+  }
+  EXPECT_EQ(json::parse(readText(dir / "out" / "study.json"))["statistic"], "slope");
+  // The fit needs two output times in the window, and the study's own reference.
+  json one = doc;
+  one["axes"][0]["values"] = {1e-4};
+  one["set"] = {{"/output/interval", 0.01}};
+  std::string message = studyErrorOf(dir, one, true);
+  EXPECT_TRUE(contains(message, ": /statistic: run 0 (dt=0.0001): \"slope\" needs at least 2 output times in "
+                                "monitor \"v\"'s window")) << message;
+  json unreferenced = doc;
+  unreferenced.erase("reference");
+  message = studyErrorOf(dir, unreferenced, true);
+  EXPECT_TRUE(contains(message, ": /reference: missing: the statistic \"slope\" needs the study's own reference"))
+      << message;
   fs::remove_all(dir);
 }
 
