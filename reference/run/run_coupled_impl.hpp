@@ -96,6 +96,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
   std::uint64_t steps = 0;
   MachWatch mach(c, log);
   DeepOverlapWatch overlap(log);
+  overlap.check(dem->contacts(), dem->bodies(), t, steps);  // bodies may start deep in one another
   mach.check(maxSpeed(state), t, steps);
   std::uint64_t contactsMax = dem->contactCount(), insideMax = coupling.insideCount(),
                 couplingMax = coupling.contactCount();

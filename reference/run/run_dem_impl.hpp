@@ -87,6 +87,7 @@ RunResult runDem(const DemScene& scene, const RunOptions& options) {
   std::size_t nextOutput = 1;
   double tOut = outputTime(nextOutput);
   DeepOverlapWatch overlap(log);
+  overlap.check(solver.contacts(), solver.bodies(), t, steps);  // bodies may start deep in one another
   progress.begin(t);
   while (t < end) {
     double dt = dtChosen;

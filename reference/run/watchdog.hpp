@@ -114,7 +114,8 @@ class DeepOverlapWatch {
       w << "demsph: warning: bodies \"" << bodies[c.a].name << "\" and \"" << bodies[c.b].name
         << "\" overlap by d = " << c.depth << " m = " << ratio << " × the smaller bounding radius " << r
         << " m at t = " << t << " s (step " << step << "), above " << kDeepOverlapWarning
-        << ": the contact laws assume small overlaps; a stiffer material or a slower impact keeps them valid\n";
+        << ": the contact laws assume small overlaps (check the initial positions, the stiffness, the impact "
+           "speed; a bounding_sphere detector sees a flat body as its bounding sphere)\n";
       log_ << w.str() << std::flush;
     }
   }
