@@ -106,6 +106,14 @@ demsph_add_run_cli_test(cli_run_dem_hertz_impact ARGS run ${dem}/hertz_impact.js
           "monitors/ball_velocity/final/1>-0.001" "monitors/ball_velocity/final/1<0.001"
           "monitors/ball_velocity/unit=m/s" "monitors/contacts/final<0.5" "contacts_max=1" "impact_speed=1.0"
           "monitors/ball_force/unit=N")
+# The shipped grain bed: 18 icosahedra on a floor carry their weight, 18 m g = 1.39948e-4 N, to the floor
+# (the floor's mean z contact force over the last 20 ms). The bed is not at rest at 100 ms (it rocks and
+# creeps; docs/accuracy-vs-cost.md), so its momentum change over the window remains: ±5 % (measured −2.75 %).
+# No warning: no contact is deeper than 0.1 × a grain's radius.
+demsph_add_run_cli_test(cli_run_dem_grain_bed ARGS run ${dem}/grain_bed.json --out @OUT@ --quiet EXIT_CODE 0
+  STDERR_NOT_REGEX "." NO_NONFINITE FILES summary.json series.csv
+  SUMMARY "case=grain_bed" "status=ok" "particles/bodies=19"
+          "monitors/floor_force/mean/2>-1.4695e-04" "monitors/floor_force/mean/2<-1.3295e-04")
 demsph_add_run_cli_test(cli_run_dem_unstable_exit_3 ARGS run ${dem}/unstable_dt.json --out @OUT@ EXIT_CODE 3
   STDERR_REGEX "demsph: unstable: step 2 \\(t = [^)]+\\): body \"ball\": speed \\|v\\| \\+ \\|ω\\| r = [0-9.]+ m/s exceeds 100 × the impact speed 1 m/s"
   NO_NONFINITE FILES summary.json series.csv bodies.pvd bodies_000000.vtp bodies_000001.vtp SUMMARY "status=unstable" "steps=1")
