@@ -1,7 +1,8 @@
 # Stability at the extremes (issue 7; label `extremes`): each case asserts a defined behaviour at the edge of
 # a model's validity — it stays stable and accurate, or it stops with a diagnostic naming the step, the
 # particle or body and the quantity — and never writes NaN. These executables are the short default subset
-# (label `default` too); anything longer than a few seconds in Release gets the label `long` through LONG.
+# (label `default` too); anything longer than a few seconds in Release, or than ~10 s under the sanitizers,
+# gets the label `long` through LONG (the coupled runs are covered under the sanitizers by verification/coupling).
 # Run them alone with `ctest --test-dir build -L extremes`.
 function(demsph_extremes_test name source)
   cmake_parse_arguments(ARG "" "LONG" "" ${ARGN})
@@ -25,5 +26,5 @@ target_link_libraries(extremes_dem_test PRIVATE demsph_run)
 # Fluid and coupled runs: Mach, B, viscosity and the step at their extremes; a plate faster than the fluid
 # can respond; a grain crossing a periodic boundary.
 demsph_extremes_test(extremes_fluid_test fluid_extremes_test.cpp
-                     LONG "^ExtremeTimeStep[.]|NearlyInviscidFluidBlowsUp")
+                     LONG "^ExtremeTimeStep[.]|NearlyInviscidFluidBlowsUp|APistonCompresses|AGrainCrossingAPeriodic|TheAutomaticStepShrinksWithTheSoundSpeed")
 target_link_libraries(extremes_fluid_test PRIVATE demsph_run)
