@@ -65,16 +65,6 @@ double limitByHand(double E, double v) {
   return 2.8683 * std::pow(m * m / (r * Es * Es * v), 0.2) / 50.0;
 }
 
-/// Whether `text` holds "nan" or "inf" as a word (how a non-finite number is written).
-bool hasNonFinite(const std::string& text) {
-  return std::regex_search(text, std::regex(R"((^|[^a-z])(nan|inf)([^a-z]|$))", std::regex::icase));
-}
-
-void expectNoNonFiniteOutput(const fs::path& dir) {
-  for (const auto& e : fs::directory_iterator(dir))
-    EXPECT_FALSE(hasNonFinite(readText(e.path()))) << e.path();
-}
-
 /// The ball ("ball", free) at x = −(2R + gap) moving at +v towards the fixed "anvil" at the origin. The gap
 /// is 0.37 δmax (Hertz): not a whole number of steps' travel, so the first contact does not fall on δ = 0 up
 /// to round-off. One output at `end`; monitors: the ball's velocity, position and force, the contact count

@@ -108,16 +108,6 @@ double measuredRate(const FluidRun& r, const Fluid& f) {
   return -std::log(monitor(r, "e").final.at(0) / e0) / (2.0 * r.result.summary.simTime);
 }
 
-/// Whether `text` holds "nan" or "inf"/"infinity" as a word (any case): how a non-finite number is written.
-bool hasNonFiniteToken(std::string text) {
-  for (char& c : text) c = char(std::tolower(static_cast<unsigned char>(c)));
-  auto letter = [&](std::size_t i) { return i < text.size() && std::isalpha(static_cast<unsigned char>(text[i])); };
-  for (const std::string token : {"nan", "inf", "infinity"})
-    for (std::size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + 1))
-      if ((at == 0 || !letter(at - 1)) && !letter(at + token.size())) return true;
-  return false;
-}
-
 /// The watchdog stopped the run: a diagnostic "step N (t = .., dt = ..): particle I: density ρ kg/m^3 is
 /// outside [..]" for the step after the last good one, status "unstable" in summary.json, the outputs of the
 /// good steps kept, and no non-finite number in any file.
@@ -132,7 +122,7 @@ void expectCaughtByTheWatchdog(const FluidRun& r) {
   EXPECT_EQ(json::parse(readText(r.dir / "summary.json"))["status"], "unstable");
   EXPECT_GE(r.result.outputs, 1u);
   EXPECT_TRUE(fs::exists(r.dir / "fluid.pvd"));
-  for (const auto& e : fs::directory_iterator(r.dir)) EXPECT_FALSE(hasNonFiniteToken(readText(e.path()))) << e.path();
+  expectNoNonFiniteOutput(r.dir);
 }
 
 void expectStableAtTheAnalyticRate(const FluidRun& r, const Fluid& f) {
@@ -421,8 +411,7 @@ TEST(ExtremeCoupling, LightGrainsAreWarnedAndTheirBlowUpIsCaught) {
     ASSERT_TRUE(r.result.unstable);
     EXPECT_TRUE(contains(r.result.summary.diagnostic, "step 1 (")) << r.result.summary.diagnostic;
     EXPECT_TRUE(contains(r.result.summary.diagnostic, "body \"grain\": speed")) << r.result.summary.diagnostic;
-    for (const auto& e : fs::directory_iterator(r.dir))
-      EXPECT_FALSE(hasNonFiniteToken(readText(e.path()))) << e.path();
+    expectNoNonFiniteOutput(r.dir);
     fs::remove_all(r.dir);
   }
 }

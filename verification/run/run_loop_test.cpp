@@ -41,18 +41,6 @@ std::vector<std::vector<std::string>> readCsv(const fs::path& file) {
   return rows;
 }
 
-/// Whether `text` holds "nan", "inf" or "infinity" (any case) as a word: how a non-finite number is written.
-bool hasNonFiniteToken(std::string text) {
-  for (char& c : text) c = char(std::tolower(static_cast<unsigned char>(c)));
-  auto letter = [&](std::size_t i) { return i < text.size() && std::isalpha(static_cast<unsigned char>(text[i])); };
-  for (const std::string token : {"nan", "inf", "infinity"}) {
-    for (std::size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + 1)) {
-      if ((at == 0 || !letter(at - 1)) && !letter(at + token.size())) return true;
-    }
-  }
-  return false;
-}
-
 /// A small periodic shear wave u_x = U sin(2π y / L_y), U = 1 m/s.
 json shearWave(int nx, int ny, int nz, double end) {
   json doc = periodicFluidCase(nx, ny, nz, end);
@@ -180,7 +168,7 @@ TEST(RunWatchdog, StopsAnUnstableRunAndKeepsTheLastGoodOutputWithoutNaN) {
   EXPECT_EQ(parseXml(readText(dir / "fluid.pvd")).one("Collection").all("DataSet").size(), result.outputs);
   EXPECT_TRUE(fs::exists(dir / io::fluidVtpName(result.outputs - 1)));
   EXPECT_FALSE(fs::exists(dir / io::fluidVtpName(result.outputs)));
-  for (const auto& e : fs::directory_iterator(dir)) EXPECT_FALSE(hasNonFiniteToken(readText(e.path()))) << e.path();
+  expectNoNonFiniteOutput(dir);
 }
 
 TEST(RunTimeStep, AStepAboveTheStabilityLimitIsRefusedWithTheLimitItsPartsAndTheMargin) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -31,6 +32,24 @@ inline std::string readText(const std::filesystem::path& file) {
   std::ostringstream out;
   out << in.rdbuf();
   return out.str();
+}
+
+/// Whether `text` holds "nan", "inf" or "infinity" (any case) as a word: how a non-finite number is written.
+inline bool hasNonFiniteToken(std::string text) {
+  for (char& c : text) c = char(std::tolower(static_cast<unsigned char>(c)));
+  auto letter = [&](std::size_t i) { return i < text.size() && std::isalpha(static_cast<unsigned char>(text[i])); };
+  for (const std::string token : {"nan", "inf", "infinity"}) {
+    for (std::size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + 1)) {
+      if ((at == 0 || !letter(at - 1)) && !letter(at + token.size())) return true;
+    }
+  }
+  return false;
+}
+
+/// No file of the output folder `dir` holds a non-finite number.
+inline void expectNoNonFiniteOutput(const std::filesystem::path& dir) {
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_FALSE(hasNonFiniteToken(readText(e.path()))) << e.path();
 }
 
 /// series.csv as columns by name.
