@@ -114,6 +114,9 @@ demsph_add_run_cli_test(cli_run_dem_grain_bed ARGS run ${dem}/grain_bed.json --o
   STDERR_NOT_REGEX "." NO_NONFINITE FILES summary.json series.csv
   SUMMARY "case=grain_bed" "status=ok" "particles/bodies=19"
           "monitors/floor_force/mean/2>-1.4695e-04" "monitors/floor_force/mean/2<-1.3295e-04")
+# 100 ms of DEM: 1.4 s in Release, over 300 s (the timeout) under the sanitizers (label `long`: the sanitizer run covers
+# the DEM CLI path with the short cases above).
+set_tests_properties(cli_run_dem_grain_bed PROPERTIES LABELS "default;long")
 demsph_add_run_cli_test(cli_run_dem_unstable_exit_3 ARGS run ${dem}/unstable_dt.json --out @OUT@ EXIT_CODE 3
   STDERR_REGEX "demsph: unstable: step 2 \\(t = [^)]+\\): body \"ball\": speed \\|v\\| \\+ \\|ω\\| r = [0-9.]+ m/s exceeds 100 × the impact speed 1 m/s"
   NO_NONFINITE FILES summary.json series.csv bodies.pvd bodies_000000.vtp bodies_000001.vtp SUMMARY "status=unstable" "steps=1")
