@@ -106,16 +106,19 @@ demsph_add_run_cli_test(cli_run_dem_hertz_impact ARGS run ${dem}/hertz_impact.js
           "monitors/ball_velocity/final/1>-0.001" "monitors/ball_velocity/final/1<0.001"
           "monitors/ball_velocity/unit=m/s" "monitors/contacts/final<0.5" "contacts_max=1" "impact_speed=1.0"
           "monitors/ball_force/unit=N")
-# The shipped grain bed: 18 icosahedra on a floor carry their weight, 18 m g = 1.39948e-4 N, to the floor
-# (the floor's mean z contact force over the last 20 ms). The bed is not at rest at 100 ms (it rocks and
-# creeps; docs/accuracy-vs-cost.md), so its momentum change over the window remains: ±5 % (measured −2.75 %).
-# No warning: no contact is deeper than 0.1 × a grain's radius.
+# The shipped grain bed: 18 icosahedra in a periodic cell come to rest on a tiled floor and carry their weight,
+# 18 m g = 1.39948e-4 N, to it (the floor's mean z contact force over the last 0.09 s of 0.3 s). At rest the two
+# differ by the bed's momentum change over the window only: a residual kinetic energy of 1e-13 J (the bed's at
+# 0.2 s) is ~1.2e-4 m/s and 1.9e-8 N, 1.4e-4 of the weight, so ±1e-3 (measured +2.8e-5). At rest: the final
+# kinetic energy below 1e-4 of 18 m g × 1 mm = 1.4e-7 J (measured 3.9e-15 J). No warning: no contact is deeper
+# than 0.1 × a grain's radius.
 demsph_add_run_cli_test(cli_run_dem_grain_bed ARGS run ${dem}/grain_bed.json --out @OUT@ --quiet EXIT_CODE 0
   STDERR_NOT_REGEX "." NO_NONFINITE FILES summary.json series.csv
-  SUMMARY "case=grain_bed" "status=ok" "particles/bodies=19"
-          "monitors/floor_force/mean/2>-1.4695e-04" "monitors/floor_force/mean/2<-1.3295e-04")
-# 100 ms of DEM: 1.4 s in Release, over 300 s (the timeout) under the sanitizers (label `long`: the sanitizer run covers
-# the DEM CLI path with the short cases above).
+  SUMMARY "case=grain_bed" "status=ok" "particles/bodies=67"
+          "monitors/floor_force/mean/2>-1.40088e-04" "monitors/floor_force/mean/2<-1.39808e-04"
+          "monitors/energy/final>0" "monitors/energy/final<1.4e-11")
+# 0.3 s of DEM (18 grains on 49 floor tiles): 30 s in Release, far over the 300 s timeout under the sanitizers (label `long`: the sanitizer
+# run covers the DEM CLI path with the short cases above).
 set_tests_properties(cli_run_dem_grain_bed PROPERTIES LABELS "default;long")
 demsph_add_run_cli_test(cli_run_dem_unstable_exit_3 ARGS run ${dem}/unstable_dt.json --out @OUT@ EXIT_CODE 3
   STDERR_REGEX "demsph: unstable: step 2 \\(t = [^)]+\\): body \"ball\": speed \\|v\\| \\+ \\|ω\\| r = [0-9.]+ m/s exceeds 100 × the impact speed 1 m/s"
