@@ -1,4 +1,4 @@
-// The README's set-up commands and .ci/run stay in step: CI must run exactly what a user is told to run.
+// The README's set-up commands, .ci/run and .ci/sanitize stay in step: CI must run exactly what a user is told to run.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -42,6 +42,17 @@ TEST(ReadmeCommands, CiRunsCommandTwo) {
   ASSERT_FALSE(command2.empty()) << "README.md has no code block after <!-- command-2 -->";
   EXPECT_NE(command2.find("ctest"), std::string::npos) << "command 2 must run the suite through ctest";
   EXPECT_TRUE(containsLine(ci, command2)) << ".ci/run does not contain README command 2 verbatim:\n" << command2;
+}
+
+TEST(ReadmeCommands, SanitizeRunsTheSanitizerCommand) {
+  const auto readme = readLines(kSource + "/README.md");
+  const auto script = readLines(kSource + "/.ci/sanitize");
+  const std::string command = commandAfter(readme, "<!-- command-sanitize -->");
+  ASSERT_FALSE(command.empty()) << "README.md has no code block after <!-- command-sanitize -->";
+  EXPECT_NE(command.find("-DDEMSPH_SANITIZE=ON"), std::string::npos)
+      << "the sanitizer command must enable DEMSPH_SANITIZE";
+  EXPECT_TRUE(containsLine(script, command))
+      << ".ci/sanitize does not contain the README's sanitizer command verbatim:\n" << command;
 }
 
 TEST(ReadmeCommands, CommandOneInstallsBuildsAndRunsTheHeadline) {
