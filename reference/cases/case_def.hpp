@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "geometry/types.hpp"
+#include "kernels/coupling/coupling_torque.hpp"
 #include "kernels/registry.hpp"
 
 namespace demsph::cases {
@@ -184,6 +185,8 @@ struct ModelDef {
       kernels::byName<kernels::FrictionLaws>("smoothed_coulomb");
   kernels::Choice<kernels::WallCouplings> wallCoupling =
       kernels::byName<kernels::WallCouplings>("virtual_particle");
+  /// "coupling_torque": how the fluid's viscous torque on a body is formed (a run-time choice, no registry).
+  kernels::CouplingTorque couplingTorque = kernels::CouplingTorque::SymmetricStress;
 };
 
 // ---- dem --------------------------------------------------------------------------------------------------

@@ -298,8 +298,8 @@ kernels::Choice<List> parseChoice(const JsonView& v) {
 }
 
 ModelDef parseModel(const JsonView& v) {
-  v.checkObject(
-      {"kernel", "eos", "viscosity", "scalar", "detector", "normal_law", "friction", "wall_coupling"});
+  v.checkObject({"kernel", "eos", "viscosity", "scalar", "detector", "normal_law", "friction", "wall_coupling",
+                 "coupling_torque"});
   ModelDef model;
   if (const auto k = v.find("kernel")) model.kernel = parseChoice<kernels::SmoothingKernels>(*k);
   if (const auto e = v.find("eos")) model.eos = parseChoice<kernels::EquationsOfState>(*e);
@@ -309,6 +309,15 @@ ModelDef parseModel(const JsonView& v) {
   if (const auto n = v.find("normal_law")) model.normalLaw = parseChoice<kernels::NormalLaws>(*n);
   if (const auto f = v.find("friction")) model.friction = parseChoice<kernels::FrictionLaws>(*f);
   if (const auto w = v.find("wall_coupling")) model.wallCoupling = parseChoice<kernels::WallCouplings>(*w);
+  if (const auto t = v.find("coupling_torque")) {
+    const std::string name = t->asString();
+    if (name == kernels::couplingTorqueName(kernels::CouplingTorque::SymmetricStress))
+      model.couplingTorque = kernels::CouplingTorque::SymmetricStress;
+    else if (name == kernels::couplingTorqueName(kernels::CouplingTorque::Morris))
+      model.couplingTorque = kernels::CouplingTorque::Morris;
+    else
+      t->fail(std::string("expected one of \"symmetric_stress\", \"morris\", found \"").append(name).append("\""));
+  }
   return model;
 }
 

@@ -10,7 +10,9 @@
 //   law           WallCoupling::acceleration on the WallContact (distance clamped at kMinDistanceOverL · l,
 //                 normal from the surface to the particle, velocity relative to the surface point v + ω × r);
 //   reaction      −m a on the body at the surface point: a force and a torque about its centroid, summed
-//                 per body and handed to the DEM by addReactions (after the DEM's own force evaluation).
+//                 per body and handed to the DEM by addReactions (after the DEM's own force evaluation);
+//                 with CouplingTorque::SymmetricStress, plus −2 η V ω on each body with a contact
+//                 (kernels/coupling/coupling_torque.hpp: the part of the Newtonian traction they miss).
 //
 // A particle on or inside a body (signed distance <= 1e-12 l) gets the largest repulsion (δ = δ_min) along
 // the outward normal of the face it is nearest to (on an edge or a vertex: away from the centroid): it is
@@ -27,6 +29,7 @@
 
 #include "coupling/dem_side.hpp"
 #include "geometry/closest_point.hpp"
+#include "kernels/coupling/coupling_torque.hpp"
 #include "kernels/coupling/virtual_particle.hpp"
 #include "sph/domain.hpp"
 #include "sph/fluid_state.hpp"
@@ -38,9 +41,11 @@ class FluidBodyCoupling {
  public:
   using Vec = sph::Vec3T<Real>;
 
-  /// `assemblyOf[i]`: the assembly of body i (consecutive integers from 0).
-  FluidBodyCoupling(const kernels::WallFluid& fluid, const sph::Domain& domain, std::vector<std::uint32_t> assemblyOf)
+  /// `assemblyOf[i]`: the assembly of body i (consecutive integers from 0); `torque`: model.coupling_torque.
+  FluidBodyCoupling(const kernels::WallFluid& fluid, const sph::Domain& domain, std::vector<std::uint32_t> assemblyOf,
+                    kernels::CouplingTorque torque)
       : fluid_(fluid),
+        torqueModel_(torque),
         params_(Wall::template make<Kernel>(fluid)),
         domain_(domain),
         cutoff_(Kernel::support * fluid.h),
@@ -58,6 +63,7 @@ class FluidBodyCoupling {
     const auto bodies = dem.bodies();
     std::fill(force_.begin(), force_.end(), Vec3::Zero());
     std::fill(torque_.begin(), torque_.end(), Vec3::Zero());
+    wetted_.assign(force_.size(), 0);
     contacts_ = 0;
     inside_ = 0;
     buildGrid(state.x);
@@ -103,9 +109,14 @@ class FluidBodyCoupling {
         const Vec3 onBody = -m * a;
         force_[b.body] += onBody;
         torque_[b.body] += lever.cross(onBody);
+        wetted_[b.body] = 1;
         ++contacts_;
       }
     }
+    if (torqueModel_ == kernels::CouplingTorque::SymmetricStress)
+      for (std::size_t i = 0; i < bodies.size(); ++i)
+        if (wetted_[i])
+          torque_[i] += kernels::symmetricStressTorque(fluid_.eta, bodies[i].local.volume(), bodies[i].body.omega());
   }
 
   /// Hand the reactions of the last apply to the DEM (after its computeForces).
@@ -207,6 +218,7 @@ class FluidBodyCoupling {
   }
 
   kernels::WallFluid fluid_;
+  kernels::CouplingTorque torqueModel_;
   typename Wall::template Params<Kernel> params_;
   sph::Domain domain_;
   double cutoff_, minDistance_;
@@ -221,6 +233,7 @@ class FluidBodyCoupling {
   std::vector<std::uint64_t> stamp_;
   std::uint64_t generation_ = 0;
   std::vector<Best> best_;
+  std::vector<char> wetted_;  ///< per body: a contact in the last apply
   std::vector<std::uint32_t> touched_;
 };
 

@@ -48,6 +48,7 @@ nlohmann::ordered_json summaryJson(const RunSummary& s) {
   if (dem)
     model.update(Json{{"detector", s.detector}, {"normal_law", s.normalLaw}, {"friction", s.friction}});
   if (!s.wallCoupling.empty()) model["wall_coupling"] = s.wallCoupling;
+  if (!s.couplingTorque.empty()) model["coupling_torque"] = s.couplingTorque;
   j["model"] = std::move(model);
   j["steps"] = s.steps;
   j["sim_time"] = finite(s.simTime, "sim_time");

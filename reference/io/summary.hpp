@@ -42,6 +42,7 @@ struct RunSummary {
   std::uint64_t contactsMax = 0;  ///< most DEM contacts in one force evaluation [-]
   /// A coupled run: the wall coupling's JSON name ("": not coupled) and the coupling's counts.
   std::string wallCoupling;
+  std::string couplingTorque;  ///< model.coupling_torque of a coupled run ("symmetric_stress", "morris")
   std::uint64_t removedFluidParticles = 0;  ///< lattice sites left out at t = 0 (inside or within l/2 of a body)
   std::uint64_t insideSolidsEnd = 0;        ///< fluid particles on or inside a solid at the end [-]
   std::uint64_t insideSolidsMax = 0;        ///< most of them at any step [-]

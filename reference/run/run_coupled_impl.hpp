@@ -46,7 +46,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
               castState<Real>(fs.initial));
   const kernels::WallFluid wallFluid{fs.params.spacing, fs.params.h(), fs.params.eos.B, fs.params.eos.chi,
                                      fs.fluid.viscosity.value(), fs.params.mass()};
-  Coupling coupling(wallFluid, fs.domain, ds.groupOf());
+  Coupling coupling(wallFluid, fs.domain, ds.groupOf(), scene.couplingTorque);
   auto external = [&](sph::FluidState<Real>& st, const std::vector<sph::Vec3T<Real>>& vel) {
     coupling.apply(*dem, st, vel);
   };
@@ -82,6 +82,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
   summary.normalLaw = dem->lawName();
   summary.friction = dem->frictionName();
   summary.wallCoupling = kernels::nameOf<Wall>();
+  summary.couplingTorque = kernels::couplingTorqueName(scene.couplingTorque);
   summary.fluidParticles = state.size();
   summary.bodies = ds.bodies.size();
   summary.dtContact = demLimit;

@@ -376,6 +376,7 @@ CoupledScene buildCoupledScene(const cases::CaseDef& def) {
   CoupledScene scene;
   scene.fluid = fluidPart(def);
   scene.dem = demPart(def);
+  scene.couplingTorque = def.model.couplingTorque;
 
   // Leave out the lattice sites inside or within l/2 of a solid (the equilibrium stand-off of Eq. 37 at
   // zero pressure); 1e-6 l absorbs decimal round-off, so that a site exactly l/2 from a face is kept.

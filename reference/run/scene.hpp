@@ -70,6 +70,7 @@ struct CoupledScene {
   FluidScene fluid;
   DemScene dem;
   std::size_t removedParticles = 0;  ///< lattice sites inside or within l/2 of a body at t = 0 [-]
+  kernels::CouplingTorque couplingTorque = kernels::CouplingTorque::SymmetricStress;  ///< model.coupling_torque
 };
 
 /// The scene of a coupled case. Throws CaseError as buildFluidScene and buildDemScene do (the DEM step

@@ -13,6 +13,10 @@ target_link_libraries(coupling_couette_paper_test PRIVATE demsph_run)
 target_compile_definitions(coupling_couette_paper_test PRIVATE DEMSPH_PAPER=1)
 demsph_add_test(coupling_grain_test SOURCES grain_test.cpp)
 target_link_libraries(coupling_grain_test PRIVATE demsph_run)
+# A grain spinning in fluid at rest: the symmetric-stress torque term (exact) and Stokes' torque (the shipped
+# case, 5 s in Release: label `long`).
+demsph_add_test(coupling_rotating_grain_test SOURCES rotating_grain_test.cpp LONG "ItsTorqueIsStokesTorque")
+target_link_libraries(coupling_rotating_grain_test PRIVATE demsph_run)
 # The buoyancy column: 13 s in a Release build (label `long`: left out of the sanitizer run, see README).
 demsph_add_test(coupling_buoyancy_test SOURCES buoyancy_test.cpp LABELS default long)
 target_link_libraries(coupling_buoyancy_test PRIVATE demsph_run)

@@ -228,7 +228,8 @@ void checkAgainstBruteForce() {
     s.rho[i] = 1130.0 * (1.0 + 0.01 * (u(rng) - 0.5));
   }
   s.mass = f.mass;
-  coupling::FluidBodyCoupling<CubicSpline, Wall, double> loop(f, domain, assemblyOf);
+  coupling::FluidBodyCoupling<CubicSpline, Wall, double> loop(f, domain, assemblyOf,
+                                                              kernels::CouplingTorque::SymmetricStress);
   loop.apply(dem, s, s.v);
   const std::vector<Vec3> expected = bruteForce<Wall>(f, domain, dem, assemblyOf, s);
   double scale = 0.0;
@@ -277,12 +278,13 @@ TEST(FluidBodyCoupling, ATiledPlateCouplesOnceLikeOneBox) {
   for (auto& r : s.rho) r = 1130.0;
   s.mass = f.mass;
   coupling::FluidBodyCoupling<CubicSpline, kernels::VirtualParticleWall, double> a(
-      f, domain, std::vector<std::uint32_t>(16, 0));
+      f, domain, std::vector<std::uint32_t>(16, 0), kernels::CouplingTorque::SymmetricStress);
   a.apply(tiled, s, s.v);
   const auto tiledA = s.a;
   EXPECT_EQ(a.contactCount(), 3u);  // one per particle, not one per cube within 2h
   std::fill(s.a.begin(), s.a.end(), Vec3::Zero());
-  coupling::FluidBodyCoupling<CubicSpline, kernels::VirtualParticleWall, double> b(f, domain, {0});
+  coupling::FluidBodyCoupling<CubicSpline, kernels::VirtualParticleWall, double> b(
+      f, domain, {0}, kernels::CouplingTorque::SymmetricStress);
   b.apply(box, s, s.v);
   for (std::size_t p = 0; p < 3; ++p) {
     ASSERT_GT(s.a[p].norm(), 0.0);
@@ -305,7 +307,8 @@ TEST(FluidBodyCoupling, ParticlesOnAndInsideASolidArePushedOutAndCounted) {
   s.resize(3);
   for (auto& r : s.rho) r = 1130.0;
   s.mass = f.mass;
-  coupling::FluidBodyCoupling<CubicSpline, kernels::WallIntegral, double> loop(f, domain, {0});
+  coupling::FluidBodyCoupling<CubicSpline, kernels::WallIntegral, double> loop(
+      f, domain, {0}, kernels::CouplingTorque::SymmetricStress);
   loop.apply(dem, s, s.v);
   EXPECT_EQ(loop.insideCount(), 3u);
   // The largest repulsion, 9 l² B at δ = 0.05 l (χ = 1), out through the nearest face.
@@ -316,6 +319,80 @@ TEST(FluidBodyCoupling, ParticlesOnAndInsideASolidArePushedOutAndCounted) {
     EXPECT_TRUE(a.allFinite());
     EXPECT_NEAR(a.norm(), a9, 1e-12 * a9);  // at rest: the repulsion only, of full size, never NaN
   }
+}
+
+// The symmetric-stress torque term (kernels/coupling/coupling_torque.hpp) against the surface integral it
+// stands for, η ∮ (r − c) × (n × ω) dA, face by face (each face's first moment ∫ r dA by triangle fans), on
+// bodies of every kind placed anywhere: the divergence theorem's −2 η V ω.
+TEST(CouplingTorque, TheSymmetricStressTermIsTheTorqueOfTheTractionItAdds) {
+  const double eta = 0.09;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const std::vector<geometry::ConvexPolyhedron> shapes = {
+      geometry::shapes::cube(1e-6), geometry::shapes::icosahedron(2e-6), geometry::shapes::geodesicSphere(1e-6, 2),
+      geometry::shapes::randomGrain({14, 7, 1.8e-6, 0.7}), geometry::shapes::randomGrain({30, 3, 1e-6, 0.9})};
+  for (const geometry::ConvexPolyhedron& local : shapes) {
+    geometry::Pose pose;
+    pose.position = Vec3(u(rng), u(rng), u(rng)) * 1e-5;
+    pose.orientation = geometry::Quat(u(rng), u(rng), u(rng), u(rng)).normalized();
+    const geometry::ConvexPolyhedron body = local.transformed(pose);
+    const Vec3 omega = Vec3(u(rng), u(rng), u(rng)) * 3e5;
+    Vec3 integral = Vec3::Zero();
+    for (const geometry::Face& face : body.faces()) {
+      const Vec3 n = face.plane.normal;
+      Vec3 moment = Vec3::Zero();  // ∫ (r − c) dA over the face
+      const Vec3 v0 = body.vertices()[face.loop[0]] - body.centroid();
+      for (std::size_t k = 1; k + 1 < face.loop.size(); ++k) {
+        const Vec3 v1 = body.vertices()[face.loop[k]] - body.centroid();
+        const Vec3 v2 = body.vertices()[face.loop[k + 1]] - body.centroid();
+        moment += 0.5 * (v1 - v0).cross(v2 - v0).norm() * (v0 + v1 + v2) / 3.0;
+      }
+      integral += eta * moment.cross(n.cross(omega));
+    }
+    const Vec3 term = kernels::symmetricStressTorque(eta, body.volume(), omega);
+    // Tolerance: round-off of the face sums, relative to the term (exact identity).
+    EXPECT_NEAR((term - integral).norm(), 0.0, 1e-12 * term.norm()) << body.faces().size() << " faces";
+    EXPECT_NEAR((term + 2.0 * eta * body.volume() * omega).norm(), 0.0, 1e-15 * term.norm());
+  }
+}
+
+// The loop adds the term once per body the fluid touches, to the torque only; the particles' accelerations
+// and the forces are those of "morris"; an untouched body gets nothing.
+TEST(FluidBodyCoupling, TheSymmetricStressTermGoesToTheTouchedBodiesTorqueOnly) {
+  const WallFluid f = paperFluid();
+  sph::Domain domain;
+  domain.lo = Vec3(-1e-5, -1e-5, -1e-5);
+  domain.hi = Vec3(1e-5, 1e-5, 1e-5);
+  const Vec3 omega(1e5, -2e5, 3e5);
+  const auto grain = geometry::shapes::icosahedron(2e-6);
+  StaticBodies dem({movingBody(grain, Vec3::Zero(), Vec3(0.1, 0, 0), omega),
+                    movingBody(grain, Vec3(7e-6, 7e-6, 7e-6), Vec3::Zero(), omega)});  // no particle near
+  sph::FluidState<double> s;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-4e-6, 4e-6);
+  for (int i = 0; i < 400; ++i) s.x.push_back(Vec3(u(rng), u(rng), u(rng)));
+  s.resize(s.x.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.v[i] = Vec3(0.3, -0.1, 0.2) * (u(rng) * 1e6);
+    s.rho[i] = 1130.0;
+  }
+  s.mass = f.mass;
+  sph::FluidState<double> t = s;
+  coupling::FluidBodyCoupling<CubicSpline, kernels::VirtualParticleWall, double> morris(
+      f, domain, {0, 1}, kernels::CouplingTorque::Morris);
+  coupling::FluidBodyCoupling<CubicSpline, kernels::VirtualParticleWall, double> symmetric(
+      f, domain, {0, 1}, kernels::CouplingTorque::SymmetricStress);
+  morris.apply(dem, s, s.v);
+  symmetric.apply(dem, t, t.v);
+  ASSERT_GT(morris.contactCount(), 50u);
+  for (std::size_t p = 0; p < s.size(); ++p) EXPECT_EQ(s.a[p], t.a[p]) << "particle " << p;
+  const Vec3 term = kernels::symmetricStressTorque(f.eta, grain.volume(), omega);
+  EXPECT_EQ(symmetric.fluidForce(0), morris.fluidForce(0));
+  // Tolerance: one addition's round-off relative to the larger of the two torques.
+  const double scale = std::max(morris.fluidTorque(0).norm(), term.norm());
+  EXPECT_NEAR((symmetric.fluidTorque(0) - morris.fluidTorque(0) - term).norm(), 0.0, 1e-14 * scale);
+  EXPECT_EQ(symmetric.fluidTorque(1), Vec3::Zero());  // out of the fluid's reach: no term
+  EXPECT_EQ(symmetric.fluidForce(1), Vec3::Zero());
 }
 
 }  // namespace

@@ -79,7 +79,8 @@ Probe probe(const std::vector<dem::DemBody>& bodies, const std::vector<std::uint
   s.v[0] = v;
   s.rho[0] = kRho;
   s.mass = f.mass;
-  coupling::FluidBodyCoupling<CubicSpline, Wall, double> loop(f, domain, assemblyOf);
+  coupling::FluidBodyCoupling<CubicSpline, Wall, double> loop(f, domain, assemblyOf,
+                                                              kernels::CouplingTorque::SymmetricStress);
   loop.apply(dem, s, s.v);
   loop.addReactions(dem);
   return Probe{s.a[0], loop.contactCount(), loop.insideCount(), dem.load_};

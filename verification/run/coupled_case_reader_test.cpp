@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cases/case_reader.hpp"
@@ -98,6 +99,16 @@ TEST(CoupledCaseFormat, EveryWallCouplingOfTheRegistryIsAName) {
     json doc = fluidOverTiledPlate();
     doc["model"]["wall_coupling"] = name;
     EXPECT_EQ(choiceName(parseInline(doc).model.wallCoupling), name);
+  }
+}
+
+TEST(CoupledCaseFormat, TheCouplingTorqueIsSymmetricStressUnlessTheCaseSaysMorris) {
+  EXPECT_EQ(parseInline(fluidOverTiledPlate()).model.couplingTorque, kernels::CouplingTorque::SymmetricStress);
+  for (const auto& [name, value] : {std::pair{"symmetric_stress", kernels::CouplingTorque::SymmetricStress},
+                                    std::pair{"morris", kernels::CouplingTorque::Morris}}) {
+    json doc = fluidOverTiledPlate();
+    doc["model"]["coupling_torque"] = name;
+    EXPECT_EQ(parseInline(doc).model.couplingTorque, value) << name;
   }
 }
 
@@ -266,6 +277,15 @@ TEST(CoupledCaseErrors, AnUnknownWallCouplingListsTheAllowedNames) {
   expectError(doc,
               {"inline.json: /model/wall_coupling: expected one of \"virtual_particle\", \"wall_integral\", "
                "found \"boundary_particles\""});
+}
+
+TEST(CoupledCaseErrors, AnUnknownCouplingTorqueListsTheAllowedNames) {
+  json doc = fluidOverTiledPlate();
+  doc["model"]["coupling_torque"] = "symmetric";
+  expectError(doc, {"inline.json: /model/coupling_torque: expected one of \"symmetric_stress\", \"morris\", "
+                    "found \"symmetric\""});
+  doc["model"]["coupling_torque"] = 1;
+  expectError(doc, {"inline.json: /model/coupling_torque: expected a string"});
 }
 
 TEST(CoupledCaseErrors, ShippedBadCasesFailWithTheirFileAndPath) {
