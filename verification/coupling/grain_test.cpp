@@ -8,7 +8,8 @@
 //   - The free grain at the midplane moves with the flow there, 5.0 m/s (symmetry; target 2 %): started at
 //     that speed, it keeps it (from rest it gets there in the shipped case, 4.98 m/s: docs/validation.md).
 // The grain's spin and the fixed grain's drag and torque against Stokes are reported in docs/validation.md,
-// not asserted: they miss their targets (spin 2.2 × γ̇/2, torque 1.7 ×), see there.
+// not asserted: at l = 1 µm they miss their targets (spin 1.6 × γ̇/2, torque 1.7 ×); both fall with l (1.33 ×
+// and 1.30 × at 0.5 µm, see there). The torque on a rotating grain is asserted in rotating_grain_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
