@@ -311,12 +311,17 @@ ModelDef parseModel(const JsonView& v) {
   if (const auto w = v.find("wall_coupling")) model.wallCoupling = parseChoice<kernels::WallCouplings>(*w);
   if (const auto t = v.find("coupling_torque")) {
     const std::string name = t->asString();
-    if (name == kernels::couplingTorqueName(kernels::CouplingTorque::SymmetricStress))
-      model.couplingTorque = kernels::CouplingTorque::SymmetricStress;
-    else if (name == kernels::couplingTorqueName(kernels::CouplingTorque::Morris))
-      model.couplingTorque = kernels::CouplingTorque::Morris;
-    else
-      t->fail(std::string("expected one of \"symmetric_stress\", \"morris\", found \"").append(name).append("\""));
+    std::string allowed;
+    bool found = false;
+    for (const auto choice : {kernels::CouplingTorque::SymmetricStress, kernels::CouplingTorque::Morris}) {
+      const std::string_view n = kernels::couplingTorqueName(choice);
+      allowed.append(allowed.empty() ? "\"" : ", \"").append(n).append("\"");
+      if (name == n) {
+        model.couplingTorque = choice;
+        found = true;
+      }
+    }
+    if (!found) t->fail(std::string("expected one of ").append(allowed).append(", found \"").append(name).append("\""));
   }
   return model;
 }

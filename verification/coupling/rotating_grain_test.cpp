@@ -26,12 +26,18 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-constexpr double kEta = 0.09;       // the case's η [Pa s]
-constexpr double kOmega = 2.5e5;    // its spin about z [rad/s]
-constexpr double kCircumradius = 2e-6;
-
 json shipped() {
   return json::parse(readText(sourcePath("data/cases/coupled/rotating_icosahedron.json")));
+}
+
+/// The shipped case's η [Pa s], the grain's spin about z [rad/s] and its circumradius [m].
+struct Constants {
+  double eta, omega, circumradius;
+};
+Constants constantsOf(const json& doc) {
+  const json& grain = doc["bodies"][0];
+  return {doc["fluid"]["viscosity"].get<double>(), grain["motion"]["angular_velocity"][2].get<double>(),
+          grain["shape"]["circumradius"].get<double>()};
 }
 
 /// Runs `doc` into a fresh folder: the series and the summary's monitors.
@@ -60,10 +66,11 @@ TEST(RotatingGrain, TheSymmetricStressTermIsMinusTwoEtaVOmegaOnTheTorqueAlone) {
   const RunOutcome symmetric = runDoc(doc);
   ASSERT_FALSE(morris.result.unstable) << morris.result.summary.diagnostic;
   ASSERT_FALSE(symmetric.result.unstable) << symmetric.result.summary.diagnostic;
+  const Constants c = constantsOf(doc);
   // The regular icosahedron of circumradius R: edge a = 4R / sqrt(10 + 2 sqrt 5), V = (5/12)(3 + sqrt 5) a³.
-  const double a = 4.0 * kCircumradius / std::sqrt(10.0 + 2.0 * std::sqrt(5.0));
+  const double a = 4.0 * c.circumradius / std::sqrt(10.0 + 2.0 * std::sqrt(5.0));
   const double volume = 5.0 / 12.0 * (3.0 + std::sqrt(5.0)) * a * a * a;
-  const double term = -2.0 * kEta * volume * kOmega;  // about z
+  const double term = -2.0 * c.eta * volume * c.omega;  // about z
   const auto& tz = symmetric.series.at("body_torque_z");
   ASSERT_EQ(tz.size(), 51u);
   for (std::size_t i = 0; i < tz.size(); ++i) {
@@ -80,10 +87,13 @@ TEST(RotatingGrain, TheSymmetricStressTermIsMinusTwoEtaVOmegaOnTheTorqueAlone) {
 }
 
 TEST(RotatingGrain, ItsTorqueIsStokesTorque) {
-  const RunOutcome r = runDoc(shipped());
+  const json doc = shipped();
+  const RunOutcome r = runDoc(doc);
   ASSERT_FALSE(r.result.unstable) << r.result.summary.diagnostic;
-  const double rr = 1.7298e-6;  // the icosahedron's rotational resistance radius (method.md §5)
-  const double stokes = -8.0 * std::numbers::pi * kEta * rr * rr * rr * kOmega;
+  const Constants c = constantsOf(doc);
+  // The icosahedron's rotational resistance radius, 0.8649 of its circumradius (method.md §5: 1.7298 µm at 2 µm).
+  const double rr = 0.8649 * c.circumradius;
+  const double stokes = -8.0 * std::numbers::pi * c.eta * rr * rr * rr * c.omega;
   for (const io::MonitorResult& m : r.result.summary.monitors) {
     if (m.name != "body_torque") continue;
     // Target: Stokes within 5 % at R_r/l = 1.7 (measured −4.2 %; −2.7 % at l = 0.5 µm; the paper's coupling,

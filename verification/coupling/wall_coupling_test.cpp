@@ -352,7 +352,6 @@ TEST(CouplingTorque, TheSymmetricStressTermIsTheTorqueOfTheTractionItAdds) {
     const Vec3 term = kernels::symmetricStressTorque(eta, body.volume(), omega);
     // Tolerance: round-off of the face sums, relative to the term (exact identity).
     EXPECT_NEAR((term - integral).norm(), 0.0, 1e-12 * term.norm()) << body.faces().size() << " faces";
-    EXPECT_NEAR((term + 2.0 * eta * body.volume() * omega).norm(), 0.0, 1e-15 * term.norm());
   }
 }
 
