@@ -3,6 +3,7 @@ add_library(demsph_geometry STATIC
   mass_properties.cpp
   overlap.cpp
   closest_point.cpp
-  shapes.cpp)
+  shapes.cpp
+  shell_particles.cpp)
 target_include_directories(demsph_geometry PUBLIC ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(demsph_geometry PUBLIC Eigen3::Eigen demsph_warnings)

@@ -4,7 +4,7 @@
 # Labels: `default` and `slow` (one label each: demsph_add_test currently passes a label list to
 # gtest_discover_tests unescaped, so a second label would be lost).
 foreach(name geometry_oracles_test geometry_closed_forms_test geometry_topology_test mass_properties_test
-             overlap_test closest_point_test degenerate_inputs_test)
+             overlap_test closest_point_test degenerate_inputs_test shell_particles_test)
   demsph_add_test(${name} SOURCES ${name}.cpp LABELS default)
 endforeach()
 
