@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <string_view>
 
 #include "kernels/eos/tait.hpp"
@@ -22,6 +23,11 @@ struct LinearEos {
   /// ρ = ρ0 exp(g d / c²). gDepth = g·d [m²/s²].
   static double hydrostaticDensity(const Params& p, double gDepth) {
     return p.rho0 * std::exp(gDepth / (p.chi * p.B / p.rho0));
+  }
+  /// The inverse of pressure(): ρ = ρ0 + p ρ0 / (χ B) [kg/m³] (NaN where that is not positive).
+  static double density(const Params& p, double pressure) {
+    const double rho = p.rho0 + pressure * p.rho0 / (p.chi * p.B);
+    return rho > 0.0 ? rho : std::numeric_limits<double>::quiet_NaN();
   }
 };
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <string_view>
 
 namespace demsph::kernels {
@@ -27,6 +28,13 @@ struct TaitEos {
   static double hydrostaticDensity(const Params& p, double gDepth) {
     const double s = gDepth / (p.chi * p.B / p.rho0);
     return p.rho0 * (p.chi == 1.0 ? std::exp(s) : std::pow(1.0 + (p.chi - 1.0) * s, 1.0 / (p.chi - 1.0)));
+  }
+  /// The inverse of pressure(): ρ = ρ0 (1 + p/B)^(1/χ) [kg/m³], for p > −B (NaN at and below −B, where no
+  /// density has that pressure).
+  static double density(const Params& p, double pressure) {
+    const double ratio = 1.0 + pressure / p.B;
+    if (!(ratio > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+    return p.rho0 * (p.chi == 1.0 ? ratio : std::pow(ratio, 1.0 / p.chi));
   }
 
  private:

@@ -183,5 +183,24 @@ TEST(EquationOfStateHydrostatic, DensityBalancesGravityDownTheColumn) {
   });
 }
 
+// density() inverts pressure() (the dummy-particle coupling sets a wall particle's density from its
+// extrapolated pressure): pressure(density(p)) = p over −0.9 B … +0.5 B for every EOS and χ, to round-off of
+// the power (1e-12 of B); below the EOS's range (p ≤ −B for Tait) it is NaN, never a wrong density.
+TEST(EquationOfStateInverse, DensityInvertsPressure) {
+  mp::mp_for_each<mp::mp_transform<mp::mp_identity, k::EquationsOfState>>([](auto tag) {
+    using Eos = typename decltype(tag)::type;
+    for (const Params& p : {kPeg300, kWaterLike, Params{1000.0, 1e6, 2.5}}) {
+      for (double f : {-0.9, -0.3, -1e-6, 0.0, 1e-6, 0.2, 0.5}) {
+        const double pressure = f * p.B;
+        const double rho = Eos::density(p, pressure);
+        EXPECT_NEAR((Eos::pressure(p, rho) - pressure) / p.B, 0.0, 1e-12) << Eos::name << ", χ = " << p.chi << ", p/B = " << f;
+      }
+      EXPECT_EQ(Eos::density(p, 0.0), p.rho0);
+    }
+  });
+  EXPECT_TRUE(std::isnan(k::TaitEos::density(kPeg300, -kPeg300.B)));
+  EXPECT_TRUE(std::isnan(k::LinearEos::density(kPeg300, -2.0 * kPeg300.B)));
+}
+
 }  // namespace
 }  // namespace demsph::verification
