@@ -16,6 +16,7 @@
 #include "kernels/contact/hertz_liggghts.hpp"
 #include "kernels/contact/linear_volume.hpp"
 #include "kernels/contact/smoothed_coulomb.hpp"
+#include "kernels/coupling/dummy_particles.hpp"
 #include "kernels/coupling/virtual_particle.hpp"
 #include "kernels/detectors/bounding_sphere.hpp"
 #include "kernels/detectors/halfspace_overlap.hpp"
@@ -38,7 +39,7 @@ using Viscosities = mp::mp_list<MorrisViscosity, ArtificialViscosityLiggghts>;
 using ContactDetectors = mp::mp_list<HalfspaceOverlap, BoundingSphere, SinglePlane>;
 using NormalLaws = mp::mp_list<GeneralizedHertz, LinearVolume, HertzLiggghts>;
 using FrictionLaws = mp::mp_list<SmoothedCoulomb, NoFriction>;
-using WallCouplings = mp::mp_list<VirtualParticleWall, WallIntegral>;
+using WallCouplings = mp::mp_list<VirtualParticleWall, WallIntegral, DummyParticleWall>;
 
 /// Scalar types, named like the other variants.
 template <class T>

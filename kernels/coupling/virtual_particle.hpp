@@ -73,6 +73,9 @@ inline double wallRepulsion(const WallFluid& f, double distance) {
 
 struct VirtualParticleWall {
   static constexpr std::string_view name = "virtual_particle";
+  /// The case builder keeps the fluid's lattice sites more than this × l outside a body: the rest distance of
+  /// the repulsion (Eq. 37) at zero pressure [-].
+  static constexpr double kFluidStandOffOverL = 0.5;
 
   template <SmoothingKernel K>
   struct Params {
@@ -164,6 +167,8 @@ class WallIntegralTable {
 
 struct WallIntegral {
   static constexpr std::string_view name = "wall_integral";
+  /// As VirtualParticleWall's (the same repulsion) [-].
+  static constexpr double kFluidStandOffOverL = 0.5;
 
   template <SmoothingKernel K>
   struct Params {

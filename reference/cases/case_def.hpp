@@ -289,6 +289,10 @@ struct DomainDef {
   Vec3 lo = Vec3::Zero();                         ///< [m]
   Vec3 hi = Vec3::Ones();                         ///< [m]
   std::array<bool, 3> periodic{false, false, false};  ///< per axis x, y, z
+  /// "mean_pressure_gradient": "weight": a uniform mean pressure gradient −ρ_mix g over the whole periodic box
+  /// carries the weight of the fluid and the free bodies (periodic sedimentation: the mixture does not fall;
+  /// ρ_mix = total mass / box volume). The fluid gets −ρ_mix g / ρ0 per unit mass, each free body −ρ_mix g V.
+  bool meanPressureGradientCarriesWeight = false;
 };
 
 struct TimeDef {
@@ -317,12 +321,10 @@ struct DensityRangeMonitor {
 struct MaxMachMonitor {
   static constexpr const char* kType = "max_mach";  ///< max |v| / c [-]
 };
-/// Mean of one velocity component over each of `bins` equal slabs of the domain along `axis` [m/s].
-struct VelocityProfileMonitor {
-  static constexpr const char* kType = "velocity_profile";
-  Axis axis = 1;       ///< [-]
-  Axis component = 0;  ///< [-]
-  int bins = 10;       ///< [-]
+/// The slabs a profile monitor averages over: `bins` equal slabs of `range` (default: the domain) along `axis`.
+struct ProfileBins {
+  Axis axis = 1;  ///< [-]
+  int bins = 10;  ///< [-]
   std::optional<std::array<double, 2>> range;  ///< [lo, hi) along axis [m]; absent: the domain's extent
 
   /// The lower edge and the bin width along the axis, given the domain's extent [lo, hi) [m].
@@ -330,6 +332,15 @@ struct VelocityProfileMonitor {
     const double lo = range ? (*range)[0] : domainLo, hi = range ? (*range)[1] : domainHi;
     return {lo, (hi - lo) / bins};
   }
+};
+/// Mean of one velocity component over each slab [m/s].
+struct VelocityProfileMonitor : ProfileBins {
+  static constexpr const char* kType = "velocity_profile";
+  Axis component = 0;  ///< [-]
+};
+/// Mean pressure of the fluid particles in each slab [Pa] (a column at rest: ρ g (H − y) layer by layer).
+struct PressureProfileMonitor : ProfileBins {
+  static constexpr const char* kType = "pressure_profile";
 };
 // DEM monitors: one body's vector quantity (three columns), named by the body's "name".
 struct BodyPositionMonitor {
@@ -362,7 +373,7 @@ struct ContactCountMonitor {
 };
 using MonitorKind =
     std::variant<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor, MaxMachMonitor,
-                 VelocityProfileMonitor, BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
+                 VelocityProfileMonitor, PressureProfileMonitor, BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
                  BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor, WallForceMonitor>;
 
 /// An independent value a monitor's window mean is compared with (printed at the end of `run`, written to

@@ -335,7 +335,7 @@ DemDef parseDem(const JsonView& v) {
 }
 
 DomainDef parseDomain(const JsonView& v) {
-  v.checkObject({"box", "periodic"});
+  v.checkObject({"box", "periodic", "mean_pressure_gradient"});
   DomainDef domain;
   const JsonView box = v.at("box");
   const std::vector<JsonView> corners = box.items();
@@ -355,7 +355,33 @@ DomainDef parseDomain(const JsonView& v) {
       domain.periodic[k] = true;
     }
   }
+  if (const auto g = v.find("mean_pressure_gradient")) {
+    if (!(g->json().is_string() && g->asString() == "weight"))
+      g->expected("\"weight\" (a mean pressure gradient that carries the weight of the fluid and the free bodies)");
+    domain.meanPressureGradientCarriesWeight = true;
+  }
   return domain;
+}
+
+/// domain.mean_pressure_gradient "weight" needs what it balances: gravity, a fluid, periodic axes along
+/// gravity, and no body or wall that carries a load of its own.
+void checkMeanPressureGradient(const CaseDef& def, const JsonView& domainView) {
+  if (!def.domain || !def.domain->meanPressureGradientCarriesWeight) return;
+  const JsonView at = *domainView.find("mean_pressure_gradient");
+  if (!def.fluid) at.fail("\"weight\" balances the weight of a fluid and its bodies, and this case has no \"fluid\"");
+  if (def.gravity.isZero(0.0))
+    at.fail("\"weight\" balances the weight under gravity, and this case has none (\"gravity\" is absent or zero)");
+  for (Axis k = 0; k < 3; ++k)
+    if (def.gravity[k] != 0.0 && !def.domain->periodic[k])
+      at.fail(std::string("\"weight\" is for a box periodic along gravity (nothing else carries the weight), and "
+                          "gravity acts along ") + kAxisNames[k] + ", which is not periodic: make it periodic or drop the key");
+  for (const BodyDef& b : def.bodies)
+    if (!std::holds_alternative<FreeMotion>(b.motion))
+      at.fail("\"weight\" balances the weight of a suspension that nothing holds, and body \"" + b.name +
+              "\" is " + (std::holds_alternative<FixedMotion>(b.motion) ? "fixed" : "prescribed") +
+              ": it would carry a load of its own; make every body free or drop the key");
+  if (!def.fluid->walls.empty())
+    at.fail("\"weight\" balances the weight of a suspension that nothing holds, and the fluid has walls");
 }
 
 TimeDef parseTime(const JsonView& v) {
@@ -663,8 +689,9 @@ MonitorDef parseMonitor(const std::string& name, const JsonView& v, const Monito
   // A fluid case takes the fluid types, a DEM case (bodies, no fluid) the DEM types, and a coupled case (a
   // fluid and bodies) every type: each check below fails only when its side is absent.
   const bool bodies = !context.bodyNames.empty();
-  const std::string fluidTypes = quotedTypes<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor,
-                                             MaxMachMonitor, VelocityProfileMonitor, WallForceMonitor>();
+  const std::string fluidTypes =
+      quotedTypes<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor, MaxMachMonitor,
+                  VelocityProfileMonitor, PressureProfileMonitor, WallForceMonitor>();
   const std::string demTypes =
       quotedTypes<KineticEnergyMonitor, BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
                   BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor>();
@@ -693,21 +720,27 @@ MonitorDef parseMonitor(const std::string& name, const JsonView& v, const Monito
                                             : "the name of a wall of fluid.walls, one of " + names);
     }
     monitor.kind = WallForceMonitor{wall};
-  } else if (type == VelocityProfileMonitor::kType) {
+  } else if (type == VelocityProfileMonitor::kType || type == PressureProfileMonitor::kType) {
     needFluid();
-    v.checkObject({"type", "window", "axis", "component", "bins", "range", "reference"});
-    VelocityProfileMonitor profile;
-    profile.axis = parseAxis(v.at("axis"));
-    profile.component = parseAxis(v.at("component"));
-    profile.bins = v.requireInt("bins", 1, 100000);
+    const bool velocity = type == VelocityProfileMonitor::kType;
+    if (velocity)
+      v.checkObject({"type", "window", "axis", "component", "bins", "range", "reference"});
+    else
+      v.checkObject({"type", "window", "axis", "bins", "range", "reference"});
+    ProfileBins bins;
+    bins.axis = parseAxis(v.at("axis"));
+    bins.bins = v.requireInt("bins", 1, 100000);
     if (const auto r = v.find("range")) {
       const std::vector<JsonView> ends = r->json().is_array() ? r->items() : std::vector<JsonView>{};
       if (ends.size() != 2) r->expected("[lo, hi] along the axis [m]");
       const double lo = ends[0].asDouble(), hi = ends[1].asDouble();
       if (!(hi > lo)) r->expected("[lo, hi] with hi > lo [m]");
-      profile.range = std::array<double, 2>{lo, hi};
+      bins.range = std::array<double, 2>{lo, hi};
     }
-    monitor.kind = profile;
+    if (velocity)
+      monitor.kind = VelocityProfileMonitor{bins, parseAxis(v.at("component"))};
+    else
+      monitor.kind = PressureProfileMonitor{bins};
   } else if (type == BodyPositionMonitor::kType) {
     bodyMonitor(std::type_identity<BodyPositionMonitor>{});
   } else if (type == BodyVelocityMonitor::kType) {
@@ -741,7 +774,7 @@ MonitorDef parseMonitor(const std::string& name, const JsonView& v, const Monito
     } else {
       typeView.expected("a monitor type, one of " +
                         quotedTypes<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor,
-                                    MaxMachMonitor, VelocityProfileMonitor, BodyPositionMonitor,
+                                    MaxMachMonitor, VelocityProfileMonitor, PressureProfileMonitor, BodyPositionMonitor,
                                     BodyVelocityMonitor, BodyAngularVelocityMonitor, BodyForceMonitor,
                                     BodyTorqueMonitor, ContactCountMonitor>());
     }
@@ -960,6 +993,7 @@ CaseDef parseCase(const nlohmann::json& document, const std::string& fileName, c
     }
     checkFluidFitsDomain(*def.fluid, *def.domain, def.model, *fluidView, *root.find("domain"));
   }
+  if (const auto d = root.find("domain")) checkMeanPressureGradient(def, *d);
   if (const auto mon = root.find("monitors")) {
     if (!def.fluid && def.bodies.empty()) {
       mon->fail(
@@ -989,7 +1023,7 @@ std::vector<std::string> monitorColumns(const MonitorDef& monitor) {
           return {n + "_x", n + "_y", n + "_z"};
         } else if constexpr (std::is_same_v<Kind, DensityRangeMonitor>) {
           return {n + "_min", n + "_max"};
-        } else if constexpr (std::is_same_v<Kind, VelocityProfileMonitor>) {
+        } else if constexpr (std::is_base_of_v<ProfileBins, Kind>) {
           std::vector<std::string> columns;
           for (int i = 0; i < kind.bins; ++i) columns.push_back(n + "_" + std::to_string(i));
           return columns;

@@ -73,6 +73,12 @@ nlohmann::ordered_json summaryJson(const RunSummary& s) {
                          {"fluid_particles_inside_solids", s.insideSolidsEnd},
                          {"fluid_particles_inside_solids_max", s.insideSolidsMax},
                          {"contacts_max", s.couplingContactsMax}};
+    if (s.dummyParticles > 0) {
+      j["coupling"]["dummy_particles"] = s.dummyParticles;
+      j["coupling"]["packing"] = Json{{"iterations", s.packingIterations},
+                                      {"particles_moved", s.packingMoved},
+                                      {"last_shift", finite(s.packingLastShift, "packing last_shift")}};
+    }
   }
   j["status"] = s.status;
   if (!s.diagnostic.empty()) j["diagnostic"] = s.diagnostic;

@@ -43,7 +43,12 @@ struct RunSummary {
   /// A coupled run: the wall coupling's JSON name ("": not coupled) and the coupling's counts.
   std::string wallCoupling;
   std::string couplingTorque;  ///< model.coupling_torque of a coupled run ("symmetric_stress", "morris")
-  std::uint64_t removedFluidParticles = 0;  ///< lattice sites left out at t = 0 (inside or within l/2 of a body)
+  std::uint64_t removedFluidParticles = 0;  ///< lattice sites left out at t = 0 (inside or within the stand-off of a body)
+  /// The dummy-particle coupling: its particles [-], and the packing of the fluid against them at t = 0 (steps
+  /// made [-], particles it could move [-], the largest shift of its last step [m]); dummyParticles = 0: none.
+  std::uint64_t dummyParticles = 0;
+  std::uint64_t packingIterations = 0, packingMoved = 0;
+  double packingLastShift = 0.0;
   std::uint64_t insideSolidsEnd = 0;        ///< fluid particles on or inside a solid at the end [-]
   std::uint64_t insideSolidsMax = 0;        ///< most of them at any step [-]
   std::uint64_t couplingContactsMax = 0;    ///< most particle–body contacts in one step [-]

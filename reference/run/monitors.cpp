@@ -19,6 +19,7 @@ const char* unitOf(const cases::MonitorKind& kind) {
         if constexpr (std::is_same_v<Kind, cases::DensityRangeMonitor>) return "kg/m^3";
         if constexpr (std::is_same_v<Kind, cases::MaxMachMonitor>) return "-";
         if constexpr (std::is_same_v<Kind, cases::VelocityProfileMonitor>) return "m/s";
+        if constexpr (std::is_same_v<Kind, cases::PressureProfileMonitor>) return "Pa";
         if constexpr (std::is_same_v<Kind, cases::BodyPositionMonitor>) return "m";
         if constexpr (std::is_same_v<Kind, cases::BodyVelocityMonitor>) return "m/s";
         if constexpr (std::is_same_v<Kind, cases::BodyAngularVelocityMonitor>) return "rad/s";

@@ -202,7 +202,8 @@ void MonitorSet::evaluate(const cases::MonitorDef& m, const sph::FluidState<Real
           for (std::size_t i = first; i < first + w.count; ++i)
             for (int k = 0; k < 3; ++k) f[k] += mass * double(ba[i][k]);
           for (int k = 0; k < 3; ++k) out[k] = f[k];
-        } else if constexpr (std::is_same_v<Kind, cases::VelocityProfileMonitor>) {
+        } else if constexpr (std::is_base_of_v<cases::ProfileBins, Kind>) {
+          // Velocity profile: the mean of one velocity component per slab; pressure profile: the mean p.
           const auto bins = static_cast<std::size_t>(kind.bins);
           const auto [lo, width] = kind.loAndWidth(domain_.lo[kind.axis], domain_.hi[kind.axis]);
           binSum_.assign(bins, 0.0);
@@ -211,7 +212,10 @@ void MonitorSet::evaluate(const cases::MonitorDef& m, const sph::FluidState<Real
             // Particles beyond an open boundary count in the edge bin.
             const long b = std::clamp(static_cast<long>(std::floor((double(s.x[i][kind.axis]) - lo) / width)), 0L,
                                       static_cast<long>(bins) - 1);
-            binSum_[static_cast<std::size_t>(b)] += double(s.v[i][kind.component]);
+            if constexpr (std::is_same_v<Kind, cases::VelocityProfileMonitor>)
+              binSum_[static_cast<std::size_t>(b)] += double(s.v[i][kind.component]);
+            else
+              binSum_[static_cast<std::size_t>(b)] += double(s.p[i]);
             ++binCount_[static_cast<std::size_t>(b)];
           }
           for (std::size_t b = 0; b < bins; ++b) {

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "coupling/dummy_particle_coupling.hpp"
 #include "coupling/fluid_body_coupling.hpp"
 #include "kernels/registry.hpp"
 #include "run/monitors.hpp"
@@ -35,7 +36,10 @@ namespace demsph::run {
 template <class Kernel, class Eos, class Wall, class Real>
 RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
   using Fluid = sph::FluidSolver<Kernel, Eos, kernels::MorrisViscosity, Real>;
-  using Coupling = coupling::FluidBodyCoupling<Kernel, Wall, Real>;
+  // The dummy particles have their own loop; the contact-law couplings share FluidBodyCoupling.
+  constexpr bool kDummy = std::is_same_v<Wall, kernels::DummyParticleWall>;
+  using Coupling = std::conditional_t<kDummy, coupling::DummyParticleCoupling<Kernel, Eos, Real>,
+                                      coupling::FluidBodyCoupling<Kernel, Wall, Real>>;
   const FluidScene& fs = scene.fluid;
   const DemScene& ds = scene.dem;
   std::ostream& log = *options.log;
@@ -46,13 +50,30 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
               castState<Real>(fs.initial));
   const kernels::WallFluid wallFluid{fs.params.spacing, fs.params.h(), fs.params.eos.B, fs.params.eos.chi,
                                      fs.fluid.viscosity.value(), fs.params.mass()};
-  Coupling coupling(wallFluid, fs.domain, ds.groupOf(), scene.couplingTorque);
+  Coupling coupling = [&] {
+    if constexpr (kDummy)
+      return Coupling(wallFluid, fs.domain, ds.groupOf(), scene.couplingTorque, fs.params.eos, fs.params.gravity,
+                      *dem);
+    else
+      return Coupling(wallFluid, fs.domain, ds.groupOf(), scene.couplingTorque);
+  }();
   auto external = [&](sph::FluidState<Real>& st, const std::vector<sph::Vec3T<Real>>& vel) {
     coupling.apply(*dem, st, vel);
   };
+  // The mean pressure gradient's force on each free body, −G V (domain.mean_pressure_gradient; zero without).
+  std::vector<Eigen::Vector3d> gradientLoad(ds.bodies.size(), Eigen::Vector3d::Zero());
+  for (std::size_t i = 0; i < ds.bodies.size(); ++i)
+    if (ds.bodies[i].body.motion == dem::Motion::Free)
+      gradientLoad[i] = -scene.meanPressureGradient * ds.bodies[i].local.volume();
+  const bool anyGradientLoad = !scene.meanPressureGradient.isZero(0.0);
+  auto bodyLoads = [&] {
+    coupling.addReactions(*dem);
+    if (anyGradientLoad)
+      for (std::size_t i = 0; i < gradientLoad.size(); ++i) dem->addLoad(i, gradientLoad[i], Eigen::Vector3d::Zero());
+  };
   fluid.computeRates(external);
   dem->computeForces();
-  coupling.addReactions(*dem);
+  bodyLoads();
 
   const auto& state = fluid.state();
   const double c = fluid.soundSpeed();
@@ -65,6 +86,12 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
   checkTimeStep(fs, limits, log);
   if (dem->candidateCount() > 0) checkDemTimeStep(ds, demLimit, dem->lawName(), log);
   warnLightBodies(ds, rho0, log);
+  if (scene.packing.open > 0 || scene.packing.minFill < coupling::kFilledFraction)
+    log << "demsph: warning: fluid particles next to the bodies have a kernel that the fluid and the dummy "
+        << "particles do not fill (" << scene.packing.open << " below " << coupling::kOpenFraction
+        << " of sum V W, the least " << scene.packing.minFill << "): a free surface, an open boundary, or a wall "
+        << "thinner than the kernel support " << fluid.cutoff()
+        << " m next to the fluid; the dummy-particle coupling needs walls at least that thick\n";
   auto demStep = [&] { return dem->candidateCount() > 0 ? demLimit : std::numeric_limits<double>::infinity(); };
 
   CoupledMonitorSet monitors(fs.monitors, fs.domain, c, ds.groups);
@@ -88,6 +115,12 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
   summary.dtContact = demLimit;
   summary.impactSpeed = ds.impactSpeed;
   summary.removedFluidParticles = scene.removedParticles;
+  if constexpr (kDummy) {
+    summary.dummyParticles = coupling.dummyCount();
+    summary.packingIterations = scene.packing.iterations;
+    summary.packingMoved = scene.packing.moved;
+    summary.packingLastShift = scene.packing.lastShift;
+  }
 
   const double end = fs.time.end;
   const double interval = fs.output.interval;
@@ -122,7 +155,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
     dem->kickDrift(dt);
     fluid.step(dt, external);
     dem->computeForces();
-    coupling.addReactions(*dem);
+    bodyLoads();
     dem->kick(dt);
     const double tNew = lands ? tOut : t + dt;
     std::optional<std::string> bad = checkState(state, rho0);

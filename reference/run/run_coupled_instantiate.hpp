@@ -1,4 +1,4 @@
-// Explicit instantiations of runCoupled for one scalar type: 3 kernels × 2 EOS × 2 wall couplings. The
+// Explicit instantiations of runCoupled for one scalar type: 3 kernels × 2 EOS × 3 wall couplings. The
 // dispatch in run_case.cpp visits every combination, so a registry member missing here is a link error; the
 // static_assert says so at compile time first.
 #pragma once
@@ -6,7 +6,7 @@
 #include "run/run_coupled_impl.hpp"
 
 namespace demsph::run::detail {
-static_assert(boost::mp11::mp_size<kernels::WallCouplings>::value == 2 &&
+static_assert(boost::mp11::mp_size<kernels::WallCouplings>::value == 3 &&
                   boost::mp11::mp_size<kernels::SmoothingKernels>::value == 3 &&
                   boost::mp11::mp_size<kernels::EquationsOfState>::value == 2,
               "a registry changed: list its new member in DEMSPH_INSTANTIATE_RUN_COUPLED");
@@ -18,7 +18,8 @@ static_assert(boost::mp11::mp_size<kernels::WallCouplings>::value == 2 &&
       const demsph::run::CoupledScene&, const demsph::run::RunOptions&);
 #define DEMSPH_RUN_COUPLED_WALL(K, E, R)              \
   DEMSPH_RUN_COUPLED_ONE(K, E, VirtualParticleWall, R) \
-  DEMSPH_RUN_COUPLED_ONE(K, E, WallIntegral, R)
+  DEMSPH_RUN_COUPLED_ONE(K, E, WallIntegral, R)        \
+  DEMSPH_RUN_COUPLED_ONE(K, E, DummyParticleWall, R)
 #define DEMSPH_RUN_COUPLED_EOS(K, R)     \
   DEMSPH_RUN_COUPLED_WALL(K, TaitEos, R) \
   DEMSPH_RUN_COUPLED_WALL(K, LinearEos, R)

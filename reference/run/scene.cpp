@@ -9,6 +9,8 @@
 
 #include "cases/case_reader.hpp"
 #include "geometry/closest_point.hpp"
+#include "coupling/fluid_packing.hpp"
+#include "geometry/shell_particles.hpp"
 
 namespace demsph::run {
 
@@ -71,10 +73,17 @@ void refuseCoupled(const cases::CaseDef& def) {
 
 namespace {
 
-/// A velocity profile reports bin means: every bin must hold a particle at the start.
+/// A profile monitor reports bin means: every bin must hold a particle at the start.
 void checkProfileBins(const cases::CaseDef& def, const FluidScene& scene) {
   for (const cases::MonitorDef& m : def.monitors) {
-    const auto* profile = std::get_if<cases::VelocityProfileMonitor>(&m.kind);
+    const cases::ProfileBins* profile = std::visit(
+        []<class Kind>(const Kind& k) -> const cases::ProfileBins* {
+          if constexpr (std::is_base_of_v<cases::ProfileBins, Kind>)
+            return &k;
+          else
+            return nullptr;
+        },
+        m.kind);
     if (!profile) continue;
     const int axis = profile->axis;
     const auto [lo, width] = profile->loAndWidth(scene.domain.lo[axis], scene.domain.hi[axis]);
@@ -93,6 +102,35 @@ void checkProfileBins(const cases::CaseDef& def, const FluidScene& scene) {
                         " layers along " + cases::axisName(axis) + "); use fewer bins");
       }
     }
+  }
+}
+
+/// The initial velocities and densities of every particle from its position: the fluid's from
+/// fluid.initial_velocity and fluid.initial_density, the walls' velocities from theirs.
+void setInitialFields(const cases::CaseDef& def, FluidScene& scene) {
+  const cases::FluidDef& f = *def.fluid;
+  const auto& x = scene.initial.x;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    scene.initial.v[i] = initialVelocity(f.initialVelocity, x[i], scene.domain);
+    scene.initial.rho[i] = f.density;
+  }
+  for (std::size_t k = 0; k < f.walls.size(); ++k)
+    for (std::size_t i = scene.walls[k].first; i < scene.walls[k].first + scene.walls[k].count; ++i)
+      scene.initial.v[i] = f.walls[k].velocity;
+  if (f.initialDensity == cases::InitialDensity::Hydrostatic) {
+    // The reader checked: gravity along one axis k, not periodic. Depth below the region's upper face.
+    int k = 0;
+    while (def.gravity[k] == 0.0) ++k;
+    const double g = std::abs(def.gravity[k]);
+    std::visit(
+        [&](auto tag) {
+          using Eos = typename decltype(tag)::type;
+          for (std::size_t i = 0; i < x.size(); ++i) {
+            const double depth = def.gravity[k] < 0.0 ? f.region.hi[k] - x[i][k] : x[i][k] - f.region.lo[k];
+            scene.initial.rho[i] = Eos::hydrostaticDensity(scene.params.eos, g * depth);
+          }
+        },
+        def.model.eos);
   }
 }
 
@@ -128,28 +166,7 @@ FluidScene fluidPart(const cases::CaseDef& def) {
   }
   scene.initial.x = x;
   scene.initial.resize(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    scene.initial.v[i] = initialVelocity(f.initialVelocity, x[i], scene.domain);
-    scene.initial.rho[i] = f.density;
-  }
-  for (std::size_t k = 0; k < f.walls.size(); ++k)
-    for (std::size_t i = scene.walls[k].first; i < scene.walls[k].first + scene.walls[k].count; ++i)
-      scene.initial.v[i] = f.walls[k].velocity;
-  if (f.initialDensity == cases::InitialDensity::Hydrostatic) {
-    // The reader checked: gravity along one axis k, not periodic. Depth below the region's upper face.
-    int k = 0;
-    while (def.gravity[k] == 0.0) ++k;
-    const double g = std::abs(def.gravity[k]);
-    std::visit(
-        [&](auto tag) {
-          using Eos = typename decltype(tag)::type;
-          for (std::size_t i = 0; i < x.size(); ++i) {
-            const double depth = def.gravity[k] < 0.0 ? f.region.hi[k] - x[i][k] : x[i][k] - f.region.lo[k];
-            scene.initial.rho[i] = Eos::hydrostaticDensity(scene.params.eos, g * depth);
-          }
-        },
-        def.model.eos);
-  }
+  setInitialFields(def, scene);
   scene.initial.mass = scene.params.mass();
 
   return scene;
@@ -378,22 +395,49 @@ CoupledScene buildCoupledScene(const cases::CaseDef& def) {
   scene.dem = demPart(def);
   scene.couplingTorque = def.model.couplingTorque;
 
-  // Leave out the lattice sites inside or within l/2 of a solid (the equilibrium stand-off of Eq. 37 at
-  // zero pressure); 1e-6 l absorbs decimal round-off, so that a site exactly l/2 from a face is kept.
+  // Leave out the lattice sites inside or within the wall coupling's stand-off of a solid (l/2 for the
+  // contact laws: the equilibrium stand-off of Eq. 37 at zero pressure, 5e-7 l absorbing decimal round-off, so
+  // that a site exactly at the stand-off is kept; 0 for the dummy particles, which fill the solid from its
+  // surface inward: see keepSite).
   const double l = scene.fluid.params.spacing;
-  const double keep = 0.5 * l * (1.0 - 1e-6);
+  const double standOff =
+      std::visit([](auto tag) { return decltype(tag)::type::kFluidStandOffOverL; }, def.model.wallCoupling);
+  const double keep = (standOff - 5e-7) * l;
   std::vector<geometry::ConvexPolyhedron> shapes;
   for (const dem::DemBody& b : scene.dem.bodies) shapes.push_back(b.local.transformed(b.body.pose()));
   sph::FluidState<double>& st = scene.fluid.initial;
   std::size_t kept = 0;
-  for (std::size_t i = 0; i < st.size(); ++i) {
-    bool near = false;
-    for (std::size_t k = 0; k < shapes.size() && !near; ++k) {
-      const Eigen::Vector3d d = scene.fluid.domain.minimumImage<double>(Eigen::Vector3d(st.x[i] - shapes[k].centroid()));
-      if (d.norm() > shapes[k].boundingRadius() + keep) continue;
-      near = geometry::closestPoint(shapes[k], shapes[k].centroid() + d).signedDistance < keep;
+  // Dummy particles: each site's lattice cell is in part inside the bodies; the sites kept are as many as the
+  // cells' outside volume adds up to, chosen by error diffusion in lattice order (a site is kept when the
+  // running sum of outside fractions, less the sites kept, reaches one half). A site whose cell is wholly
+  // outside is kept and one wholly inside left out, as before; a site whose cell a face cuts in half (a face
+  // on the lattice's sites) is kept every other time, so that the fluid's volume is the box's less the
+  // bodies' at any placement of the bodies relative to the lattice (scene.cpp's keepSite; docs/coupling.md).
+  double carry = 0.0;
+  auto keepSite = [&](const Eigen::Vector3d& x) {
+    if (standOff > 0.0) {
+      for (std::size_t k = 0; k < shapes.size(); ++k) {
+        const Eigen::Vector3d d = scene.fluid.domain.minimumImage<double>(Eigen::Vector3d(x - shapes[k].centroid()));
+        if (d.norm() > shapes[k].boundingRadius() + keep) continue;
+        if (geometry::closestPoint(shapes[k], shapes[k].centroid() + d).signedDistance < keep) return false;
+      }
+      return true;
     }
-    if (near) continue;
+    double inside = 0.0;  // of the cell, as a fraction of l³
+    const double reach = 0.5 * std::sqrt(3.0) * l;
+    for (std::size_t k = 0; k < shapes.size() && inside < 1.0; ++k) {
+      const Eigen::Vector3d d = scene.fluid.domain.minimumImage<double>(Eigen::Vector3d(x - shapes[k].centroid()));
+      if (d.norm() > shapes[k].boundingRadius() + reach) continue;
+      inside += geometry::cubeVolumeInside(shapes[k], shapes[k].centroid() + d, l) / (l * l * l);
+    }
+    const double outside = std::clamp(1.0 - inside, 0.0, 1.0);
+    if (outside == 0.0 || outside == 1.0) return outside == 1.0;
+    const bool k = carry + outside >= 0.5;
+    carry += outside - (k ? 1.0 : 0.0);
+    return k;
+  };
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    if (!keepSite(st.x[i])) continue;
     st.x[kept] = st.x[i];
     st.v[kept] = st.v[i];
     st.rho[kept] = st.rho[i];
@@ -403,11 +447,43 @@ CoupledScene buildCoupledScene(const cases::CaseDef& def) {
   st.x.resize(kept);
   st.resize(kept);
   scene.fluid.fluidCount = kept;  // a coupled case has no boundary-particle walls (the reader refuses them)
+  if (standOff == 0.0 && kept > 0) {
+    // Dummy particles: pack the fluid against the bodies' shells (coupling/fluid_packing.hpp), then give the
+    // moved particles the initial fields of their new positions.
+    std::visit(
+        [&](auto kernelTag) {
+          using Kernel = typename decltype(kernelTag)::type;
+          const double h = scene.fluid.params.h();
+          std::vector<Eigen::Vector3d> dummyX;
+          std::vector<double> dummyV;
+          for (const dem::DemBody& b : scene.dem.bodies) {
+            for (const geometry::ShellParticle& p : geometry::shellParticles(b.local, l, Kernel::support * h + 0.5 * l)) {
+              Eigen::Vector3d xw = b.body.pose().toWorld(p.position);
+              scene.fluid.domain.wrap<double>(xw);
+              dummyX.push_back(xw);
+              dummyV.push_back(p.volume);
+            }
+          }
+          scene.packing = coupling::packFluid<Kernel>(st.x, dummyX, dummyV, shapes, scene.fluid.domain, h, l);
+        },
+        def.model.kernel);
+    setInitialFields(def, scene.fluid);
+  }
   if (kept == 0) {
     throw CaseError(def.file + ": /fluid/region: every one of the " + std::to_string(scene.removedParticles) +
-                    " lattice sites lies inside or within l/2 of a body: there is no fluid left");
+                    " lattice sites lies inside or within the wall coupling's stand-off of a body: there is no fluid left");
   }
   checkProfileBins(def, scene.fluid);
+  if (def.domain->meanPressureGradientCarriesWeight) {  // the reader checked: periodic along g, every body free
+    const double m = scene.fluid.params.mass(), rho0 = scene.fluid.params.eos.rho0;
+    double mass = double(kept) * m, volume = double(kept) * m / rho0;
+    for (const dem::DemBody& b : scene.dem.bodies) {
+      mass += b.body.mass;
+      volume += b.local.volume();
+    }
+    scene.meanPressureGradient = (mass / volume) * def.gravity;
+    scene.fluid.params.gravity = def.gravity - scene.meanPressureGradient / rho0;
+  }
   return scene;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cases/case_def.hpp"
+#include "coupling/fluid_packing.hpp"
 #include "dem/dem_solver.hpp"
 #include "run/monitors.hpp"
 #include "sph/fluid_solver.hpp"
@@ -71,6 +72,12 @@ struct CoupledScene {
   DemScene dem;
   std::size_t removedParticles = 0;  ///< lattice sites inside or within l/2 of a body at t = 0 [-]
   kernels::CouplingTorque couplingTorque = kernels::CouplingTorque::SymmetricStress;  ///< model.coupling_torque
+  /// domain.mean_pressure_gradient "weight": the force per unit volume G = ρ_mix g of the mean pressure
+  /// gradient (zero without it) [N/m³]. fluid.params.gravity is then g − G/ρ0; each free body gets −G V on top
+  /// of its weight. ρ_mix = (N m + Σ M_body) / (N m/ρ0 + Σ V_body), so that the two cancel the weights exactly.
+  Eigen::Vector3d meanPressureGradient = Eigen::Vector3d::Zero();
+  /// The packing of the fluid against the dummy particles (wall coupling "dummy_particles" only).
+  coupling::PackingResult packing;
 };
 
 /// The scene of a coupled case. Throws CaseError as buildFluidScene and buildDemScene do (the DEM step

@@ -3,6 +3,9 @@
 # a short default variant; the full cases of data/cases/paper under the label `paper`; buoyancy_test: the
 # buoyancy column).
 demsph_add_test(coupling_wall_test SOURCES wall_coupling_test.cpp)
+demsph_add_test(coupling_dummy_particles_test SOURCES dummy_particles_test.cpp)
+target_include_directories(coupling_dummy_particles_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
+target_link_libraries(coupling_dummy_particles_test PRIVATE demsph_dem)
 target_include_directories(coupling_wall_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(coupling_wall_test PRIVATE demsph_dem)
 # The paper-variant short run repeats the wall_integral one's code path (label `long`: not under the sanitizers).

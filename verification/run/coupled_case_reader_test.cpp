@@ -94,8 +94,8 @@ TEST(CoupledCaseFormat, OmittedCoupledKeysTakeTheirDocumentedDefaults) {
 }
 
 TEST(CoupledCaseFormat, EveryWallCouplingOfTheRegistryIsAName) {
-  // The two names of kernels::WallCouplings, written out (not taken from the registry under test).
-  for (const std::string name : {"virtual_particle", "wall_integral"}) {
+  // The three names of kernels::WallCouplings, written out (not taken from the registry under test).
+  for (const std::string name : {"virtual_particle", "wall_integral", "dummy_particles"}) {
     json doc = fluidOverTiledPlate();
     doc["model"]["wall_coupling"] = name;
     EXPECT_EQ(choiceName(parseInline(doc).model.wallCoupling), name);
@@ -148,7 +148,7 @@ TEST(CoupledCaseFormat, AnUnknownMonitorTypeInACoupledCaseListsBothSets) {
   doc["monitors"] = {{"q", {{"type", "pressure"}}}};
   expectError(doc,
               {"/monitors/q/type: expected a monitor type, one of \"kinetic_energy\", \"total_momentum\", "
-               "\"density_range\", \"max_mach\", \"velocity_profile\", \"body_position\", "
+               "\"density_range\", \"max_mach\", \"velocity_profile\", \"pressure_profile\", \"body_position\", "
                "\"body_velocity\", \"body_angular_velocity\", \"body_force\", \"body_torque\", "
                "\"contact_count\", found \"pressure\""});
 }
@@ -276,7 +276,7 @@ TEST(CoupledCaseErrors, AnUnknownWallCouplingListsTheAllowedNames) {
   doc["model"]["wall_coupling"] = "boundary_particles";
   expectError(doc,
               {"inline.json: /model/wall_coupling: expected one of \"virtual_particle\", \"wall_integral\", "
-               "found \"boundary_particles\""});
+               "\"dummy_particles\", found \"boundary_particles\""});
 }
 
 TEST(CoupledCaseErrors, AnUnknownCouplingTorqueListsTheAllowedNames) {
@@ -299,7 +299,7 @@ TEST(CoupledCaseErrors, ShippedBadCasesFailWithTheirFileAndPath) {
        "free"},
       {"unknown_wall_coupling.json",
        "unknown_wall_coupling.json: /model/wall_coupling: expected one of \"virtual_particle\", "
-       "\"wall_integral\", found \"mirror\""},
+       "\"wall_integral\", \"dummy_particles\", found \"mirror\""},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
@@ -421,6 +421,60 @@ TEST(CoupledCaseFormat, EveryPaperCaseReadsAndBuildsItsScene) {
     ++count;
   }
   EXPECT_GE(count, 9);  // five Couette cases, two icosahedra, buoyancy, settling
+}
+
+// ---- the Stokes suite's keys: a pressure profile, and a mean pressure gradient that carries the weight ------
+
+/// A free grain in a fully periodic box under gravity, with the mean pressure gradient (settling_grain.json's
+/// set-up, smaller).
+json settlingGrain() {
+  return json::parse(R"({
+    "name": "settling",
+    "bodies": [{"name": "grain", "shape": {"type": "cube", "edge": 2e-6}, "position": [5e-6, 5e-6, 5e-6],
+                "density": 3210, "material": {"E": 4e11, "nu": 0.2}}],
+    "model": {"wall_coupling": "dummy_particles"},
+    "fluid": {"density": 1130, "viscosity": 0.09, "eos": {"B": 1e7}, "spacing": 1e-6,
+              "region": {"box": [[0, 0, 0], [10e-6, 10e-6, 10e-6]]}},
+    "domain": {"box": [[0, 0, 0], [10e-6, 10e-6, 10e-6]], "periodic": ["x", "y", "z"],
+               "mean_pressure_gradient": "weight"},
+    "gravity": [0, -1e6, 0],
+    "time": {"end": 1e-8},
+    "monitors": {"p": {"type": "pressure_profile", "axis": "y", "bins": 5, "range": [0, 10e-6]}}})");
+}
+
+TEST(CoupledCaseFormat, APressureProfileAndAMeanPressureGradientAreRead) {
+  const CaseDef def = parseInline(settlingGrain());
+  ASSERT_TRUE(def.domain.has_value());
+  EXPECT_TRUE(def.domain->meanPressureGradientCarriesWeight);
+  ASSERT_EQ(def.monitors.size(), 1u);
+  const auto* p = std::get_if<PressureProfileMonitor>(&def.monitors[0].kind);
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->axis, 1);
+  EXPECT_EQ(p->bins, 5);
+  EXPECT_EQ(monitorColumns(def.monitors[0]), (std::vector<std::string>{"p_0", "p_1", "p_2", "p_3", "p_4"}));
+  json doc = fluidOverTiledPlate();  // absent: no gradient
+  EXPECT_FALSE(parseInline(doc).domain->meanPressureGradientCarriesWeight);
+}
+
+TEST(CoupledCaseErrors, AMeanPressureGradientNeedsWhatItBalances) {
+  json doc = settlingGrain();
+  doc["domain"]["mean_pressure_gradient"] = "yes";
+  expectError(doc, {"inline.json: /domain/mean_pressure_gradient: expected \"weight\"", "found \"yes\""});
+  doc = settlingGrain();
+  doc.erase("gravity");
+  expectError(doc, {"/domain/mean_pressure_gradient:", "this case has none"});
+  doc = settlingGrain();
+  doc["domain"]["periodic"] = {"x", "z"};
+  expectError(doc, {"/domain/mean_pressure_gradient:", "gravity acts along y, which is not periodic"});
+  doc = settlingGrain();
+  doc["bodies"][0]["motion"] = "fixed";
+  expectError(doc, {"/domain/mean_pressure_gradient:", "body \"grain\" is fixed"});
+  doc = settlingGrain();
+  doc["monitors"]["p"].erase("axis");
+  expectError(doc, {"/monitors/p"});
+  doc = settlingGrain();
+  doc["monitors"]["p"]["component"] = "x";  // a pressure has no component
+  expectError(doc, {"/monitors/p", "component"});
 }
 
 }  // namespace demsph::verification

@@ -277,7 +277,7 @@ TEST(DemCaseErrors, MonitorsMustFitTheCase) {
       fluid,
       "/monitors/n/type: expected a fluid monitor type (this case has no bodies), one of "
       "\"kinetic_energy\", \"total_momentum\", \"density_range\", \"max_mach\", \"velocity_profile\", "
-      "\"wall_force\", found \"contact_count\"");
+      "\"pressure_profile\", \"wall_force\", found \"contact_count\"");
 }
 
 // ---- the shipped cases ------------------------------------------------------------------------------------

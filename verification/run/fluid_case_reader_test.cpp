@@ -424,7 +424,8 @@ TEST(FluidCaseErrors, MonitorsAreChecked) {
   json doc = base();
   doc["monitors"] = {{"e", {{"type", "enstrophy"}}}};
   expectError(doc, "/monitors/e/type: expected a monitor type, one of \"kinetic_energy\", \"total_momentum\", "
-                   "\"density_range\", \"max_mach\", \"velocity_profile\", \"wall_force\", found \"enstrophy\"");
+                   "\"density_range\", \"max_mach\", \"velocity_profile\", \"pressure_profile\", \"wall_force\", "
+                   "found \"enstrophy\"");
   doc["monitors"] = {{"e-1", {{"type", "kinetic_energy"}}}};
   expectError(doc, "/monitors/e-1: a monitor name (a series.csv column) must be letters, digits and '_', found \"e-1\"");
   doc["monitors"] = {{"p", {{"type", "total_momentum"}}}, {"p_x", {{"type", "kinetic_energy"}}}};
