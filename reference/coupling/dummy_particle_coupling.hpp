@@ -6,9 +6,10 @@
 //   place     every body's shell particles: x_w = x + R r_w (wrapped into the periodic box), the wall's velocity
 //             v + ω × r and acceleration a + α × r + ω × (ω × r) at each (a, α of a free body from its last
 //             force evaluation; zero for fixed and prescribed bodies, but the centripetal term);
-//   pairs     the dummy particles binned in a cell grid of width ≥ the support; for each fluid particle, its
-//             dummy neighbours closer than the support, in a fixed order (CSR by fluid particle, then the same
-//             pairs by dummy particle);
+//   pairs     for each fluid particle, its dummy neighbours closer than the support, in a fixed order (CSR by
+//             fluid particle, then the same pairs by dummy particle), from a candidate list of the dummy
+//             particles within the support plus a skin (0.3 h), listed through a cell grid of the dummy
+//             particles and listed again when fluid and dummy particles have moved more than half the skin;
 //   state     each dummy particle's pressure, density and no-slip velocity from its fluid neighbours;
 //   fluid     each fluid particle's pressure, viscous and continuity terms from its dummy neighbours (a gather:
 //             every sum runs in the fixed pair order, so the result does not depend on how the loop is split);
@@ -56,7 +57,8 @@ class DummyParticleCoupling {
         eos_(eos),
         g_(bodyForce),
         domain_(domain),
-        cutoff_(Kernel::support * fluid.h) {
+        cutoff_(Kernel::support * fluid.h),
+        skin_(kSkinOverH * fluid.h) {
     const auto bodies = dem.bodies();
     const double depth = cutoff_ + 0.5 * fluid.spacing;
     std::vector<std::vector<geometry::ShellParticle>> shells;
@@ -91,18 +93,12 @@ class DummyParticleCoupling {
     torque_.assign(bodies.size(), Vec3::Zero());
     omegaOf_.assign(bodies.size(), Vec3::Zero());
     wetted_.assign(bodies.size(), 0);
-    for (int k = 0; k < 3; ++k) {
-      const double len = domain_.hi[k] - domain_.lo[k];
-      dims_[k] = std::max(1, static_cast<int>(std::floor(len / cutoff_)));
-      width_[k] = len / dims_[k];
-    }
   }
 
   /// Add the dummy particles' terms to state.a and state.drho; record the reactions on the bodies.
   void apply(const DemSide& dem, sph::FluidState<Real>& state, const std::vector<Vec>& vel) {
     const auto bodies = dem.bodies();
     place(bodies);
-    buildGrid();
     findPairs(state.x);
     dummyState(state, vel);
     fluidTerms(state, vel);
@@ -122,6 +118,10 @@ class DummyParticleCoupling {
   /// Fluid particles inside a body in the last apply [-].
   std::size_t insideCount() const { return inside_; }
   double cutoff() const { return cutoff_; }
+  /// Candidate-list builds since construction [-]: the list (dummy particles within the cutoff plus a skin of
+  /// kSkinOverH h of each fluid particle) is rebuilt when the particles have moved more than half the skin.
+  std::size_t listBuilds() const { return listBuilds_; }
+  static constexpr double kSkinOverH = 0.3;
 
   /// The dummy particles: count, and in the last apply their world positions [m], pressures [Pa] and whether
   /// each had a fluid neighbour.
@@ -163,14 +163,45 @@ class DummyParticleCoupling {
   std::array<int, 3> cellOf(const Vec3& x) const {
     std::array<int, 3> c;
     for (int k = 0; k < 3; ++k)
-      c[k] = std::clamp(static_cast<int>(std::floor((x[k] - domain_.lo[k]) / width_[k])), 0, dims_[k] - 1);
+      c[k] = std::clamp(static_cast<int>(std::floor((x[k] - gridLo_[k]) / width_[k])), 0, dims_[k] - 1);
     return c;
   }
   std::size_t cellIndex(const std::array<int, 3>& c) const {
     return (std::size_t(c[2]) * std::size_t(dims_[1]) + std::size_t(c[1])) * std::size_t(dims_[0]) + std::size_t(c[0]);
   }
 
-  void buildGrid() {
+  /// Whether a fluid particle or a dummy particle moved more than half the skin since the candidates were
+  /// listed (the sum of the two largest moves: a pair cannot have closed by more than that).
+  bool stale(const std::vector<Vec>& x) const {
+    if (!listed_ || xRef_.size() != x.size()) return true;
+    double fluid = 0.0, dummy = 0.0;
+    for (std::size_t a = 0; a < x.size(); ++a)
+      fluid = std::max(fluid, domain_.minimumImage<double>(Vec3(x[a].template cast<double>() - xRef_[a])).squaredNorm());
+    for (std::size_t w = 0; w < xw_.size(); ++w)
+      dummy = std::max(dummy, domain_.minimumImage<double>(Vec3(xw_[w] - xwRef_[w])).squaredNorm());
+    return std::sqrt(fluid) + std::sqrt(dummy) > 0.5 * skin_;
+  }
+
+  /// The candidate pairs, the dummy particles within the cutoff plus the skin of each fluid particle, through
+  /// a cell grid of the dummy particles of width ≥ that reach; along an open axis the grid spans the domain and
+  /// the dummy particles beyond it (the walls outside the fluid's box), so that they spread over their cells.
+  void listCandidates(const std::vector<Vec>& x) {
+    const double reach = cutoff_ + skin_;
+    for (int k = 0; k < 3; ++k) {
+      double lo = domain_.lo[k], hi = domain_.hi[k];
+      if (!domain_.periodic[k])
+        for (const Vec3& p : xw_) {
+          lo = std::min(lo, p[k]);
+          hi = std::max(hi, p[k]);
+        }
+      gridLo_[k] = lo;
+      dims_[k] = std::max(1, static_cast<int>(std::floor((hi - lo) / reach)));
+      width_[k] = (hi - lo) / dims_[k];
+      if (!(width_[k] > 0.0)) width_[k] = reach;
+      // The neighbour cells along the axis: −1, 0, +1, wrapped on a periodic axis (each cell once when the axis
+      // has fewer than three), cut at the ends of an open one.
+      offsets_[k] = dims_[k] >= 3 ? 3 : dims_[k];
+    }
     const std::size_t cells = std::size_t(dims_[0]) * std::size_t(dims_[1]) * std::size_t(dims_[2]);
     cellStart_.assign(cells + 1, 0);
     const std::size_t nw = xw_.size();
@@ -183,22 +214,15 @@ class DummyParticleCoupling {
     cellItems_.resize(nw);
     fill_.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (std::size_t w = 0; w < nw; ++w) cellItems_[fill_[wCell_[w]]++] = std::uint32_t(w);
-    // The neighbour cells of each axis: −1, 0, +1, wrapped on a periodic axis (each cell once when the axis
-    // has fewer than three), cut at the ends of an open one.
-    for (int k = 0; k < 3; ++k) offsets_[k] = dims_[k] >= 3 ? 3 : dims_[k];
-  }
 
-  void findPairs(const std::vector<Vec>& x) {
     const std::size_t n = x.size();
-    pairStart_.assign(n + 1, 0);
-    pairA_.clear();
-    pairW_.clear();
-    pairD_.clear();
-    inside_ = 0;
-    if (xw_.empty()) return;
-    const double c2 = cutoff_ * cutoff_;
+    const double r2max = reach * reach;
+    candStart_.assign(n + 1, 0);
+    candW_.clear();
+    xRef_.resize(n);
     for (std::size_t a = 0; a < n; ++a) {
       const Vec3 xa = x[a].template cast<double>();
+      xRef_[a] = xa;
       const std::array<int, 3> c = cellOf(xa);
       std::array<int, 3> lo;
       for (int k = 0; k < 3; ++k) lo[k] = offsets_[k] == 3 ? c[k] - 1 : 0;
@@ -216,14 +240,37 @@ class DummyParticleCoupling {
             const std::size_t cell = cellIndex(cc);
             for (std::uint32_t s = cellStart_[cell]; s < cellStart_[cell + 1]; ++s) {
               const std::uint32_t w = cellItems_[s];
-              const Vec3 d = domain_.minimumImage<double>(Vec3(xa - xw_[w]));
-              const double r2 = d.squaredNorm();
-              if (!(r2 < c2) || !(r2 > 0.0)) continue;
-              pairA_.push_back(std::uint32_t(a));
-              pairW_.push_back(w);
-              pairD_.push_back(d);
+              if (domain_.minimumImage<double>(Vec3(xa - xw_[w])).squaredNorm() < r2max) candW_.push_back(w);
             }
           }
+      candStart_[a + 1] = std::uint32_t(candW_.size());
+    }
+    xwRef_ = xw_;
+    listed_ = true;
+    ++listBuilds_;
+  }
+
+  void findPairs(const std::vector<Vec>& x) {
+    const std::size_t n = x.size();
+    pairStart_.assign(n + 1, 0);
+    pairA_.clear();
+    pairW_.clear();
+    pairD_.clear();
+    inside_ = 0;
+    if (xw_.empty()) return;
+    if (stale(x)) listCandidates(x);
+    const double c2 = cutoff_ * cutoff_;
+    for (std::size_t a = 0; a < n; ++a) {
+      const Vec3 xa = x[a].template cast<double>();
+      for (std::uint32_t t = candStart_[a]; t < candStart_[a + 1]; ++t) {
+        const std::uint32_t w = candW_[t];
+        const Vec3 d = domain_.minimumImage<double>(Vec3(xa - xw_[w]));
+        const double r2 = d.squaredNorm();
+        if (!(r2 < c2) || !(r2 > 0.0)) continue;
+        pairA_.push_back(std::uint32_t(a));
+        pairW_.push_back(w);
+        pairD_.push_back(d);
+      }
       pairStart_[a + 1] = std::uint32_t(pairA_.size());
     }
     // The same pairs by dummy particle (counting sort: within a dummy particle, by fluid particle).
@@ -358,10 +405,16 @@ class DummyParticleCoupling {
   std::vector<Vec3> xw_, lever_, vWall_, aWall_, vNoSlip_, fw_;
   std::vector<double> pW_, rhoW_;
   std::vector<char> dry_;
-  // Grid of the dummy particles.
+  // Grid of the dummy particles and the candidate pairs (CSR by fluid particle), with the positions they were
+  // listed at.
+  double skin_;
+  std::array<double, 3> gridLo_{0, 0, 0};
   std::array<int, 3> dims_{1, 1, 1}, offsets_{1, 1, 1};
   std::array<double, 3> width_{1, 1, 1};
-  std::vector<std::uint32_t> cellStart_, cellItems_, wCell_, fill_;
+  std::vector<std::uint32_t> cellStart_, cellItems_, wCell_, fill_, candStart_, candW_;
+  std::vector<Vec3> xRef_, xwRef_;
+  bool listed_ = false;
+  std::size_t listBuilds_ = 0;
   // Pairs: by fluid particle (CSR pairStart_), and their order by dummy particle (byW_, CSR byWStart_).
   std::vector<std::uint32_t> pairStart_, pairA_, pairW_, byWStart_, byW_;
   std::vector<Vec3> pairD_, pairAcc_;

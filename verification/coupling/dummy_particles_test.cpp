@@ -306,5 +306,44 @@ TEST(DummyParticleCoupling, AFluidRotatingWithTheBodyHasTheBodysVelocityAtTheWal
   EXPECT_GT(wet, 15u);
 }
 
+/// The largest difference between the loop's and the oracle's accelerations, relative to the largest of them.
+double worstAccelerationError(const Scene& s, const Oracle& o) {
+  double scale = 0.0, worst = 0.0;
+  for (std::size_t f = 0; f < s.state.size(); ++f) scale = std::max(scale, o.a[f].norm());
+  for (std::size_t f = 0; f < s.state.size(); ++f) worst = std::max(worst, (s.state.a[f] - o.a[f]).norm());
+  return worst / scale;
+}
+
+// The candidate list (the dummy particles within the support plus a skin of 0.3 h) is reused while the particles
+// move less than half the skin and listed again when they move more; either way the pairs are the brute force's.
+// The grain moves across the periodic face in x. Tolerance as above (round-off, 1e-12).
+TEST(DummyParticleCoupling, TheCandidateListFollowsTheParticlesAsTheyMove) {
+  std::vector<dem::DemBody> bodies = twoBodies();
+  Scene s = fluidAround(bodies, 21);
+  const Vec3 g(0.0, -1e6, 0.0);
+  StaticBodies first(bodies);
+  Coupling c(kFluid, s.domain, {0, 1}, kernels::CouplingTorque::Morris, kEos, g, first);
+  c.apply(first, s.state, s.vel);
+  EXPECT_EQ(c.listBuilds(), 1u);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double skin = Coupling::kSkinOverH * kFluid.h;
+  for (const double move : {0.05 * skin, 0.1 * skin, 0.8 * skin}) {  // the last one lists the candidates again
+    for (Vec3& x : s.state.x) {
+      x += move * Vec3(u(rng), u(rng), u(rng)).normalized();
+      s.domain.wrap<double>(x);
+    }
+    bodies[0].body.x += Vec3(-0.5 * move, 0.0, 0.0);  // toward and across x = 0
+    StaticBodies dem(bodies);
+    for (std::size_t f = 0; f < s.state.size(); ++f) {
+      s.state.a[f] = Vec3::Zero();
+      s.state.drho[f] = 0.0;
+    }
+    c.apply(dem, s.state, s.vel);
+    EXPECT_LT(worstAccelerationError(s, bruteForce(bodies, s, g)), 1e-12) << "move " << move;
+  }
+  EXPECT_EQ(c.listBuilds(), 2u);  // 0.05 + 0.1 of the skin stay within half of it; 0.8 more does not
+}
+
 }  // namespace
 }  // namespace demsph
