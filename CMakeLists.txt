@@ -6,6 +6,9 @@ project(demsph VERSION 0.1.0 LANGUAGES CXX
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+# Threads: OpenMP as GCC ships it (libgomp, part of the compiler: no package of its own). The parallel loops give
+# the same results bit for bit on any number of threads (docs/benchmarks.md, "Threads").
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -25,7 +25,17 @@
 //                        double), so the public state keeps its order; results equal the reference paths to
 //                        round-off (the summation order differs), which verification/sph_physics checks.
 //   cellList             the straightforward loop over CellList::forEachPair (the reference path);
-//   bruteForce           the same loop over forEachPairBruteForce (O(N²), the oracle).
+//   bruteForce           the same loop over forEachPairBruteForce (O(N²), the oracle; serial).
+//
+// Threads (OpenMP; the count is OpenMP's, run/threads.hpp): every loop over particles is split among the
+// threads, and the results are the same bit for bit on any number of threads. The per-particle loops
+// (integrator, pressures, gather, limits) write only their own particle, and a maximum does not depend on the
+// order. The pair loops keep the half list's symmetric work (each pair evaluated once, Newton's third law for
+// its partner) by chunks: the list's rows come in a fixed number of chunks, a function of the particle count
+// only (VerletList::chunkCountFor); one thread sums a chunk's pairs in row order into the chunk's own
+// buffer (the cyclic slot interval its rows touch, VerletList::Chunk), and each particle's rate is then the
+// sum of the buffers that hold it, in chunk order. The reference path does the same with chunks of cells and
+// buffers over all particles.
 #pragma once
 
 #include <algorithm>
@@ -38,8 +48,10 @@
 #include "kernels/eos/tait.hpp"
 #include "kernels/smoothing/kernel.hpp"
 #include "kernels/viscosity/morris.hpp"
+#include "kernels/viscosity/artificial_liggghts.hpp"
 #include "sph/fluid_state.hpp"
 #include "sph/neighbour_search.hpp"
+#include "sph/parallel.hpp"
 
 namespace demsph::sph {
 
@@ -103,7 +115,9 @@ class FluidSolver {
   TimeStepLimits limits() const {
     TimeStepLimits t;
     double vmax = 0.0, amax = 0.0;
-    for (std::size_t i = 0; i < state_.size(); ++i) {
+    const std::ptrdiff_t n = std::ptrdiff_t(state_.size());
+#pragma omp parallel for schedule(static) reduction(max : vmax, amax)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
       vmax = std::max(vmax, double(state_.v[i].norm()));
       amax = std::max(amax, double(state_.a[i].norm()));
     }
@@ -130,26 +144,31 @@ class FluidSolver {
     const std::size_t n = state_.size();
     vHalf_.resize(n);
     vEst_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    prepareCarry();
+    const std::ptrdiff_t count = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
       vHalf_[i] = state_.v[i] + half * state_.a[i];
       vEst_[i] = state_.v[i] + dtr * state_.a[i];
       state_.x[i] += dtr * vHalf_[i];
       if (outsideBox(state_.x[i])) domain_.wrap<Real>(state_.x[i]);
-      addDensity(i, half * state_.drho[i]);
+      addDensity(std::size_t(i), half * state_.drho[i]);
     }
     computeRates(vEst_, external);
-    for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
       state_.v[i] = vHalf_[i] + half * state_.a[i];
-      addDensity(i, half * state_.drho[i]);
+      addDensity(std::size_t(i), half * state_.drho[i]);
     }
   }
 
   /// ρ_i += increment. In float, the half-step increments of a slow flow fall below half an ulp of ρ ≈ ρ0
   /// (6e-5 kg/m³ at 1130) and would be lost: the sum is compensated (Kahan), the lost low part carried in
   /// rhoCarry_ and added back when it has grown. Double adds plainly (its ulp is 2e-13 kg/m³ at 1130).
+  /// Particle i only: the threads of step() call it for different particles.
   void addDensity(std::size_t i, Real increment) {
     if constexpr (std::is_same_v<Real, float>) {
-      if (rhoCarry_.size() != state_.size()) rhoCarry_.assign(state_.size(), Real(0));
+      if (rhoCarry_.size() != state_.size()) rhoCarry_.assign(state_.size(), Real(0));  // serial callers
       const Real y = increment - rhoCarry_[i];
       const Real t = state_.rho[i] + y;
       rhoCarry_[i] = (t - state_.rho[i]) - y;
@@ -188,12 +207,16 @@ class FluidSolver {
   /// Bytes held by the solver's arrays (state, integrator scratch, pair search, pair-loop scratch) [B].
   std::size_t memoryBytes() const {
     const auto& s = state_;
+    std::size_t scratch = 0;
+    for (const RowScratch& r : scratch_)
+      scratch += sizeof(Real) * r.columns.capacity() + sizeof(std::uint32_t) * r.slots.capacity();
     return sizeof(Vec) *
                (s.x.capacity() + s.v.capacity() + s.a.capacity() + vHalf_.capacity() + vEst_.capacity()) +
-           sizeof(Vec) * boundaryAccel_.capacity() + sizeof(Real) * (s.rho.capacity() + s.drho.capacity() + s.p.capacity() + rowColumns_.capacity() +
-                           rhoCarry_.capacity()) +
-           sizeof(Slot) * slots_.capacity() + sizeof(Rate) * rates_.capacity() +
-           sizeof(std::uint32_t) * rowSlots_.capacity() + cells_.memoryBytes() + list_.memoryBytes();
+           sizeof(Vec) * (boundaryAccel_.capacity() + refAccel_.capacity()) +
+           sizeof(Real) * (s.rho.capacity() + s.drho.capacity() + s.p.capacity() + rhoCarry_.capacity() +
+                           refDrho_.capacity()) +
+           sizeof(Slot) * slots_.capacity() + sizeof(Rate) * rates_.capacity() + scratch + cells_.memoryBytes() +
+           list_.memoryBytes();
   }
 
   static constexpr double kDefaultSkinOverH = 0.3;
@@ -206,10 +229,18 @@ class FluidSolver {
     return false;
   }
 
+  /// Float: the compensation array sized before the threads use it (addDensity).
+  void prepareCarry() {
+    if constexpr (std::is_same_v<Real, float>)
+      if (rhoCarry_.size() != state_.size()) rhoCarry_.assign(state_.size(), Real(0));
+  }
+
   template <class External>
   void computeRates(const std::vector<Vec>& vel, External& external) {
     const std::size_t n = state_.size();
-    for (std::size_t i = 0; i < n; ++i) state_.p[i] = Eos::pressure(params_.eos, state_.rho[i]);
+    const std::ptrdiff_t count = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < count; ++i) state_.p[i] = Eos::pressure(params_.eos, state_.rho[i]);
     if (search_ == PairSearch::verletList)
       ratesVerlet(vel);
     else
@@ -225,21 +256,18 @@ class FluidSolver {
     }
   }
 
-  // The reference paths: the straightforward loop, one pair at a time through the visitor.
+  // The reference paths: the straightforward loop, one pair at a time through the visitor. The cell-list path
+  // in chunks of cells (each its own buffers over all particles, summed in chunk order); the brute-force
+  // oracle serially.
   void ratesReference(const std::vector<Vec>& vel) {
     const std::size_t n = state_.size();
     const Real h = Real(params_.h());
     const Real m = state_.mass;
     const Real c = Real(soundSpeed());
     const Vec g = params_.gravity.cast<Real>();
-    for (std::size_t i = 0; i < n; ++i) {
-      state_.a[i] = g;
-      state_.drho[i] = Real(0);
-    }
-    std::size_t pairs = 0;
-    auto pair = [&](std::size_t i, std::size_t j, const Vec& d, Real r2) {
-      if (!(r2 > Real(0))) return;  // coincident particles: no direction, no gradient
-      ++pairs;
+    // The pair terms of (i, j) into the accelerations a and density rates dr of one chunk.
+    auto pairInto = [&](Vec* a, Real* dr, std::size_t i, std::size_t j, const Vec& d, Real r2) {
+      if (!(r2 > Real(0))) return false;  // coincident particles: no direction, no gradient
       const Real r = std::sqrt(r2);
       const Real dWdr = kernels::kernelDWdr<Kernel>(r, h);
       const Vec gradW = (dWdr / r) * d;  // ∇_i W_ij
@@ -250,102 +278,172 @@ class FluidSolver {
       // Viscosity (Eq. 18 or the artificial form).
       const typename Viscosity::template Pair<Real> pv{m, rhoI, rhoJ, d, vij, r, dWdr, h, c};
       const Vec aV = Viscosity::acceleration(visc_, pv);
-      state_.a[i] += aP + aV;
-      state_.a[j] -= aP + aV;
+      a[i] += aP + aV;
+      a[j] -= aP + aV;
       // Continuity (Eq. 16): the same for both (∇_j W_ji = −∇_i W_ij, v_ji = −v_ij).
-      const Real dr = m * vij.dot(gradW);
-      state_.drho[i] += dr;
-      state_.drho[j] += dr;
+      const Real drate = m * vij.dot(gradW);
+      dr[i] += drate;
+      dr[j] += drate;
+      return true;
     };
-    if (search_ == PairSearch::bruteForce) {
-      forEachPairBruteForce(state_.x, domain_, Real(cutoff()), pair);
-    } else {
+    std::size_t chunks = 1;
+    std::vector<std::uint32_t> cut;
+    if (search_ != PairSearch::bruteForce) {
       cells_.build(state_.x, domain_, Real(cutoff()));
-      cells_.forEachPair(state_.x, pair);
+      chunks = std::min(kReferenceChunks, VerletList<Real>::chunkCountFor(n));
+      cut = cells_.cellCuts(chunks);
+    }
+    refAccel_.assign(chunks * n, Vec::Zero());
+    refDrho_.assign(chunks * n, Real(0));
+    std::size_t pairs = 0;
+    if (search_ == PairSearch::bruteForce) {
+      forEachPairBruteForce(state_.x, domain_, Real(cutoff()), [&](std::size_t i, std::size_t j, const Vec& d, Real r2) {
+        pairs += pairInto(refAccel_.data(), refDrho_.data(), i, j, d, r2);
+      });
+    } else {
+      const std::ptrdiff_t chunkCount = std::ptrdiff_t(chunks);
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : pairs)
+      for (std::ptrdiff_t k = 0; k < chunkCount; ++k) {
+        Vec* a = refAccel_.data() + k * std::ptrdiff_t(n);
+        Real* dr = refDrho_.data() + k * std::ptrdiff_t(n);
+        cells_.forEachPairInCells(state_.x, cut[k], cut[k + 1],
+                                  [&](std::size_t i, std::size_t j, const Vec& d, Real r2) {
+                                    pairs += pairInto(a, dr, i, j, d, r2);
+                                  });
+      }
+    }
+    const std::ptrdiff_t count = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+      Vec a = refAccel_[i];
+      Real dr = refDrho_[i];
+      for (std::size_t k = 1; k < chunks; ++k) {
+        a += refAccel_[k * n + i];
+        dr += refDrho_[k * n + i];
+      }
+      state_.a[i] = g + a;
+      state_.drho[i] = dr;
     }
     pairs_ = pairs;
   }
 
   /// What the pair loop reads of a particle, in one record (64 bytes in double): position (the image near its
-  /// position at the list build), velocity, 1/ρ and p/ρ².
+  /// position at the list build), velocity, `aux` (1/ρ, or ρ for the artificial viscosity's column form: what
+  /// the viscosity's pair term reads) and p/ρ².
   struct Slot {
-    Real x, y, z, vx, vy, vz, invRho, pOverRho2;
+    Real x, y, z, vx, vy, vz, aux, pOverRho2;
   };
   /// What it accumulates: acceleration and dρ/dt.
   struct Rate {
     Real ax, ay, az, drho;
   };
 
+  static constexpr bool kArtificialColumns = std::is_same_v<Viscosity, kernels::ArtificialViscosityLiggghts>;
+  static constexpr bool kMorrisColumns = std::is_same_v<Viscosity, kernels::MorrisViscosity>;
+
   void buildList() {
     list_.build(state_.x, domain_, Real(cutoff()), Real(skin_));
     ++builds_;
     listBuilt_ = true;
+    // Each chunk's buffer: its cover of the slots.
+    const auto& chunks = list_.chunks();
+    rateOffset_.assign(chunks.size() + 1, 0);
+    for (std::size_t k = 0; k < chunks.size(); ++k) rateOffset_[k + 1] = rateOffset_[k] + chunks[k].span;
+    rates_.resize(rateOffset_.back());
   }
 
-  /// Gather the particles into the slots (positions as images near their build positions, v_est, 1/ρ, p/ρ²)
-  /// and clear the rates; false, and the gather incomplete, if a particle moved more than skin/2 since the
-  /// build.
+  /// Gather the particles into the slots (positions as images near their build positions, v_est, aux, p/ρ²);
+  /// false if a particle moved more than skin/2 since the build.
   bool gather(const std::vector<Vec>& vel) {
     const auto& order = list_.order();
-    for (std::size_t s = 0; s < order.size(); ++s) {
+    const std::ptrdiff_t n = std::ptrdiff_t(order.size());
+    bool fresh = true;
+#pragma omp parallel for schedule(static) reduction(&& : fresh)
+    for (std::ptrdiff_t s = 0; s < n; ++s) {
       const std::uint32_t i = order[s];
-      const Vec xs = list_.image(s, state_.x[i]);
-      if (!list_.fresh(s, xs)) return false;
+      const Vec xs = list_.image(std::size_t(s), state_.x[i]);
+      if (!list_.fresh(std::size_t(s), xs)) fresh = false;
       const Real rho = state_.rho[i];
-      slots_[s] = Slot{xs[0],     xs[1],     xs[2],         vel[i][0],
-                       vel[i][1], vel[i][2], Real(1) / rho, state_.p[i] / (rho * rho)};
-      rates_[s] = Rate{0, 0, 0, 0};
+      const Real aux = kArtificialColumns ? rho : Real(1) / rho;
+      slots_[s] = Slot{xs[0], xs[1], xs[2], vel[i][0], vel[i][1], vel[i][2], aux, state_.p[i] / (rho * rho)};
     }
-    return true;
+    return fresh;
   }
 
   void ratesVerlet(const std::vector<Vec>& vel) {
     const std::size_t n = state_.size();
     if (!listBuilt_ || list_.size() != n) buildList();
     slots_.resize(n);
-    rates_.resize(n);
     if (!gather(vel)) {
       buildList();
       gather(vel);
     }
-    const auto& order = list_.order();
     pairs_ = pairLoop();
+    // Each particle's rate: the chunk buffers that hold it, in chunk order.
+    const auto& order = list_.order();
+    const auto& chunks = list_.chunks();
+    const std::size_t chunkCount = chunks.size();
+    const std::uint32_t n32 = std::uint32_t(n);
     const Vec g = params_.gravity.cast<Real>();
-    for (std::size_t s = 0; s < n; ++s) {
+    const std::ptrdiff_t count = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t s = 0; s < count; ++s) {
+      Real ax = 0, ay = 0, az = 0, dr = 0;
+      for (std::size_t k = 0; k < chunkCount; ++k) {
+        const std::uint32_t l = chunks[k].local(std::uint32_t(s), n32);
+        if (l >= chunks[k].span) continue;
+        const Rate& r = rates_[rateOffset_[k] + l];
+        ax += r.ax;
+        ay += r.ay;
+        az += r.az;
+        dr += r.drho;
+      }
       const std::uint32_t i = order[s];
-      state_.a[i] = g + Vec(rates_[s].ax, rates_[s].ay, rates_[s].az);
-      state_.drho[i] = rates_[s].drho;
+      state_.a[i] = g + Vec(ax, ay, az);
+      state_.drho[i] = dr;
     }
   }
 
-  /// The pair terms over the Verlet list; returns the pairs closer than the cutoff. Generic in the viscosity
-  /// (Viscosity::acceleration per pair); the Morris viscosity gets the fused form of pairLoopMorris().
+  /// The pair terms over the Verlet list, chunk by chunk (one thread each, into its own buffer); returns the
+  /// pairs closer than the cutoff. The Morris and the artificial viscosity have a column form
+  /// (pairLoopColumns); any other viscosity goes through Viscosity::acceleration per pair (pairLoopGeneric).
   std::size_t pairLoop() {
-    if constexpr (std::is_same_v<Viscosity, kernels::MorrisViscosity>) {
-      return pairLoopMorris();
-    } else {
-      return pairLoopGeneric();
+    const auto& chunks = list_.chunks();
+    const std::ptrdiff_t chunkCount = std::ptrdiff_t(chunks.size());
+    scratch_.resize(std::size_t(maxThreads()));
+    std::size_t pairs = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : pairs)
+    for (std::ptrdiff_t k = 0; k < chunkCount; ++k) {
+      const typename VerletList<Real>::Chunk& chunk = chunks[std::size_t(k)];
+      Rate* buffer = rates_.data() + rateOffset_[std::size_t(k)];
+      std::fill(buffer, buffer + chunk.span, Rate{0, 0, 0, 0});
+      if constexpr (kMorrisColumns) {
+        pairs += pairLoopColumns(chunk, buffer, scratch_[std::size_t(threadIndex())], MorrisColumns(*this));
+      } else if constexpr (kArtificialColumns) {
+        pairs += pairLoopColumns(chunk, buffer, scratch_[std::size_t(threadIndex())], ArtificialColumns(*this));
+      } else {
+        pairs += pairLoopGeneric(chunk, buffer);
+      }
     }
+    return pairs;
   }
 
-  std::size_t pairLoopGeneric() {
+  std::size_t pairLoopGeneric(const typename VerletList<Real>::Chunk& chunk, Rate* rate) const {
     const Real h = Real(params_.h());
     const Real m = state_.mass;
     const Real c = Real(soundSpeed());
     const Real c2 = Real(cutoff()) * Real(cutoff());
-    const auto& start = list_.start();
-    const auto& entries = list_.entries();
     const auto& shifts = list_.shifts();
-    const std::size_t n = slots_.size();
+    const auto& order = list_.order();
+    const std::uint32_t n = std::uint32_t(slots_.size());
     const Slot* slot = slots_.data();
-    Rate* rate = rates_.data();
     std::size_t pairs = 0;
-    for (std::size_t a = 0; a < n; ++a) {
+    for (std::uint32_t a = chunk.first; a < chunk.last; ++a) {
       const Slot si = slot[a];
       Real ax = 0, ay = 0, az = 0, dra = 0;
-      const std::uint32_t k1 = start[a + 1];
-      for (std::uint32_t k = start[a]; k < k1; ++k) {
-        const std::uint32_t e = entries[k];
+      const std::uint32_t k1 = chunk.start[a - chunk.first + 1];
+      for (std::uint32_t k = chunk.start[a - chunk.first]; k < k1; ++k) {
+        const std::uint32_t e = chunk.entries[k];
         const std::uint32_t b = e & VerletList<Real>::kSlotMask;
         const Vec& sh = shifts[e >> VerletList<Real>::kCodeBits];
         const Slot& sj = slot[b];
@@ -358,7 +456,7 @@ class FluidSolver {
         const Vec gradW = (dWdr / r) * d;
         const Vec vij(si.vx - sj.vx, si.vy - sj.vy, si.vz - sj.vz);
         const Vec aP = (-m * (si.pOverRho2 + sj.pOverRho2)) * gradW;
-        const Real rhoI = state_.rho[list_.order()[a]], rhoJ = state_.rho[list_.order()[b]];
+        const Real rhoI = state_.rho[order[a]], rhoJ = state_.rho[order[b]];
         const typename Viscosity::template Pair<Real> pv{m, rhoI, rhoJ, d, vij, r, dWdr, h, c};
         const Vec acc = aP + Viscosity::acceleration(visc_, pv);
         const Real dr = m * vij.dot(gradW);
@@ -366,64 +464,139 @@ class FluidSolver {
         ay += acc[1];
         az += acc[2];
         dra += dr;
-        rate[b].ax -= acc[0];
-        rate[b].ay -= acc[1];
-        rate[b].az -= acc[2];
-        rate[b].drho += dr;
+        Rate& rb = rate[chunk.local(b, n)];
+        rb.ax -= acc[0];
+        rb.ay -= acc[1];
+        rb.az -= acc[2];
+        rb.drho += dr;
       }
-      rate[a].ax += ax;
-      rate[a].ay += ay;
-      rate[a].az += az;
-      rate[a].drho += dra;
+      Rate& ra = rate[chunk.local(a, n)];
+      ra.ax += ax;
+      ra.ay += ay;
+      ra.az += az;
+      ra.drho += dra;
     }
     return pairs;
   }
 
-  /// The Morris-viscosity loop in fused form: the terms of MorrisViscosity::acceleration and the pressure
-  /// and continuity terms of ratesReference, regrouped. With F = (dW/dr)/r, so that ∇_a W_ab = F r_ab,
+  /// One thread's columns of one row (pairLoopColumns), 64-byte aligned so that the vectorised sums split
+  /// their packets the same way in every buffer.
+  struct RowScratch {
+    std::vector<Real> columns;
+    std::vector<std::uint32_t> slots;
+    Real* prepare(std::size_t stride) {
+      const std::size_t pad = 64 / sizeof(Real);
+      if (columns.size() < kColumns * stride + pad) columns.assign(kColumns * stride + pad, Real(0));
+      if (slots.size() < stride) slots.assign(stride, 0);
+      const std::uintptr_t p = reinterpret_cast<std::uintptr_t>(columns.data());
+      return columns.data() + ((64 - p % 64) % 64) / sizeof(Real);
+    }
+  };
+
+  /// The Morris viscosity's pair terms in column form: the terms of MorrisViscosity::acceleration and the
+  /// pressure and continuity terms of ratesReference, regrouped. With F = (dW/dr)/r, so that ∇_a W_ab = F r_ab,
   ///   dv_a/dt += [−m (p_a/ρ_a² + p_b/ρ_b²) F] r_ab + [2 m η F r² / (ρ_a ρ_b (r² + 0.01 h²))] v_ab,
   ///   dρ_a/dt += m F (v_ab · r_ab),
-  /// with one division per pair, 1/(r (r² + 0.01 h²)), from which 1/r and 1/(r² + 0.01 h²) follow.
-  /// Row by row (the pairs (a, b) of slot a) in three passes: (1) the candidates' separations, the pairs
-  /// closer than the cutoff compacted into contiguous columns without a branch; (2) the arithmetic on the
-  /// columns (sqrt through Eigen's packet math, the kernel's f'(q) per pair, the rest in a loop the compiler
-  /// vectorises); (3) the scatter to b and the sums for a.
-  std::size_t pairLoopMorris() {
+  /// with one division per pair, 1/(r (r² + 0.01 h²)), from which 1/r and 1/(r² + 0.01 h²) follow. `aux` is
+  /// 1/ρ.
+  struct MorrisColumns {
+    Real eps, m, twoEtaM;
+    explicit MorrisColumns(const FluidSolver& s)
+        : eps(Real(0.01) * Real(s.params_.h()) * Real(s.params_.h())),
+          m(s.state_.mass),
+          twoEtaM((Real(s.visc_.eta) + Real(s.visc_.eta)) * s.state_.mass) {}
+    void operator()(std::uint32_t cnt, const Real* __restrict r2s, const Real* __restrict rs,
+                    const Real* __restrict dWs, const Real* __restrict pps, const Real* __restrict auxs,
+                    const Real* __restrict dxs, const Real* __restrict dys, const Real* __restrict dzs,
+                    const Real* __restrict vxs, const Real* __restrict vys, const Real* __restrict vzs,
+                    Real* __restrict axs, Real* __restrict ays, Real* __restrict azs, Real* __restrict drs,
+                    Real invRhoA) const {
+      for (std::uint32_t t = 0; t < cnt; ++t) {
+        const Real r2 = r2s[t];
+        const Real denom = Real(1) / (rs[t] * (r2 + eps));  // 1 / (r (r² + 0.01 h²))
+        const Real dWdr = dWs[t];
+        const Real F = dWdr * ((r2 + eps) * denom);  // (dW/dr) / r
+        const Real sP = -m * pps[t] * F;
+        const Real sV = twoEtaM * (dWdr * r2 * denom) * (invRhoA * auxs[t]);
+        const Real dx = dxs[t], dy = dys[t], dz = dzs[t], vx = vxs[t], vy = vys[t], vz = vzs[t];
+        axs[t] = sP * dx + sV * vx;
+        ays[t] = sP * dy + sV * vy;
+        azs[t] = sP * dz + sV * vz;
+        drs[t] = m * F * (vx * dx + vy * dy + vz * dz);
+      }
+    }
+  };
+
+  /// The artificial viscosity's (LIGGGHTS') pair terms in column form: with F = (dW/dr)/r and
+  /// vr = v_ab · r_ab, for an approaching pair (vr < 0)
+  ///   Π_ab = (−α c μ + β μ²) 2/(ρ_a + ρ_b),  μ = h vr / (r² + η_art),
+  /// else Π_ab = 0, and
+  ///   dv_a/dt += [−m (p_a/ρ_a² + p_b/ρ_b² + Π_ab) F] r_ab,   dρ_a/dt += m F vr,
+  /// the terms of ArtificialViscosityLiggghts::acceleration and of ratesReference, regrouped; a select, not a
+  /// branch, so that the loop vectorises. `aux` is ρ.
+  struct ArtificialColumns {
+    Real m, h, alphaC, beta, etaArt;
+    explicit ArtificialColumns(const FluidSolver& s)
+        : m(s.state_.mass),
+          h(Real(s.params_.h())),
+          alphaC(Real(s.visc_.alpha) * Real(s.soundSpeed())),
+          beta(Real(s.visc_.beta)),
+          etaArt(s.visc_.etaArt >= 0.0 ? Real(s.visc_.etaArt) : Real(0.01) * Real(s.params_.h()) * Real(s.params_.h())) {}
+    void operator()(std::uint32_t cnt, const Real* __restrict r2s, const Real* __restrict rs,
+                    const Real* __restrict dWs, const Real* __restrict pps, const Real* __restrict auxs,
+                    const Real* __restrict dxs, const Real* __restrict dys, const Real* __restrict dzs,
+                    const Real* __restrict vxs, const Real* __restrict vys, const Real* __restrict vzs,
+                    Real* __restrict axs, Real* __restrict ays, Real* __restrict azs, Real* __restrict drs,
+                    Real rhoA) const {
+      for (std::uint32_t t = 0; t < cnt; ++t) {
+        const Real F = dWs[t] / rs[t];
+        const Real dx = dxs[t], dy = dys[t], dz = dzs[t];
+        const Real vr = vxs[t] * dx + vys[t] * dy + vzs[t] * dz;
+        const Real mu = h * vr / (r2s[t] + etaArt);
+        const Real pi = (-alphaC * mu + beta * mu * mu) * Real(2) / (rhoA + auxs[t]);
+        const Real s = -m * (pps[t] + (vr < Real(0) ? pi : Real(0))) * F;
+        axs[t] = s * dx;
+        ays[t] = s * dy;
+        azs[t] = s * dz;
+        drs[t] = m * F * vr;
+      }
+    }
+  };
+
+  /// The pair loop of one chunk in column form, row by row (the pairs (a, b) of slot a) in three passes:
+  /// (1) the candidates' separations, the pairs closer than the cutoff compacted into contiguous columns
+  /// without a branch; (2) the arithmetic on the columns (sqrt through Eigen's packet math, the kernel's f'(q)
+  /// per pair, then `terms`, a loop the compiler vectorises); (3) the scatter to b and the sums for a.
+  template <class Terms>
+  std::size_t pairLoopColumns(const typename VerletList<Real>::Chunk& chunk, Rate* rate, RowScratch& scratch,
+                              const Terms& terms) const {
     const Real h = Real(params_.h());
     const Real invH = Real(1) / h;
     const Real norm = Kernel::template sigma<Real>(3) / kernels::ipow(h, 4);  // dW/dr = norm · f'(q)
-    const Real m = state_.mass;
-    const Real eps = Real(0.01) * h * h;
-    const Real twoEtaM = (Real(visc_.eta) + Real(visc_.eta)) * m;
     const Real c2 = Real(cutoff()) * Real(cutoff());
-    const auto& start = list_.start();
-    const auto& split = list_.split();
-    const auto& entries = list_.entries();
     const auto& shifts = list_.shifts();
-    const std::size_t n = slots_.size();
+    const std::uint32_t n = std::uint32_t(slots_.size());
     const Slot* slot = slots_.data();
-    Rate* rate = rates_.data();
 
     const std::size_t stride = (list_.maxRow() + 8) & ~std::size_t(7);
-    rowColumns_.resize(kColumns * stride);
-    rowSlots_.resize(stride);
-    Real* col = rowColumns_.data();
+    Real* col = scratch.prepare(stride);
     Real *dxs = col, *dys = col + stride, *dzs = col + 2 * stride, *r2s = col + 3 * stride;
     Real *vxs = col + 4 * stride, *vys = col + 5 * stride, *vzs = col + 6 * stride;
-    Real *pps = col + 7 * stride, *irs = col + 8 * stride, *rs = col + 9 * stride, *dWs = col + 10 * stride;
+    Real *pps = col + 7 * stride, *auxs = col + 8 * stride, *rs = col + 9 * stride, *dWs = col + 10 * stride;
     Real *axs = col + 11 * stride, *ays = col + 12 * stride, *azs = col + 13 * stride,
          *drs = col + 14 * stride;
-    std::uint32_t* bs = rowSlots_.data();
+    std::uint32_t* bs = scratch.slots.data();
     using Column = Eigen::Array<Real, Eigen::Dynamic, 1>;
 
     std::size_t pairs = 0;
-    for (std::size_t a = 0; a < n; ++a) {
+    for (std::uint32_t a = chunk.first; a < chunk.last; ++a) {
       const Slot si = slot[a];
       // (1) Separations; a pair is kept (cnt advances) if 0 < r² < cutoff².
       std::uint32_t cnt = 0;
-      const std::uint32_t k0 = start[a], km = split[a], k1 = start[a + 1];
+      const std::uint32_t row = a - chunk.first;
+      const std::uint32_t k0 = chunk.start[row], km = chunk.split[row], k1 = chunk.start[row + 1];
       for (std::uint32_t k = k0; k < km; ++k) {
-        const std::uint32_t b = entries[k];
+        const std::uint32_t b = chunk.entries[k];
         const Slot& sj = slot[b];
         const Real dx = si.x - sj.x, dy = si.y - sj.y, dz = si.z - sj.z;
         const Real r2 = dx * dx + dy * dy + dz * dz;
@@ -435,7 +608,7 @@ class FluidSolver {
         cnt += std::uint32_t((r2 < c2) & (r2 > Real(0)));
       }
       for (std::uint32_t k = km; k < k1; ++k) {
-        const std::uint32_t e = entries[k];
+        const std::uint32_t e = chunk.entries[k];
         const std::uint32_t b = e & VerletList<Real>::kSlotMask;
         const Vec& sh = shifts[e >> VerletList<Real>::kCodeBits];
         const Slot& sj = slot[b];
@@ -455,55 +628,34 @@ class FluidSolver {
         vys[t] = si.vy - sj.vy;
         vzs[t] = si.vz - sj.vz;
         pps[t] = si.pOverRho2 + sj.pOverRho2;
-        irs[t] = sj.invRho;
+        auxs[t] = sj.aux;
       }
       // (2) The pair terms.
       Eigen::Map<Column>(rs, cnt) = Eigen::Map<const Column>(r2s, cnt).sqrt();
       for (std::uint32_t t = 0; t < cnt; ++t) dWs[t] = norm * Kernel::template dfdq<Real>(rs[t] * invH);
-      morrisTerms(cnt, r2s, rs, dWs, pps, irs, dxs, dys, dzs, vxs, vys, vzs, axs, ays, azs, drs, eps, m,
-                  twoEtaM, si.invRho);
+      terms(cnt, r2s, rs, dWs, pps, auxs, dxs, dys, dzs, vxs, vys, vzs, axs, ays, azs, drs, si.aux);
       // (3) Newton's third law for b; the sums for a (Eigen's packet reduction).
       for (std::uint32_t t = 0; t < cnt; ++t) {
-        Rate& rb = rate[bs[t]];
+        Rate& rb = rate[chunk.local(bs[t], n)];
         rb.ax -= axs[t];
         rb.ay -= ays[t];
         rb.az -= azs[t];
         rb.drho += drs[t];
       }
       if (cnt > 0) {
-        rate[a].ax += Eigen::Map<const Column>(axs, cnt).sum();
-        rate[a].ay += Eigen::Map<const Column>(ays, cnt).sum();
-        rate[a].az += Eigen::Map<const Column>(azs, cnt).sum();
-        rate[a].drho += Eigen::Map<const Column>(drs, cnt).sum();
+        Rate& ra = rate[chunk.local(a, n)];
+        ra.ax += Eigen::Map<const Column>(axs, cnt).sum();
+        ra.ay += Eigen::Map<const Column>(ays, cnt).sum();
+        ra.az += Eigen::Map<const Column>(azs, cnt).sum();
+        ra.drho += Eigen::Map<const Column>(drs, cnt).sum();
       }
     }
     return pairs;
   }
 
-  /// Pass (2) of pairLoopMorris on contiguous columns (restrict: the columns do not overlap), so that the
-  /// compiler vectorises it.
-  static void morrisTerms(std::uint32_t cnt, const Real* __restrict r2s, const Real* __restrict rs,
-                          const Real* __restrict dWs, const Real* __restrict pps, const Real* __restrict irs,
-                          const Real* __restrict dxs, const Real* __restrict dys, const Real* __restrict dzs,
-                          const Real* __restrict vxs, const Real* __restrict vys, const Real* __restrict vzs,
-                          Real* __restrict axs, Real* __restrict ays, Real* __restrict azs,
-                          Real* __restrict drs, Real eps, Real m, Real twoEtaM, Real invRhoA) {
-    for (std::uint32_t t = 0; t < cnt; ++t) {
-      const Real r2 = r2s[t];
-      const Real denom = Real(1) / (rs[t] * (r2 + eps));  // 1 / (r (r² + 0.01 h²))
-      const Real dWdr = dWs[t];
-      const Real F = dWdr * ((r2 + eps) * denom);  // (dW/dr) / r
-      const Real sP = -m * pps[t] * F;
-      const Real sV = twoEtaM * (dWdr * r2 * denom) * (invRhoA * irs[t]);
-      const Real dx = dxs[t], dy = dys[t], dz = dzs[t], vx = vxs[t], vy = vys[t], vz = vzs[t];
-      axs[t] = sP * dx + sV * vx;
-      ays[t] = sP * dy + sV * vy;
-      azs[t] = sP * dz + sV * vz;
-      drs[t] = m * F * (vx * dx + vy * dy + vz * dz);
-    }
-  }
-
   static constexpr std::size_t kColumns = 15;
+  /// At most this many chunks (buffers over all particles each) in the cell-list reference path [-].
+  static constexpr std::size_t kReferenceChunks = 4;
 
   FluidParams params_;
   typename Viscosity::Params visc_;
@@ -516,9 +668,11 @@ class FluidSolver {
   bool listBuilt_ = false;
   std::size_t builds_ = 0;
   std::vector<Slot> slots_;
-  std::vector<Rate> rates_;
-  std::vector<Real> rowColumns_;  // pairLoopMorris: kColumns columns of one row
-  std::vector<std::uint32_t> rowSlots_;
+  std::vector<Rate> rates_;                 ///< the chunks' buffers, chunk k's at rateOffset_[k]
+  std::vector<std::size_t> rateOffset_;
+  std::vector<RowScratch> scratch_;         ///< pairLoopColumns: one per thread
+  std::vector<Vec> refAccel_;               ///< the reference path: per chunk, accelerations of all particles
+  std::vector<Real> refDrho_;               ///< and their dρ/dt
   std::vector<Vec> vHalf_, vEst_;
   std::vector<Real> rhoCarry_;  ///< float only: the compensation of the density sums (addDensity) [kg/m³]
   std::size_t pairs_ = 0;

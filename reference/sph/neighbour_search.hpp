@@ -66,7 +66,23 @@ class CellList {
   /// slots a, b (b > a in a's own cell, then every slot of the half-stencil neighbour cells) and the shift
   /// code of b's cell as seen from a's. Each unordered pair of particles in cells within the stencil: once.
   template <class F>
-  void forEachCandidate(F&& f) const;
+  void forEachCandidate(F&& f) const {
+    forEachCandidateInCells(0, cellCount(), f);
+  }
+  /// The same for the rows of the cells [cellBegin, cellEnd) only (their partners may lie in any cell).
+  template <class F>
+  void forEachCandidateInCells(std::uint32_t cellBegin, std::uint32_t cellEnd, F&& f) const;
+  /// forEachPair for the rows of the cells [cellBegin, cellEnd) only.
+  template <class F>
+  void forEachPairInCells(const std::vector<Vec3T<Real>>& x, std::uint32_t cellBegin, std::uint32_t cellEnd,
+                          F&& f) const;
+
+  /// Cells in the grid [-].
+  std::uint32_t cellCount() const { return std::uint32_t(n_[0]) * std::uint32_t(n_[1]) * std::uint32_t(n_[2]); }
+  /// `chunks` + 1 cell boundaries 0 = c_0 <= c_1 <= … <= c_chunks = cellCount(), whole cells, c_k the first
+  /// cell whose particles start at or after slot k · size / chunks: runs of cells of about equal particle
+  /// counts.
+  std::vector<std::uint32_t> cellCuts(std::size_t chunks) const;
 
  private:
   Domain domain_;
@@ -85,21 +101,56 @@ class CellList {
 
 /// A half Verlet list with a skin (Verlet 1967; Allen & Tildesley, "Computer Simulation of Liquids", §5.3):
 /// every pair closer than cutoff + skin at build(), found with a CellList of reach 2 (cells of edge
-/// >= (cutoff + skin)/2), stored per
-/// slot of the cell-sorted order (compressed rows). While no particle has moved more than skin/2 since the
-/// build, the list holds every pair now closer than the cutoff (a superset: the distance check stays).
-/// Periodic axes too short for 3 cells of cutoff + skin get a thinner skin (skin() is the one in use;
-/// zero: rebuild whenever anything moved).
+/// >= (cutoff + skin)/2), stored per slot of the cell-sorted order (compressed rows). While no particle has
+/// moved more than skin/2 since the build, the list holds every pair now closer than the cutoff (a superset:
+/// the distance check stays). Periodic axes too short for 3 cells of cutoff + skin get a thinner skin (skin()
+/// is the one in use; zero: rebuild whenever anything moved).
 ///
-/// Row a (the pairs (a, b) of slot a) is entries()[start()[a] .. start()[a + 1]): first the pairs without a
-/// periodic image, whose entry is the slot b itself, up to split()[a]; then those across a periodic face,
-/// entry = b | code << kCodeBits with shifts()[code] the image shift (code 0 = none, never stored there).
+/// The rows come in chunks (Chunk): runs of consecutive slots, whole cells each, about size()/chunks() slots
+/// long. Their number is a function of the particle count alone (chunkCountFor), never of the thread count:
+/// a chunk is built, and its pairs are summed, by one thread in a fixed order, and the pair loops reduce the
+/// chunks' sums in chunk order, so every thread count gives the same sums bit for bit. Each chunk records the
+/// cyclic interval of slots its rows write to (the rows' own slots and their partners: cover()).
+///
+/// Row a (the pairs (a, b) of slot a, a in chunk c) is c.entries[c.start[a − c.first] .. c.start[a − c.first
+/// + 1]): first the pairs without a periodic image, whose entry is the slot b itself, up to c.split[a −
+/// c.first]; then those across a periodic face, entry = b | code << kCodeBits with shifts()[code] the image
+/// shift (code 0 = none, never stored there).
 template <class Real>
 class VerletList {
  public:
   using Vec = Vec3T<Real>;
   static constexpr std::uint32_t kCodeBits = 27;
   static constexpr std::uint32_t kSlotMask = (std::uint32_t(1) << kCodeBits) - 1;
+  /// At most this many chunks [-].
+  static constexpr std::size_t kMaxChunks = 16;
+  /// A chunk has at least this many slots (unless the list has fewer) [-].
+  static constexpr std::size_t kMinChunkSlots = 256;
+
+  struct Chunk {
+    std::uint32_t first = 0, last = 0;  ///< its rows: slots [first, last)
+    /// Every slot its rows name (their own and their partners) lies in the cyclic interval [base, base +
+    /// span) modulo size(); local(b) is b's place in it.
+    std::uint32_t base = 0, span = 0;
+    std::vector<std::uint32_t> start;    ///< size rows + 1, offsets into entries
+    std::vector<std::uint32_t> split;    ///< size rows: the end of each row's pairs without an image
+    std::vector<std::uint32_t> entries;  ///< the rows' entries, row after row
+    std::size_t maxRow = 0;              ///< its longest row [-]
+
+    /// The place of slot b in [base, base + span) (n = size() of the list) [-].
+    std::uint32_t local(std::uint32_t b, std::uint32_t n) const {
+      const std::uint32_t d = b - base;  // modulo 2^32: below base it wraps past n
+      return d >= n ? d + n : d;
+    }
+  };
+
+  /// The chunks of a list of n slots: the largest power of two <= min(kMaxChunks, n / kMinChunkSlots), at
+  /// least 1 [-].
+  static std::size_t chunkCountFor(std::size_t n) {
+    std::size_t k = 1;
+    while (2 * k <= kMaxChunks && 2 * k * kMinChunkSlots <= n) k *= 2;
+    return k;
+  }
 
   void build(const std::vector<Vec>& x, const Domain& domain, Real cutoff, Real skin);
 
@@ -108,18 +159,24 @@ class VerletList {
   Real skin() const { return skin_; }
   /// Slot s holds particle order()[s].
   const std::vector<std::uint32_t>& order() const { return order_; }
-  const std::vector<std::uint32_t>& start() const { return start_; }
-  const std::vector<std::uint32_t>& split() const { return split_; }
-  const std::vector<std::uint32_t>& entries() const { return entries_; }
+  const std::vector<Chunk>& chunks() const { return chunks_; }
   /// Image shifts by the list's code (code 0: none) [m]: d = (x_a − x_b) − shifts()[code].
   const std::array<Vec, 27>& shifts() const { return shifts_; }
   /// The longest row [-].
   std::size_t maxRow() const { return maxRow_; }
+  /// Listed pairs (cutoff + skin at the build) [-].
+  std::size_t entryCount() const {
+    std::size_t e = 0;
+    for (const Chunk& c : chunks_) e += c.entries.size();
+    return e;
+  }
   /// Bytes held (capacities of the arrays, with the cell list's) [B].
   std::size_t memoryBytes() const {
-    return cells_.memoryBytes() + sizeof(Vec) * xRef_.capacity() +
-           sizeof(std::uint32_t) * (order_.capacity() + start_.capacity() + split_.capacity() +
-                                    entries_.capacity() + rowPlain_.capacity() + rowAcross_.capacity());
+    std::size_t bytes = cells_.memoryBytes() + sizeof(Vec) * xRef_.capacity() +
+                        sizeof(std::uint32_t) * order_.capacity() + sizeof(Chunk) * chunks_.capacity();
+    for (const Chunk& c : chunks_)
+      bytes += sizeof(std::uint32_t) * (c.start.capacity() + c.split.capacity() + c.entries.capacity());
+    return bytes;
   }
 
   /// The periodic image of x (the current position of the particle in slot s) nearest to its position at the
@@ -138,20 +195,25 @@ class VerletList {
   bool fresh(std::size_t s, const Vec& xs) const { return (xs - xRef_[s]).squaredNorm() <= freshLimit2_; }
 
   /// Every listed pair closer than the cutoff, given the image positions xs by slot:
-  /// f(a, b, d, r2) with slots a, b, d = (xs[a] − xs[b]) − shift, r2 = |d|².
+  /// f(a, b, d, r2) with slots a, b, d = (xs[a] − xs[b]) − shift, r2 = |d|²; chunk by chunk, row by row.
   template <class F>
   void forEachPair(const std::vector<Vec>& xs, F&& f) const {
     const Real c2 = cutoff_ * cutoff_;
-    for (std::size_t a = 0; a + 1 < start_.size(); ++a)
-      for (std::uint32_t k = start_[a]; k < start_[a + 1]; ++k) {
-        const std::uint32_t b = entries_[k] & kSlotMask;
-        const Vec d = (xs[a] - xs[b]) - shifts_[entries_[k] >> kCodeBits];
-        const Real r2 = d.squaredNorm();
-        if (r2 < c2) f(a, std::size_t(b), d, r2);
-      }
+    for (const Chunk& c : chunks_)
+      for (std::uint32_t a = c.first; a < c.last; ++a)
+        for (std::uint32_t k = c.start[a - c.first]; k < c.start[a - c.first + 1]; ++k) {
+          const std::uint32_t e = c.entries[k];
+          const std::uint32_t b = e & kSlotMask;
+          const Vec d = (xs[a] - xs[b]) - shifts_[e >> kCodeBits];
+          const Real r2 = d.squaredNorm();
+          if (r2 < c2) f(std::size_t(a), std::size_t(b), d, r2);
+        }
   }
 
  private:
+  void buildChunk(Chunk& c, std::vector<std::uint32_t>& plain, std::vector<std::uint32_t>& across,
+                  std::uint32_t cellBegin, std::uint32_t cellEnd, double pairsPerSlot) const;
+
   CellList<Real> cells_;
   Real cutoff_ = 0, skin_ = 0, freshLimit2_ = 0;
   std::array<bool, 3> periodic_{false, false, false};
@@ -159,8 +221,8 @@ class VerletList {
   std::array<Vec, 27> shifts_{};
   std::vector<std::uint32_t> order_;
   std::vector<Vec> xRef_;  ///< positions at the build, by slot (wrapped into the box)
-  std::vector<std::uint32_t> start_, split_, entries_;
-  std::vector<std::uint32_t> rowPlain_, rowAcross_;  ///< scratch of build(): one row's entries
+  std::vector<Vec> scratch_;  ///< build(): the wrapped positions by particle
+  std::vector<Chunk> chunks_;
   std::size_t maxRow_ = 0;
 };
 

@@ -65,7 +65,10 @@ void CellList<Real>::build(const std::vector<Vec3T<Real>>& x, const Domain& doma
   cellOf_.resize(x.size());
   const Vec3T<Real> lo = domain.lo.cast<Real>(), hi = domain.hi.cast<Real>();
   bool inside = true;
-  for (std::size_t i = 0; i < x.size(); ++i) {
+  const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(x.size());
+  // The cell of each particle (in parallel: each writes its own), then the counting sort (serial).
+#pragma omp parallel for schedule(static) reduction(&& : inside)
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
     int c[3];
     for (int k = 0; k < 3; ++k) {
       const int ci = static_cast<int>(std::floor((x[i][k] - lo[k]) / cellSize_[k]));
@@ -81,8 +84,8 @@ void CellList<Real>::build(const std::vector<Vec3T<Real>>& x, const Domain& doma
       }
     }
     cellOf_[i] = static_cast<std::uint32_t>((c[2] * n_[1] + c[1]) * n_[0] + c[0]);
-    ++cellStart_[cellOf_[i] + 1];
   }
+  for (std::size_t i = 0; i < x.size(); ++i) ++cellStart_[cellOf_[i] + 1];
   inside_ = inside;
   for (std::size_t c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
   order_.resize(x.size());
@@ -125,14 +128,28 @@ int CellList<Real>::halfStencil(int c, int* cells, int* codes) const {
 }
 
 template <class Real>
+std::vector<std::uint32_t> CellList<Real>::cellCuts(std::size_t chunks) const {
+  const std::uint32_t cells = cellCount();
+  std::vector<std::uint32_t> cut(chunks + 1, cells);
+  cut[0] = 0;
+  const std::size_t n = order_.size();
+  for (std::size_t k = 1; k < chunks; ++k) {
+    const std::uint32_t slot = std::uint32_t(k * n / chunks);
+    cut[k] = std::uint32_t(std::lower_bound(cellStart_.begin(), cellStart_.begin() + cells, slot) -
+                           cellStart_.begin());
+    cut[k] = std::max(cut[k], cut[k - 1]);
+  }
+  return cut;
+}
+
+template <class Real>
 template <class F>
-void CellList<Real>::forEachCandidate(F&& f) const {
+void CellList<Real>::forEachCandidateInCells(std::uint32_t cellBegin, std::uint32_t cellEnd, F&& f) const {
   std::vector<int> nbCell(stencil_.size()), nbCode(stencil_.size());
-  const int cells = n_[0] * n_[1] * n_[2];
-  for (int c = 0; c < cells; ++c) {
+  for (std::uint32_t c = cellBegin; c < cellEnd; ++c) {
     const std::uint32_t b0 = cellStart_[c], b1 = cellStart_[c + 1];
     if (b0 == b1) continue;
-    const int m = halfStencil(c, nbCell.data(), nbCode.data());
+    const int m = halfStencil(int(c), nbCell.data(), nbCode.data());
     for (std::uint32_t a = b0; a < b1; ++a) {
       for (std::uint32_t b = a + 1; b < b1; ++b) f(a, b, kNoShift);
       for (int t = 0; t < m; ++t) {
@@ -146,16 +163,23 @@ void CellList<Real>::forEachCandidate(F&& f) const {
 template <class Real>
 template <class F>
 void CellList<Real>::forEachPair(const std::vector<Vec3T<Real>>& x, F&& f) const {
+  forEachPairInCells(x, 0, cellCount(), f);
+}
+
+template <class Real>
+template <class F>
+void CellList<Real>::forEachPairInCells(const std::vector<Vec3T<Real>>& x, std::uint32_t cellBegin,
+                                        std::uint32_t cellEnd, F&& f) const {
   const Real c2 = cutoff_ * cutoff_;
   if (inside_) {
-    forEachCandidate([&](std::uint32_t a, std::uint32_t b, int code) {
+    forEachCandidateInCells(cellBegin, cellEnd, [&](std::uint32_t a, std::uint32_t b, int code) {
       const std::uint32_t i = order_[a], j = order_[b];
       const Vec3T<Real> d = (x[i] - x[j]) - shifts_[code];
       const Real r2 = d.squaredNorm();
       if (r2 < c2) f(std::size_t(i), std::size_t(j), d, r2);
     });
   } else {
-    forEachCandidate([&](std::uint32_t a, std::uint32_t b, int) {
+    forEachCandidateInCells(cellBegin, cellEnd, [&](std::uint32_t a, std::uint32_t b, int) {
       const std::uint32_t i = order_[a], j = order_[b];
       const Vec3T<Real> d = domain_.minimumImage<Real>(x[i] - x[j]);
       const Real r2 = d.squaredNorm();
@@ -193,57 +217,93 @@ void VerletList<Real>::build(const std::vector<Vec>& x, const Domain& domain, Re
 
   // wrap() may round lo + y up to hi: such a coordinate is moved one ulp below hi (image() and the
   // skin's margin absorb an ulp).
-  xRef_.resize(x.size());
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(x.size());
+  scratch_.resize(x.size());
   const Vec lo = domain.lo.cast<Real>(), hi = domain.hi.cast<Real>();
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    xRef_[i] = x[i];
-    domain.wrap<Real>(xRef_[i]);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    Vec w = x[i];
+    domain.wrap<Real>(w);
     for (int k = 0; k < 3; ++k) {
       if (!domain.periodic[k]) continue;
-      if (!(xRef_[i][k] >= lo[k])) xRef_[i][k] = lo[k];
-      if (!(xRef_[i][k] < hi[k])) xRef_[i][k] = std::nextafter(hi[k], lo[k]);
+      if (!(w[k] >= lo[k])) w[k] = lo[k];
+      if (!(w[k] < hi[k])) w[k] = std::nextafter(hi[k], lo[k]);
     }
+    scratch_[i] = w;
   }
-  cells_.build(xRef_, domain, cutoff_ + skin_, 2);  // throws for periodic axes shorter than 3 cutoff
+  cells_.build(scratch_, domain, cutoff_ + skin_, 2);  // throws for periodic axes shorter than 3 cutoff
   if (!cells_.insideBox()) throw std::logic_error("VerletList: wrapped positions outside the box");
   order_ = cells_.order();
-  {
-    std::vector<Vec> sorted(x.size());
-    for (std::size_t s2 = 0; s2 < x.size(); ++s2) sorted[s2] = xRef_[order_[s2]];
-    xRef_.swap(sorted);
-  }
+  xRef_.resize(x.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t s2 = 0; s2 < n; ++s2) xRef_[s2] = scratch_[order_[s2]];
 
-  const Real list2 = (cutoff_ + skin_) * (cutoff_ + skin_);
-  start_.assign(x.size() + 1, 0);
-  split_.assign(x.size(), 0);
-  if (entries_.capacity() == 0) {
-    // First build: the expected count of pairs in a uniform box, plus 20 %.
-    const double volume = len[0] * len[1] * len[2];
-    const double rl = double(cutoff_ + skin_);
-    const double perParticle = 0.5 * double(x.size()) / volume * 4.18879020478639 * rl * rl * rl;
-    entries_.reserve(std::size_t(1.2 * perParticle * double(x.size())) + 64);
+  // Chunks of whole cells, cut where the slot count passes k · n / chunks.
+  const std::size_t chunkCount = chunkCountFor(x.size());
+  const std::vector<std::uint32_t> cellCut = cells_.cellCuts(chunkCount);
+  chunks_.resize(chunkCount);
+  // The expected pairs per particle in a uniform box (for the first reservation), plus 20 %.
+  const double volume = len[0] * len[1] * len[2];
+  const double rl = double(cutoff_ + skin_);
+  const double pairsPerSlot = 1.2 * 0.5 * double(x.size()) / volume * 4.18879020478639 * rl * rl * rl;
+  const std::ptrdiff_t chunkTotal = static_cast<std::ptrdiff_t>(chunkCount);
+#pragma omp parallel
+  {
+    std::vector<std::uint32_t> plain, across;  // one row's entries (per thread)
+#pragma omp for schedule(dynamic, 1)
+    for (std::ptrdiff_t k = 0; k < chunkTotal; ++k)
+      buildChunk(chunks_[k], plain, across, cellCut[k], cellCut[k + 1], pairsPerSlot);
   }
-  entries_.clear();
   maxRow_ = 0;
-  // Row by row: the candidates of the own cell and of the half-stencil cells, kept without a branch (the slot
-  // is written, the count advances if the pair is close enough); the pairs across a face go after the others.
+  std::size_t total = 0;
+  for (const Chunk& c : chunks_) {
+    maxRow_ = std::max(maxRow_, c.maxRow);
+    total += c.entries.size();
+  }
+  if (total > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("VerletList: more than 2^32 - 1 pairs");
+}
+
+template <class Real>
+void VerletList<Real>::buildChunk(Chunk& chunk, std::vector<std::uint32_t>& plainRow,
+                                  std::vector<std::uint32_t>& acrossRow, std::uint32_t cellBegin,
+                                  std::uint32_t cellEnd, double pairsPerSlot) const {
   const auto& cellStart = cells_.cellStart();
   const auto& cellShifts = cells_.shifts();
+  const std::uint32_t n = static_cast<std::uint32_t>(order_.size());
+  chunk.first = cellStart[cellBegin];
+  chunk.last = cellStart[cellEnd];
+  const std::uint32_t rows = chunk.last - chunk.first;
+  chunk.start.assign(rows + 1, 0);
+  chunk.split.assign(rows, 0);
+  if (chunk.entries.capacity() == 0) chunk.entries.reserve(std::size_t(pairsPerSlot * rows) + 64);
+  chunk.entries.clear();
+  chunk.maxRow = 0;
+  const Real list2 = (cutoff_ + skin_) * (cutoff_ + skin_);
+  // The cover: how far forward (fwd) and back (back) of `first`, cyclically, the named slots reach.
+  std::uint32_t fwd = rows, back = 0;
+  auto reach = [&](std::uint32_t b) {
+    const std::uint32_t o = b >= chunk.first ? b - chunk.first : b + (n - chunk.first);
+    if (o <= n / 2)
+      fwd = std::max(fwd, o + 1);
+    else
+      back = std::max(back, n - o);
+  };
+  // Row by row: the candidates of the own cell and of the half-stencil cells, kept without a branch (the slot
+  // is written, the count advances if the pair is close enough); the pairs across a face go after the others.
   std::vector<int> nbCell(cells_.stencilSize()), nbCode(cells_.stencilSize());
-  const std::array<int, 3>& n = cells_.cellCounts();
-  const int cells = n[0] * n[1] * n[2];
-  for (int c = 0; c < cells; ++c) {
+  for (std::uint32_t c = cellBegin; c < cellEnd; ++c) {
     const std::uint32_t b0 = cellStart[c], b1 = cellStart[c + 1];
     if (b0 == b1) continue;
-    const int m = cells_.halfStencil(c, nbCell.data(), nbCode.data());
+    const int m = cells_.halfStencil(int(c), nbCell.data(), nbCode.data());
     std::size_t candidates = b1 - b0;
     for (int t = 0; t < m; ++t) candidates += cellStart[nbCell[t] + 1] - cellStart[nbCell[t]];
-    if (rowPlain_.size() < candidates) {
-      rowPlain_.resize(candidates);
-      rowAcross_.resize(candidates);
+    if (plainRow.size() < candidates) {
+      plainRow.resize(candidates);
+      acrossRow.resize(candidates);
     }
-    std::uint32_t* plain = rowPlain_.data();
-    std::uint32_t* across = rowAcross_.data();
+    std::uint32_t* plain = plainRow.data();
+    std::uint32_t* across = acrossRow.data();
     for (std::uint32_t a = b0; a < b1; ++a) {
       const Vec xa = xRef_[a];
       std::uint32_t nPlain = 0, nAcross = 0;
@@ -267,16 +327,24 @@ void VerletList<Real>::build(const std::vector<Vec>& x, const Domain& domain, Re
           }
         }
       }
-      start_[a] = static_cast<std::uint32_t>(entries_.size());
-      entries_.insert(entries_.end(), plain, plain + nPlain);
-      split_[a] = static_cast<std::uint32_t>(entries_.size());
-      entries_.insert(entries_.end(), across, across + nAcross);
-      maxRow_ = std::max<std::size_t>(maxRow_, nPlain + nAcross);
+      for (std::uint32_t t = 0; t < nPlain; ++t) reach(plain[t]);
+      for (std::uint32_t t = 0; t < nAcross; ++t) reach(across[t] & kSlotMask);
+      const std::uint32_t row = a - chunk.first;
+      chunk.start[row] = static_cast<std::uint32_t>(chunk.entries.size());
+      chunk.entries.insert(chunk.entries.end(), plain, plain + nPlain);
+      chunk.split[row] = static_cast<std::uint32_t>(chunk.entries.size());
+      chunk.entries.insert(chunk.entries.end(), across, across + nAcross);
+      chunk.maxRow = std::max<std::size_t>(chunk.maxRow, nPlain + nAcross);
     }
   }
-  start_[x.size()] = static_cast<std::uint32_t>(entries_.size());
-  if (entries_.size() > std::numeric_limits<std::uint32_t>::max())
-    throw std::length_error("VerletList: more than 2^32 - 1 pairs");
+  chunk.start[rows] = static_cast<std::uint32_t>(chunk.entries.size());
+  if (std::size_t(fwd) + back >= n) {
+    chunk.base = 0;
+    chunk.span = n;
+  } else {
+    chunk.base = chunk.first >= back ? chunk.first - back : chunk.first + (n - back);
+    chunk.span = fwd + back;
+  }
 }
 
 }  // namespace demsph::sph

@@ -126,6 +126,12 @@ TEST(VerletListOracleFreshness, AParticleMovedBeyondHalfTheSkinIsNotFresh) {
 // --- The solver's fast path against the reference paths
 // --------------------------------------------------------
 
+/// The Morris viscosity under another type: FluidSolver's column form does not know it, so its fast path
+/// runs the generic loop (Viscosity::acceleration per pair), which no registered viscosity uses any more.
+struct MorrisThroughTheGenericLoop : kernels::MorrisViscosity {
+  static constexpr std::string_view name = "morris_generic_loop";
+};
+
 template <class K, class V, class R>
 struct SolverCase {
   using Kernel = K;
@@ -145,7 +151,8 @@ using SolverCases = mp::mp_rename<
     mp::mp_append<mp::mp_product<SolverCase, mp::mp_list<kernels::CubicSpline, kernels::WendlandC2>,
                                  mp::mp_list<kernels::MorrisViscosity>, kernels::Scalars>,
                   mp::mp_product<SolverCase, mp::mp_list<kernels::CubicSpline>,
-                                 mp::mp_list<kernels::ArtificialViscosityLiggghts>, kernels::Scalars>>,
+                                 mp::mp_list<kernels::ArtificialViscosityLiggghts>, kernels::Scalars>,
+                  mp::mp_list<SolverCase<kernels::CubicSpline, MorrisThroughTheGenericLoop, double>>>,
     ::testing::Types>;
 using RunCases =
     ::testing::Types<SolverCase<kernels::CubicSpline, kernels::MorrisViscosity, double>,
@@ -184,7 +191,7 @@ auto makeSolver(double speed, sph::PairSearch search,
   sph::FluidParams p = PaperFluid::params(kSpacing);
   p.gravity = Eigen::Vector3d(0, 0, -9.81);
   typename Case::Viscosity::Params visc{};
-  if constexpr (std::is_same_v<typename Case::Viscosity, kernels::MorrisViscosity>)
+  if constexpr (std::is_base_of_v<kernels::MorrisViscosity, typename Case::Viscosity>)
     visc.eta = PaperFluid::eta;
   Solver solver(p, visc, periodicBox(n, n, n, kSpacing), s);
   solver.setPairSearch(search);
@@ -310,6 +317,33 @@ TYPED_TEST(FastPath, RunIsDeterministic) {
   EXPECT_EQ(first.state().x, second.state().x);
   EXPECT_EQ(first.state().v, second.state().v);
   EXPECT_EQ(first.state().rho, second.state().rho);
+}
+
+// Threads: the same run on one and on two threads gives the same state bit for bit, on the fast path and on
+// the cell-list reference path (both sum their pairs in chunks, in chunk order: fluid_solver.hpp). The scene
+// has more than one chunk, so that two threads do share the work.
+TYPED_TEST(FastPath, RunIsTheSameOnOneAndTwoThreads) {
+  const Eigen::Vector3d drift(30.0, 20.0, 10.0);
+  for (sph::PairSearch search : {sph::PairSearch::verletList, sph::PairSearch::cellList}) {
+    SCOPED_TRACE(search == sph::PairSearch::verletList ? "verletList" : "cellList");
+    auto runOn = [&](int threads) {
+      const sph::ScopedThreads use(threads);
+      auto solver = makeSolver<TypeParam>(10.0, search, drift);
+      const double dt = 0.5 * solver.limits().min();
+      for (int n = 0; n < 4; ++n) solver.step(dt);
+      if (search == sph::PairSearch::verletList) {
+        EXPECT_GT(solver.verletList().chunks().size(), 1u);
+      }
+      return solver;
+    };
+    const auto one = runOn(1);
+    const auto two = runOn(2);
+    EXPECT_EQ(one.state().x, two.state().x);
+    EXPECT_EQ(one.state().v, two.state().v);
+    EXPECT_EQ(one.state().rho, two.state().rho);
+    EXPECT_EQ(one.state().a, two.state().a);
+    EXPECT_EQ(one.state().drho, two.state().drho);
+  }
 }
 
 }  // namespace
