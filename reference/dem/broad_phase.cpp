@@ -3,7 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <limits>
+#include <utility>
 
 namespace demsph::dem {
 
@@ -61,7 +62,20 @@ std::vector<CandidatePair> candidatePairsBruteForce(std::span<const BoundingSphe
 
 std::vector<CandidatePair> candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box) {
   const auto n = static_cast<std::uint32_t>(spheres.size());
-  if (n < 2) return {};
+  std::vector<std::uint32_t> mobile;
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (spheres[i].mobile) mobile.push_back(i);
+  // Only pairs with a mobile body are candidates: none without one; a few mobile bodies against every body
+  // directly (cheaper than a grid over many immobile ones).
+  if (n < 2 || mobile.empty()) return {};
+  std::vector<CandidatePair> out;
+  if (mobile.size() <= kDirectMobile) {
+    for (std::uint32_t i : mobile)
+      for (std::uint32_t j = 0; j < n; ++j)
+        if (j != i && (!spheres[j].mobile || j > i)) testPair(spheres, box, i, j, out);
+    sortPairs(out);
+    return out;
+  }
   std::vector<double> radii(n);
   for (std::uint32_t i = 0; i < n; ++i) radii[i] = spheres[i].radius;
   std::nth_element(radii.begin(), radii.begin() + n / 2, radii.end());
@@ -76,7 +90,6 @@ std::vector<CandidatePair> candidatePairs(std::span<const BoundingSphere> sphere
       rmax = std::max(rmax, spheres[i].radius);
     }
   }
-  std::vector<CandidatePair> out;
   // Large bodies against everything (each pair once: a large–large pair from the lower index).
   for (std::uint32_t i : large)
     for (std::uint32_t j = 0; j < n; ++j)
@@ -111,9 +124,21 @@ std::vector<CandidatePair> candidatePairs(std::span<const BoundingSphere> sphere
     return ix;
   };
   auto key = [&](const std::array<long, 3>& ix) { return (ix[2] * dims[1] + ix[1]) * dims[0] + ix[0]; };
-  std::unordered_map<long, std::vector<std::uint32_t>> cells;
-  for (std::uint32_t i : regular) cells[key(cellOf(box.wrap(spheres[i].centre)))].push_back(i);
-  for (std::uint32_t i : regular) {
+  // The occupied cells as a sorted list of (cell, body): a cell's bodies are a run found by binary search.
+  std::vector<std::pair<long, std::uint32_t>> occupied;
+  occupied.reserve(regular.size());
+  for (std::uint32_t i : regular) occupied.emplace_back(key(cellOf(box.wrap(spheres[i].centre))), i);
+  std::sort(occupied.begin(), occupied.end());
+  // Each mobile regular body against the bodies of its cell and the neighbouring cells (an immobile one
+  // always, a mobile one of a higher index: each pair once); in parallel, each query into its own list.
+  std::vector<std::uint32_t> queries;
+  for (std::uint32_t i : regular)
+    if (spheres[i].mobile) queries.push_back(i);
+  std::vector<std::vector<CandidatePair>> found(queries.size());
+  const std::ptrdiff_t count = std::ptrdiff_t(queries.size());
+#pragma omp parallel for schedule(dynamic, 16) if (count > 64)
+  for (std::ptrdiff_t q = 0; q < count; ++q) {
+    const std::uint32_t i = queries[std::size_t(q)];
     const std::array<long, 3> ci = cellOf(box.wrap(spheres[i].centre));
     std::array<long, 3> from{}, to{};
     for (int k = 0; k < 3; ++k) {
@@ -130,12 +155,15 @@ std::vector<CandidatePair> candidatePairs(std::span<const BoundingSphere> sphere
             else if (cj[k] < 0 || cj[k] >= dims[k]) inside = false;
           }
           if (!inside) continue;
-          const auto it = cells.find(key(cj));
-          if (it == cells.end()) continue;
-          for (std::uint32_t j : it->second)
-            if (j > i) testPair(spheres, box, i, j, out);
+          const long c = key(cj);
+          auto it = std::lower_bound(occupied.begin(), occupied.end(), std::make_pair(c, std::uint32_t(0)));
+          for (; it != occupied.end() && it->first == c; ++it) {
+            const std::uint32_t j = it->second;
+            if (j != i && (!spheres[j].mobile || j > i)) testPair(spheres, box, i, j, found[std::size_t(q)]);
+          }
         }
   }
+  for (const std::vector<CandidatePair>& f : found) out.insert(out.end(), f.begin(), f.end());
   sortPairs(out);
   return out;
 }

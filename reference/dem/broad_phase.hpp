@@ -7,7 +7,10 @@
 // Cell size: twice the largest radius among the "regular" bodies; a body whose radius exceeds
 // kLargeBodyFactor × the median radius (a wall, a plate) is "large" and tested against every body directly,
 // so one big body does not turn the grid into a single cell. Pairs of two immobile bodies (fixed or
-// prescribed) are never candidates.
+// prescribed) are never candidates: only the mobile bodies search (none: no search at all; up to kDirectMobile
+// of them: against every body directly), so immobile walls of many tiles cost a grid entry each, not a search.
+// The grid's queries run in parallel (OpenMP), each into its own list; the sorted result does not depend on the
+// thread count.
 #pragma once
 
 #include <array>
@@ -49,6 +52,8 @@ struct CandidatePair {
 
 /// A body whose radius exceeds this multiple of the median radius is tested against all bodies [-].
 inline constexpr double kLargeBodyFactor = 4.0;
+/// Up to this many mobile bodies are tested against every body directly, without the grid [-].
+inline constexpr std::size_t kDirectMobile = 8;
 
 /// Pairs with |c_b + shift − c_a| < r_a + r_b and at least one mobile body, sorted by (a, b).
 std::vector<CandidatePair> candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box);

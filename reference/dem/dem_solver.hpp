@@ -14,8 +14,18 @@
 //   kickDrift(dt): v += ½dt F/m, L += ½dt T; x += dt v, rotate;    computeForces();    kick(dt): the second half.
 // Pair parameters (Law::Params, Friction::Params) are mixed from the two bodies' materials for every contact
 // (a few flops; no per-pair state: the laws are history-free).
+//
+// A scene pays only for what moves: a fixed body's world shape is placed once; a prescribed one follows its
+// motion (placed every step), never searched against other immobile bodies; without a free body there is no
+// broad phase at all (broad_phase.hpp: only pairs with a free body are candidates).
+//
+// Threads (OpenMP): the bodies are placed in parallel, the broad phase queries in parallel (its list sorted
+// after), and the candidate pairs' contacts are evaluated in parallel into one record per pair; the forces are
+// then added to the bodies serially in pair order, so the result is the same bit for bit on any number of
+// threads.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -76,6 +86,8 @@ class DemSolver {
   DemSolver(std::vector<DemBody> bodies, DemParams params) : bodies_(std::move(bodies)), params_(params) {
     world_.resize(bodies_.size());
     spheres_.resize(bodies_.size());
+    placed_.assign(bodies_.size(), 0);
+    placedPose_.resize(bodies_.size());
     updateWorldShapes();
     computeForces();
   }
@@ -109,10 +121,34 @@ class DemSolver {
       b.body.torque = Vec3::Zero();
     }
     contacts_.clear();
+    const bool anyFree = std::any_of(bodies_.begin(), bodies_.end(),
+                                     [](const DemBody& b) { return b.body.motion == Motion::Free; });
+    if (!anyFree) {  // no body that forces move: nothing can come into contact
+      pairs_.clear();
+      return;
+    }
     omega_.resize(bodies_.size());
     for (std::size_t i = 0; i < bodies_.size(); ++i) omega_[i] = bodies_[i].body.omega();
     pairs_ = candidatePairs(spheres_, params_.box);
-    for (const CandidatePair& pair : pairs_) contact(pair);
+    // Each pair's contact in parallel (one record per pair), then the forces in pair order.
+    results_.resize(pairs_.size());
+    touching_.assign(pairs_.size(), 0);
+    const std::ptrdiff_t count = std::ptrdiff_t(pairs_.size());
+#pragma omp parallel if (count > 1)
+    {
+      geometry::ConvexPolyhedron image;  // a periodic image of body b (per thread)
+#pragma omp for schedule(dynamic, 1)
+      for (std::ptrdiff_t k = 0; k < count; ++k) results_[std::size_t(k)] = contact(std::size_t(k), image);
+    }
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      const CandidatePair& pair = pairs_[k];
+      const Contact& c = results_[k];
+      if (!touching_[k]) continue;
+      const Vec3 onB = c.normalForce * c.normal - c.tangentialForce;
+      addForce(pair.b, onB, c.point - pair.shift);
+      addForce(pair.a, Vec3(-onB), c.point);
+      contacts_.push_back(c);
+    }
   }
 
   /// Add an external force [N] at a world point [m] to body i (for the coupling).
@@ -156,30 +192,45 @@ class DemSolver {
   }
 
  private:
+  /// Place the bodies' shapes at their poses: every body that moves; a fixed one once (again only if its pose
+  /// was changed from outside, through bodies()).
   void updateWorldShapes() {
-    for (std::size_t i = 0; i < bodies_.size(); ++i) {
-      world_[i].assignTransformed(bodies_[i].local, bodies_[i].body.pose());
-      spheres_[i] = dem::BoundingSphere{bodies_[i].body.x, bodies_[i].radius(),
-                                        bodies_[i].body.motion == Motion::Free};
+    const std::ptrdiff_t count = std::ptrdiff_t(bodies_.size());
+#pragma omp parallel for schedule(dynamic, 16) if (count > 16)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      const std::size_t i = std::size_t(k);
+      const DemBody& b = bodies_[i];
+      const geometry::Pose pose = b.body.pose();
+      if (b.body.motion == Motion::Fixed && placed_[i] && pose.position == placedPose_[i].position &&
+          pose.orientation.coeffs() == placedPose_[i].orientation.coeffs())
+        continue;
+      world_[i].assignTransformed(b.local, pose);
+      spheres_[i] = dem::BoundingSphere{b.body.x, b.radius(), b.body.motion == Motion::Free};
+      placed_[i] = 1;
+      placedPose_[i] = pose;
     }
   }
 
   /// The contact geometry of a candidate pair (b met through its periodic image shifted by pair.shift).
-  kernels::ContactGeometry geometryOf(const CandidatePair& pair) {
+  kernels::ContactGeometry geometryOf(const CandidatePair& pair, geometry::ConvexPolyhedron& image) const {
     const DemBody& A = bodies_[pair.a];
     const DemBody& B = bodies_[pair.b];
     if (A.isSphere() && B.isSphere())
       return kernels::sphereLens(A.body.x, A.sphereRadius, B.body.x + pair.shift, B.sphereRadius);
     const bool shifted = pair.shift.squaredNorm() > 0.0;
-    if (shifted) image_.assignTransformed(world_[pair.b], geometry::Pose{pair.shift, geometry::Quat::Identity()});
-    return Detector::detect(world_[pair.a], shifted ? image_ : world_[pair.b]);
+    if (shifted) image.assignTransformed(world_[pair.b], geometry::Pose{pair.shift, geometry::Quat::Identity()});
+    return Detector::detect(world_[pair.a], shifted ? image : world_[pair.b]);
   }
 
-  void contact(const CandidatePair& pair) {
-    DemBody& A = bodies_[pair.a];
-    DemBody& B = bodies_[pair.b];
-    const kernels::ContactGeometry g = geometryOf(pair);
-    if (!g.touching) return;
+  /// The contact of candidate pair k (touching_[k] records whether there is one); nothing is added to the
+  /// bodies.
+  Contact contact(std::size_t k, geometry::ConvexPolyhedron& image) {
+    const CandidatePair& pair = pairs_[k];
+    const DemBody& A = bodies_[pair.a];
+    const DemBody& B = bodies_[pair.b];
+    const kernels::ContactGeometry g = geometryOf(pair, image);
+    touching_[k] = g.touching;
+    if (!g.touching) return Contact{};
     const Vec3 vA = A.body.v + omega_[pair.a].cross(g.point - A.body.x);
     const Vec3 vB = B.body.v + omega_[pair.b].cross(g.point - pair.shift - B.body.x);
     const Vec3 vrel = vA - vB;
@@ -191,10 +242,7 @@ class DemSolver {
       const Vec3 vt = vrel - rate * g.normal;
       Ft = Friction::force(Friction::mix(A.material, B.material, params_.frictionRegularization), Fn, vt);
     }
-    const Vec3 onB = Fn * g.normal - Ft;
-    addForce(pair.b, onB, g.point - pair.shift);
-    addForce(pair.a, Vec3(-onB), g.point);
-    contacts_.push_back(Contact{pair.a, pair.b, g.point, g.normal, g.volume, g.depth, rate, Fn, Ft});
+    return Contact{pair.a, pair.b, g.point, g.normal, g.volume, g.depth, rate, Fn, Ft};
   }
 
   std::vector<DemBody> bodies_;
@@ -202,9 +250,12 @@ class DemSolver {
   std::vector<geometry::ConvexPolyhedron> world_;
   std::vector<dem::BoundingSphere> spheres_;
   std::vector<CandidatePair> pairs_;
+  std::vector<Contact> results_;   ///< per candidate pair: its contact (valid where touching_)
+  std::vector<char> touching_;     ///< per candidate pair
   std::vector<Contact> contacts_;
-  geometry::ConvexPolyhedron image_;  ///< scratch: a periodic image of body b
   std::vector<Vec3> omega_;  ///< world angular velocities at the force evaluation [rad/s]
+  std::vector<char> placed_;               ///< per body: its world shape placed at placedPose_
+  std::vector<geometry::Pose> placedPose_;
 };
 
 }  // namespace demsph::dem

@@ -36,6 +36,12 @@ class StaticBodies final : public coupling::DemSide {
   std::string_view detectorName() const override { return ""; }
   std::string_view lawName() const override { return ""; }
   std::string_view frictionName() const override { return ""; }
+  /// Move body i to `pose` (its centroid and orientation; the world shape follows).
+  void place(std::size_t i, const geometry::Pose& pose) {
+    bodies_[i].body.x = pose.position;
+    bodies_[i].body.q = pose.orientation;
+    world_[i] = bodies_[i].local.transformed(pose);
+  }
   std::vector<std::pair<geometry::Vec3, geometry::Vec3>> load_;
 
  private:

@@ -192,31 +192,40 @@ std::vector<Vec3> bruteForce(const WallFluid& f, const sph::Domain& domain, cons
   return a;
 }
 
-template <class Wall>
-void checkAgainstBruteForce() {
-  const WallFluid f = paperFluid();
-  const double l = f.spacing;
+/// The brute-force check's scene: a plate of 12 × 10 cubes (one assembly, prescribed), an icosahedron across
+/// the periodic x edge and a random grain (one assembly each; `freeGrains`: both free, else prescribed), in a
+/// box periodic along x and z.
+struct BruteForceScene {
   sph::Domain domain;
-  domain.lo = Vec3::Zero();
-  domain.hi = Vec3(12e-6, 9e-6, 10e-6);
-  domain.periodic = {true, false, true};
-  // A plate of 12 × 10 cubes (one assembly) and two free-standing grains, one across the periodic x edge.
   std::vector<dem::DemBody> bodies;
   std::vector<std::uint32_t> assemblyOf;
-  const auto cube = geometry::shapes::cube(l);
-  for (int i = 0; i < 12; ++i)
-    for (int k = 0; k < 10; ++k) {
-      bodies.push_back(movingBody(cube, Vec3((i + 0.5) * l, -0.5 * l, (k + 0.5) * l), Vec3(0.3, 0, 0), Vec3::Zero()));
-      assemblyOf.push_back(0);
-    }
-  bodies.push_back(movingBody(geometry::shapes::icosahedron(2e-6), Vec3(0.5e-6, 5e-6, 5e-6), Vec3(0.1, -0.2, 0),
-                              Vec3(1e5, 2e5, -3e5)));
-  assemblyOf.push_back(1);
-  bodies.push_back(movingBody(geometry::shapes::randomGrain({14, 7, 1.8e-6, 0.7}), Vec3(7e-6, 4e-6, 3e-6),
-                              Vec3::Zero(), Vec3(0, 0, 4e5)));
-  assemblyOf.push_back(2);
-  StaticBodies dem(bodies);
 
+  explicit BruteForceScene(bool freeGrains) {
+    const double l = paperFluid().spacing;
+    domain.lo = Vec3::Zero();
+    domain.hi = Vec3(12e-6, 9e-6, 10e-6);
+    domain.periodic = {true, false, true};
+    const auto cube = geometry::shapes::cube(l);
+    for (int i = 0; i < 12; ++i)
+      for (int k = 0; k < 10; ++k) {
+        bodies.push_back(
+            movingBody(cube, Vec3((i + 0.5) * l, -0.5 * l, (k + 0.5) * l), Vec3(0.3, 0, 0), Vec3::Zero()));
+        assemblyOf.push_back(0);
+      }
+    bodies.push_back(movingBody(geometry::shapes::icosahedron(2e-6), Vec3(0.5e-6, 5e-6, 5e-6), Vec3(0.1, -0.2, 0),
+                                Vec3(1e5, 2e5, -3e5)));
+    assemblyOf.push_back(1);
+    bodies.push_back(movingBody(geometry::shapes::randomGrain({14, 7, 1.8e-6, 0.7}), Vec3(7e-6, 4e-6, 3e-6),
+                                Vec3::Zero(), Vec3(0, 0, 4e5)));
+    assemblyOf.push_back(2);
+    if (freeGrains)
+      for (std::size_t i = bodies.size() - 2; i < bodies.size(); ++i) bodies[i].body.motion = dem::Motion::Free;
+  }
+};
+
+/// 1500 particles at random in the scene's box (some below the plate's top face, y < 0), random velocities
+/// and densities.
+sph::FluidState<double> randomParticles(const WallFluid& f) {
   sph::FluidState<double> s;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -228,6 +237,17 @@ void checkAgainstBruteForce() {
     s.rho[i] = 1130.0 * (1.0 + 0.01 * (u(rng) - 0.5));
   }
   s.mass = f.mass;
+  return s;
+}
+
+template <class Wall>
+void checkAgainstBruteForce() {
+  const WallFluid f = paperFluid();
+  const BruteForceScene scene(false);
+  const sph::Domain& domain = scene.domain;
+  const std::vector<std::uint32_t>& assemblyOf = scene.assemblyOf;
+  StaticBodies dem(scene.bodies);
+  sph::FluidState<double> s = randomParticles(f);
   coupling::FluidBodyCoupling<CubicSpline, Wall, double> loop(f, domain, assemblyOf,
                                                               kernels::CouplingTorque::SymmetricStress);
   loop.apply(dem, s, s.v);
@@ -252,6 +272,54 @@ void checkAgainstBruteForce() {
   Vec3 onBodies = Vec3::Zero();
   for (const auto& [force, torque] : dem.load_) onBodies += force;
   EXPECT_NEAR((onBodies + onParticles).norm(), 0.0, 1e-12 * f.mass * scale * double(touched));
+}
+
+TEST(FluidBodyCoupling, VirtualParticleLoopEqualsBruteForceAsTheBodiesMove) {
+  // The body grids follow the bodies: the plate (prescribed) is carried 0.7 l a step along x, across the
+  // periodic face (its cubes wrapped there one by one, as the DEM does), the two grains (free) each along a
+  // random path with a turn; after every move the loop equals the brute force. The plate's grid is built once
+  // (it moves rigidly); the grains' grid again when they have moved apart by more than half its skin.
+  const WallFluid f = paperFluid();
+  const double l = f.spacing;
+  const BruteForceScene scene(true);
+  StaticBodies dem(scene.bodies);
+  sph::FluidState<double> s = randomParticles(f);
+  coupling::FluidBodyCoupling<CubicSpline, kernels::VirtualParticleWall, double> loop(
+      f, scene.domain, scene.assemblyOf, kernels::CouplingTorque::SymmetricStress);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<dem::DemBody> bodies = scene.bodies;
+  for (int step = 0; step < 6; ++step) {
+    SCOPED_TRACE("step " + std::to_string(step));
+    std::fill(s.a.begin(), s.a.end(), Vec3::Zero());
+    loop.apply(dem, s, s.v);
+    const std::vector<Vec3> expected =
+        bruteForce<kernels::VirtualParticleWall>(f, scene.domain, dem, scene.assemblyOf, s);
+    double scale = 0.0, worst = 0.0;
+    for (std::size_t p = 0; p < s.size(); ++p) {
+      scale = std::max(scale, expected[p].norm());
+      worst = std::max(worst, (s.a[p] - expected[p]).norm());
+    }
+    ASSERT_GT(scale, 0.0);
+    // Tolerance: the same arithmetic in another order (round-off relative to the largest acceleration).
+    EXPECT_NEAR(worst, 0.0, 1e-12 * scale);
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      dem::RigidBody& b = bodies[i].body;
+      if (b.motion == dem::Motion::Prescribed) {
+        b.x.x() += 0.7 * l;
+        if (b.x.x() >= scene.domain.hi.x()) b.x.x() -= scene.domain.length().x();  // the DEM's wrap
+      } else {
+        b.x += 0.3 * l * Vec3(u(rng), u(rng), u(rng));
+        b.q = (geometry::Quat(Eigen::AngleAxisd(0.2, Vec3::UnitZ())) * b.q).normalized();
+      }
+      dem.place(i, b.pose());
+    }
+  }
+  // The plate's grid once, the grains' at the first apply and again as they drift apart (0.3 l random steps
+  // against a half-skin of 0.375 l): 2 + a few.
+  RecordProperty("grid_builds", int(loop.gridBuilds()));
+  EXPECT_GE(loop.gridBuilds(), 3u);
+  EXPECT_LE(loop.gridBuilds(), 7u);
 }
 
 TEST(FluidBodyCoupling, VirtualParticleLoopEqualsBruteForce) { checkAgainstBruteForce<kernels::VirtualParticleWall>(); }

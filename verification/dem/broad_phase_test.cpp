@@ -55,6 +55,35 @@ TEST(DemBroadPhase, CellGridMatchesAllPairsForRandomSpheresInEveryPeriodicity) {
   EXPECT_GT(withLarge, 300u);
 }
 
+TEST(DemBroadPhase, AFewMobileBodiesAmongManyImmobileOnesMatchAllPairs) {
+  // A wall of 20 × 20 immobile tiles (touching spheres of a 1-pitch lattice) and up to kDirectMobile + 4
+  // mobile grains over and in it, periodic along x and z: the direct search (<= kDirectMobile mobile) and the
+  // grid (more) both give the oracle's list; without a mobile body, no candidates at all.
+  Rng rng(4242);
+  const PeriodicBox box{Vec3(0, -2, 0), Vec3(20, 4, 20), {true, false, true}};
+  std::vector<BoundingSphere> wall;
+  for (int x = 0; x < 20; ++x)
+    for (int z = 0; z < 20; ++z) wall.push_back({Vec3(x + 0.5, -0.5, z + 0.5), 0.87, false});
+  EXPECT_TRUE(dem::candidatePairs(wall, box).empty());
+  EXPECT_TRUE(dem::candidatePairsBruteForce(wall, box).empty());
+  std::size_t total = 0, shifted = 0;
+  for (std::size_t mobile : {std::size_t(1), dem::kDirectMobile, dem::kDirectMobile + 4}) {
+    std::vector<BoundingSphere> s = wall;
+    for (std::size_t i = 0; i < mobile; ++i) {
+      // The first grain across the periodic x face, the others anywhere over the wall; at random places in
+      // the list, so that the pairs' index order mixes mobile and immobile bodies.
+      const Vec3 c = i == 0 ? Vec3(0.3, 0.4, rng.uniform(0.0, 20.0)) : rng.inBox(Vec3(0, -0.5, 0), Vec3(20, 1.5, 20));
+      s.insert(s.begin() + std::ptrdiff_t(rng.uniform(0.0, double(s.size()))), {c, rng.uniform(0.8, 1.6), true});
+    }
+    const auto oracle = dem::candidatePairsBruteForce(s, box);
+    expectSameLists(dem::candidatePairs(s, box), oracle);
+    total += oracle.size();
+    for (const CandidatePair& p : oracle) shifted += p.shift.squaredNorm() > 0.0;
+  }
+  EXPECT_GT(total, 50u);   // each grain meets several tiles
+  EXPECT_GT(shifted, 2u);  // the one at the face meets tiles across it
+}
+
 TEST(DemBroadPhase, LatticeOfTouchingSpheresGivesOnlyTheOverlappingNeighbours) {
   // Spheres of radius 0.5·1.001 on a unit cubic lattice, fully periodic 6³: each overlaps exactly its 6 face
   // neighbours (distance 1 < 1.001; the next shell at √2 does not), so 6³·6/2 = 648 pairs, and the grid agrees.
