@@ -19,6 +19,7 @@
 #include "io/number_format.hpp"
 #include "run/run_case.hpp"
 #include "run/study.hpp"
+#include "sph/parallel.hpp"
 
 #ifndef DEMSPH_VERSION
 #error "DEMSPH_VERSION must be defined by the build (PROJECT_VERSION)"
@@ -42,21 +43,23 @@ constexpr std::string_view kUsage =
     "  inspect CASE.json   read a case and print, as JSON on stdout, each body's volume, area, mass,\n"
     "                      centroid and inertia (world frame) and every overlapping pair of bodies with its\n"
     "                      normal force when both have a material\n"
-    "  run CASE.json --out DIR [--quiet] [--progress-after SECONDS]\n"
+    "  run CASE.json --out DIR [--quiet] [--progress-after SECONDS] [--threads N]\n"
     "                      run a fluid case, a DEM case (bodies, no fluid) or a coupled case (both); write\n"
     "                      DIR/summary.json, DIR/series.csv and, unless the case turns VTK off,\n"
     "                      DIR/fluid_NNNNNN.vtp with DIR/fluid.pvd and/or DIR/bodies_NNNNNN.vtp with\n"
     "                      DIR/bodies.pvd (open the .pvd in ParaView).\n"
     "                      Progress goes to stderr once a run has taken SECONDS of wall time (default 2),\n"
     "                      at most once a second; --quiet silences it (warnings still show). Monitors\n"
-    "                      with a \"reference\" value print their mean beside it on stdout at the end\n"
+    "                      with a \"reference\" value print their mean beside it on stdout at the end.\n"
+    "                      --threads N runs the parallel loops on N threads (default: OMP_NUM_THREADS,\n"
+    "                      else every core); the results are the same bit for bit for every N\n"
     "  export liggghts CASE.json DIR\n"
     "                      write DIR/in.liggghts, a LIGGGHTS 3.8 deck of a fluid case (no bodies; kernel\n"
     "                      cubic_spline or wendland_c2, viscosity artificial_liggghts, a fixed time.dt;\n"
     "                      each of fluid.walls an atom group at constant velocity, its force averaged into\n"
     "                      wall_force_<wall>.txt); run it in DIR with 'liggghts -in in.liggghts'. A case\n"
     "                      LIGGGHTS cannot represent is an error naming the key (docs/liggghts.md)\n"
-    "  study STUDY.json --out DIR\n"
+    "  study STUDY.json --out DIR [--threads N]\n"
     "                      run the study's case over the grid of its axes (each a list of settings of\n"
     "                      case keys); write DIR/study.csv and DIR/study.json, one row per run: wall\n"
     "                      time, cost per simulated time, particle-steps/s, the monitor's value, its\n"
@@ -104,6 +107,16 @@ std::optional<int> checkCaseFile(const std::string& arg) {
   return std::nullopt;
 }
 
+/// The value of --threads: a whole number >= 1 (else a usage error naming `verb`).
+std::optional<int> parseThreads(const std::string& verb, const std::string& value, int& threads) {
+  int n = 0;
+  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
+  if (ec != std::errc() || end != value.data() + value.size() || n < 1)
+    return usageError(verb + ": --threads expects a whole number >= 1, found '" + value + "'");
+  threads = n;
+  return std::nullopt;
+}
+
 /// The window fraction of the monitor called `name`.
 double windowOf(const cases::CaseDef& def, const std::string& name) {
   for (const cases::MonitorDef& m : def.monitors)
@@ -114,6 +127,7 @@ double windowOf(const cases::CaseDef& def, const std::string& name) {
 int runVerb(const std::vector<std::string>& args) {
   std::optional<std::string> caseFile, outDir;
   run::RunOptions options;
+  int threads = 0;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-h" || a == "--help") {
@@ -122,6 +136,10 @@ int runVerb(const std::vector<std::string>& args) {
     }
     if (a == "--quiet") {
       options.quiet = true;
+    } else if (a == "--threads") {
+      if (i + 1 == args.size()) return usageError("run: --threads needs a value");
+      if (threads) return usageError("run: --threads given twice");
+      if (const auto bad = parseThreads("run", args[++i], threads)) return *bad;
     } else if (a == "--out" || a == "--progress-after") {
       if (i + 1 == args.size()) return usageError("run: " + a + " needs a value");
       const std::string& value = args[++i];
@@ -149,6 +167,7 @@ int runVerb(const std::vector<std::string>& args) {
   if (const auto bad = checkCaseFile(*caseFile)) return *bad;
   const cases::CaseDef def = cases::readCase(*caseFile);
   options.outDir = *outDir;
+  sph::setThreads(threads);
   const run::RunResult result = run::runCase(def, options);
   if (result.unstable) {
     std::cerr << "demsph: unstable: " << result.summary.diagnostic << "\n"
@@ -224,6 +243,7 @@ int exportVerb(const std::vector<std::string>& args) {
 /// `study STUDY.json --out DIR`.
 int studyVerb(const std::vector<std::string>& args) {
   std::optional<std::string> studyFile, outDir;
+  int threads = 0;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-h" || a == "--help") {
@@ -234,6 +254,10 @@ int studyVerb(const std::vector<std::string>& args) {
       if (i + 1 == args.size() || args[i + 1].empty()) return usageError("study: --out needs a folder");
       if (outDir) return usageError("study: --out given twice");
       outDir = args[++i];
+    } else if (a == "--threads") {
+      if (i + 1 == args.size()) return usageError("study: --threads needs a value");
+      if (threads) return usageError("study: --threads given twice");
+      if (const auto bad = parseThreads("study", args[++i], threads)) return *bad;
     } else if (a.starts_with("-") && a.size() > 1) {
       return usageError("study: unknown option '" + a + "'");
     } else {
@@ -245,6 +269,7 @@ int studyVerb(const std::vector<std::string>& args) {
   if (!outDir) return usageError("study: --out DIR is required (the folder for study.csv, study.json, runs/)");
   if (const auto bad = checkCaseFile(*studyFile)) return *bad;
   const run::StudyDef study = run::readStudy(*studyFile);
+  sph::setThreads(threads);
   const std::vector<run::StudyRun> runs = run::runStudy(study, *outDir, std::cerr);
   std::size_t unstable = 0;
   for (const run::StudyRun& r : runs) unstable += r.status != "ok";

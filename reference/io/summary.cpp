@@ -53,6 +53,7 @@ nlohmann::ordered_json summaryJson(const RunSummary& s) {
   j["steps"] = s.steps;
   j["sim_time"] = finite(s.simTime, "sim_time");
   j["wall_seconds"] = finite(s.wallSeconds, "wall_seconds");
+  j["threads"] = s.threads;
   j["particles"] = Json{{"fluid", s.fluidParticles}, {"bodies", s.bodies}};
   j["dt"] = finite(s.dt, "dt");
   Json limits = Json::object();

@@ -1,5 +1,5 @@
 // summary.json: what a run did and what its monitors measured (format in docs/case-format.md, "Running a
-// case"). Keys in this order: case, model, steps, sim_time, wall_seconds, particles, dt, dt_limits,
+// case"). Keys in this order: case, model, steps, sim_time, wall_seconds, threads, particles, dt, dt_limits,
 // [max_mach: fluid runs], [impact_speed, contacts_max: DEM runs], status, [diagnostic], monitors. The model
 // holds the axes of the run: kernel, eos, viscosity, scalar for a fluid; detector, normal_law, friction for
 // the DEM.
@@ -33,6 +33,7 @@ struct RunSummary {
   std::uint64_t steps = 0;                     ///< completed steps [-]
   double simTime = 0.0;                        ///< simulated time reached [s]
   double wallSeconds = 0.0;                    ///< wall-clock time of the step loop and its output [s]
+  std::uint32_t threads = 1;                   ///< threads of the run's parallel loops (OpenMP) [-]
   std::uint64_t fluidParticles = 0, bodies = 0;
   double dt = 0.0;                             ///< the last step size the scheme chose [s]
   double dtAcoustic = 0.0, dtViscous = 0.0, dtForce = 0.0;  ///< the limits at the end [s]; +inf: written null

@@ -29,6 +29,7 @@
 #include "run/run_output.hpp"
 #include "run/watchdog.hpp"
 #include "sph/fluid_solver.hpp"
+#include "sph/parallel.hpp"
 
 namespace demsph::run {
 
@@ -78,6 +79,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
   summary.eos = kernels::nameOf<Eos>();
   summary.viscosity = kernels::nameOf<kernels::MorrisViscosity>();
   summary.scalar = kernels::nameOf<Real>();
+  summary.threads = std::uint32_t(sph::maxThreads());
   summary.detector = dem->detectorName();
   summary.normalLaw = dem->lawName();
   summary.friction = dem->frictionName();

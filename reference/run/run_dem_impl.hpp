@@ -23,6 +23,7 @@
 #include "run/run_model.hpp"
 #include "run/run_output.hpp"
 #include "run/watchdog.hpp"
+#include "sph/parallel.hpp"
 
 namespace demsph::run {
 
@@ -69,6 +70,7 @@ RunResult runDem(const DemScene& scene, const RunOptions& options) {
   summary.detector = kernels::nameOf<Detector>();
   summary.normalLaw = kernels::nameOf<Law>();
   summary.friction = kernels::nameOf<Friction>();
+  summary.threads = std::uint32_t(sph::maxThreads());
   summary.fluidParticles = 0;
   summary.bodies = scene.bodies.size();
   summary.dtContact = limit;

@@ -21,6 +21,7 @@
 #include "run/run_output.hpp"
 #include "run/watchdog.hpp"
 #include "sph/fluid_solver.hpp"
+#include "sph/parallel.hpp"
 
 namespace demsph::run {
 
@@ -75,6 +76,7 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
   summary.eos = kernels::nameOf<Eos>();
   summary.viscosity = kernels::nameOf<Viscosity>();
   summary.scalar = kernels::nameOf<Real>();
+  summary.threads = std::uint32_t(sph::maxThreads());
   summary.fluidParticles = scene.fluidCount;  // the walls' particles not counted
   summary.bodies = 0;
 

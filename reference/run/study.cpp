@@ -11,6 +11,7 @@
 #include "io/number_format.hpp"
 #include "io/summary.hpp"
 #include "run/run_case.hpp"
+#include "sph/parallel.hpp"
 
 namespace demsph::run {
 
@@ -173,6 +174,7 @@ void writeTables(const StudyDef& s, const std::vector<StudyRun>& runs, const fs:
   out["monitor"] = s.monitor;
   out["component"] = s.component;
   out["statistic"] = statisticName(s.statistic);
+  out["threads"] = sph::maxThreads();
   out["runs"] = rows;
   io::writeFileAtomically(dir / "study.csv", csv.str());
   io::writeFileAtomically(dir / "study.json", out.dump(2) + "\n");

@@ -9,6 +9,9 @@ demsph_add_test(run_dispatch_test SOURCES run_dispatch_test.cpp)
 target_link_libraries(run_dispatch_test PRIVATE demsph_run)
 demsph_add_test(run_loop_test SOURCES run_loop_test.cpp)
 target_link_libraries(run_loop_test PRIVATE demsph_run)
+# Threads do not change a run: a fluid, a coupled and a DEM case on 1 and 2 threads, outputs hashed (~5 s).
+demsph_add_test(run_thread_determinism_test SOURCES thread_determinism_test.cpp)
+target_link_libraries(run_thread_determinism_test PRIVATE demsph_run)
 # Boundary-particle walls (fluid.walls): keys, scene, solver; the Couette flow against LIGGGHTS under `paper`.
 demsph_add_test(run_boundary_particles_test SOURCES boundary_particles_test.cpp)
 target_link_libraries(run_boundary_particles_test PRIVATE demsph_run)
@@ -81,6 +84,15 @@ demsph_add_run_cli_test(cli_run_missing_case ARGS run ${sph}/no_such_case.json -
 demsph_add_run_cli_test(cli_run_bad_option ARGS run ${sph}/shear_wave.json --out @OUT@ --fast EXIT_CODE 2
   STDERR_REGEX "run: unknown option '--fast'")
 demsph_add_run_cli_test(cli_run_help ARGS --help EXIT_CODE 0 STDOUT_REGEX "run CASE\\.json --out DIR \\[--quiet\\]")
+# --threads: the count in summary.json (the results do not depend on it: verification/run/thread_determinism_test);
+# without it, OMP_NUM_THREADS sets it; a count that is not a whole number >= 1 is a usage error.
+demsph_add_run_cli_test(cli_run_threads ARGS run ${sph}/periodic_momentum.json --out @OUT@ --quiet --threads 2
+  EXIT_CODE 0 STDERR_NOT_REGEX "." SUMMARY "status=ok" "threads=2")
+demsph_add_run_cli_test(cli_run_threads_from_environment ARGS run ${sph}/periodic_momentum.json --out @OUT@ --quiet
+  EXIT_CODE 0 STDERR_NOT_REGEX "." SUMMARY "status=ok" "threads=1")
+set_tests_properties(cli_run_threads_from_environment PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+demsph_add_run_cli_test(cli_run_bad_threads ARGS run ${sph}/shear_wave.json --out @OUT@ --threads 0 EXIT_CODE 2
+  STDERR_REGEX "run: --threads expects a whole number >= 1, found '0'")
 
 # DEM runs (reference/run/run_dem_impl.hpp): the DEM keys of the case format, runCase on DEM cases, and the
 # command line on the shipped DEM cases.

@@ -94,8 +94,8 @@ TEST(RunOutputFiles, SeriesHasTimeThenOneColumnPerMonitorComponentAndOneRowPerOu
   const auto summary = nlohmann::ordered_json::parse(readText(dir / "summary.json"));
   std::vector<std::string> keys;
   for (const auto& [key, value] : summary.items()) keys.push_back(key);
-  EXPECT_EQ(keys, (std::vector<std::string>{"case", "model", "steps", "sim_time", "wall_seconds", "particles", "dt",
-                                            "dt_limits", "max_mach", "status", "monitors"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"case", "model", "steps", "sim_time", "wall_seconds", "threads",
+                                            "particles", "dt", "dt_limits", "max_mach", "status", "monitors"}));
   EXPECT_EQ(summary["status"], "ok");
   EXPECT_EQ(summary["sim_time"], 1e-8);
   EXPECT_EQ(summary["monitors"]["p"]["unit"], "kg m/s");
