@@ -175,9 +175,11 @@ class DummyParticleCoupling {
   bool stale(const std::vector<Vec>& x) const {
     if (!listed_ || xRef_.size() != x.size()) return true;
     double fluid = 0.0, dummy = 0.0;
-    for (std::size_t a = 0; a < x.size(); ++a)
+    const std::ptrdiff_t n = std::ptrdiff_t(x.size()), nw = std::ptrdiff_t(xw_.size());
+#pragma omp parallel for schedule(static) reduction(max : fluid)
+    for (std::ptrdiff_t a = 0; a < n; ++a)
       fluid = std::max(fluid, domain_.minimumImage<double>(Vec3(x[a].template cast<double>() - xRef_[a])).squaredNorm());
-    for (std::size_t w = 0; w < xw_.size(); ++w)
+    for (std::ptrdiff_t w = 0; w < nw; ++w)
       dummy = std::max(dummy, domain_.minimumImage<double>(Vec3(xw_[w] - xwRef_[w])).squaredNorm());
     return std::sqrt(fluid) + std::sqrt(dummy) > 0.5 * skin_;
   }
@@ -260,18 +262,37 @@ class DummyParticleCoupling {
     if (xw_.empty()) return;
     if (stale(x)) listCandidates(x);
     const double c2 = cutoff_ * cutoff_;
-    for (std::size_t a = 0; a < n; ++a) {
-      const Vec3 xa = x[a].template cast<double>();
+    // Two passes over the fluid particles, each split over the threads: the pairs of each, then their places in
+    // the CSR arrays (a prefix sum) and the pairs themselves, in candidate order.
+    auto inRange = [&](std::size_t a, std::uint32_t w, Vec3& d) {
+      d = domain_.minimumImage<double>(Vec3(x[a].template cast<double>() - xw_[w]));
+      const double r2 = d.squaredNorm();
+      return r2 < c2 && r2 > 0.0;
+    };
+    const std::ptrdiff_t na = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t a = 0; a < na; ++a) {
+      std::uint32_t count = 0;
+      Vec3 d;
+      for (std::uint32_t t = candStart_[a]; t < candStart_[a + 1]; ++t) count += inRange(std::size_t(a), candW_[t], d);
+      pairStart_[std::size_t(a) + 1] = count;
+    }
+    for (std::size_t a = 0; a < n; ++a) pairStart_[a + 1] += pairStart_[a];
+    pairA_.resize(pairStart_[n]);
+    pairW_.resize(pairStart_[n]);
+    pairD_.resize(pairStart_[n]);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t a = 0; a < na; ++a) {
+      std::uint32_t k = pairStart_[a];
+      Vec3 d;
       for (std::uint32_t t = candStart_[a]; t < candStart_[a + 1]; ++t) {
         const std::uint32_t w = candW_[t];
-        const Vec3 d = domain_.minimumImage<double>(Vec3(xa - xw_[w]));
-        const double r2 = d.squaredNorm();
-        if (!(r2 < c2) || !(r2 > 0.0)) continue;
-        pairA_.push_back(std::uint32_t(a));
-        pairW_.push_back(w);
-        pairD_.push_back(d);
+        if (!inRange(std::size_t(a), w, d)) continue;
+        pairA_[k] = std::uint32_t(a);
+        pairW_[k] = w;
+        pairD_[k] = d;
+        ++k;
       }
-      pairStart_[a + 1] = std::uint32_t(pairA_.size());
     }
     // The same pairs by dummy particle (counting sort: within a dummy particle, by fluid particle).
     const std::size_t nw = xw_.size();
@@ -290,7 +311,9 @@ class DummyParticleCoupling {
     // such tension is outside the watchdog's density band anyway (run/watchdog.hpp), so the floor, −0.9 B,
     // never acts in a run that goes on.
     const double pFloor = -0.9 * eos_.B;
-    for (std::size_t w = 0; w < xw_.size(); ++w) {
+    const std::ptrdiff_t nw = std::ptrdiff_t(xw_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t w = 0; w < nw; ++w) {
       kernels::DummySums s;
       for (std::uint32_t t = byWStart_[w]; t < byWStart_[w + 1]; ++t) {
         const std::uint32_t k = byW_[t];
@@ -313,7 +336,9 @@ class DummyParticleCoupling {
     const kernels::MorrisViscosity::Params visc{fluid_.eta};
     const std::size_t n = state.size();
     pairAcc_.resize(pairA_.size());
-    for (std::size_t a = 0; a < n; ++a) {
+    const std::ptrdiff_t na = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t a = 0; a < na; ++a) {
       if (pairStart_[a] == pairStart_[a + 1]) continue;
       const double pa = double(state.p[a]), rhoA = double(state.rho[a]);
       const Vec3 va = vel[a].template cast<double>();
@@ -340,7 +365,9 @@ class DummyParticleCoupling {
 
   void reactions(std::span<const dem::DemBody> bodies) {
     const double m = fluid_.mass;
-    for (std::size_t w = 0; w < xw_.size(); ++w) {
+    const std::ptrdiff_t nw = std::ptrdiff_t(xw_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t w = 0; w < nw; ++w) {
       Vec3 f = Vec3::Zero();
       for (std::uint32_t t = byWStart_[w]; t < byWStart_[w + 1]; ++t) f -= pairAcc_[byW_[t]];
       fw_[w] = m * f;
@@ -367,7 +394,10 @@ class DummyParticleCoupling {
   void countInside(std::span<const dem::DemBody> bodies) {
     inside_ = 0;
     const std::size_t n = pairStart_.size() - 1;
-    for (std::size_t a = 0; a < n; ++a) {
+    std::size_t inside = 0;
+    const std::ptrdiff_t na = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static) reduction(+ : inside)
+    for (std::ptrdiff_t a = 0; a < na; ++a) {
       std::uint32_t last = std::numeric_limits<std::uint32_t>::max();
       for (std::uint32_t k = pairStart_[a]; k < pairStart_[a + 1]; ++k) {
         const std::uint32_t bi = bodyOf_[pairW_[k]];
@@ -384,11 +414,12 @@ class DummyParticleCoupling {
             break;
           }
         if (in) {
-          ++inside_;
+          ++inside;
           break;
         }
       }
     }
+    inside_ = inside;
   }
 
   kernels::WallFluid fluid_;

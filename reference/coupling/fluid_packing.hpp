@@ -40,10 +40,13 @@ struct PackingResult {
   double minFill = 1.0;
 };
 
-/// Shift coefficient C [-], the largest shift of one step [l], the stop criterion [l], the open fraction [-].
+/// Shift coefficient C [-], the largest shift of one step [l], the stop criterion [l], the most steps [-], the
+/// open fraction [-]. The largest shift falls from 0.07 l to 0.003 l in the first 50 steps of a grain at R/l = 2
+/// and then drifts (0.004 l after 200): the arrangement is settled, the steps after it shuffle it.
 inline constexpr double kPackingCoefficient = 0.2;
 inline constexpr double kPackingMaxShiftOverL = 0.1;
-inline constexpr double kPackingToleranceOverL = 1e-4;
+inline constexpr double kPackingToleranceOverL = 1e-3;
+inline constexpr std::size_t kPackingSteps = 50;
 inline constexpr double kOpenFraction = 0.9;
 /// A run warns when the least Σ V W near a body is below this [-]: the lattice with its dummy particles gives 1,
 /// a plate one lattice layer thick 0.92 (its fluid misses the second layer of the wall).
@@ -56,7 +59,7 @@ inline constexpr double kFilledFraction = 0.97;
 template <kernels::SmoothingKernel Kernel>
 PackingResult packFluid(std::vector<Eigen::Vector3d>& x, std::span<const Eigen::Vector3d> fixedX,
                         std::span<const double> fixedVolume, std::span<const geometry::ConvexPolyhedron> bodies,
-                        const sph::Domain& domain, double h, double l, std::size_t maxIterations = 200) {
+                        const sph::Domain& domain, double h, double l, std::size_t maxIterations = kPackingSteps) {
   using Vec = Eigen::Vector3d;
   PackingResult result;
   const double cutoff = Kernel::support * h;
@@ -105,10 +108,15 @@ PackingResult packFluid(std::vector<Eigen::Vector3d>& x, std::span<const Eigen::
   };
   const std::size_t cells = std::size_t(dims[0]) * std::size_t(dims[1]) * std::size_t(dims[2]);
   std::vector<std::uint32_t> start(cells + 1), items(n + nf), fill;
-  auto position = [&](std::size_t i) -> const Vec& { return i < n ? x[i] : fixedX[i - n]; };
+
   std::array<int, 3> span;
   for (int k = 0; k < 3; ++k) span[k] = dims[k] >= 3 ? 3 : dims[k];
   std::vector<Vec> shift(movers.size());
+  const Vec period = domain.hi - domain.lo, half = 0.5 * period;
+  for (Vec& p : x) domain.wrap<double>(p);  // the single-period image below needs every position in the box
+  std::vector<Vec> fixedInBox(fixedX.begin(), fixedX.end());
+  for (Vec& p : fixedInBox) domain.wrap<double>(p);
+  auto position = [&](std::size_t i) -> const Vec& { return i < n ? x[i] : fixedInBox[i - n]; };
   for (std::size_t it = 0; it < maxIterations; ++it) {
     std::fill(start.begin(), start.end(), 0u);
     for (std::size_t i = 0; i < n + nf; ++i) ++start[index(cellOf(position(i))) + 1];
@@ -116,8 +124,10 @@ PackingResult packFluid(std::vector<Eigen::Vector3d>& x, std::span<const Eigen::
     fill.assign(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n + nf; ++i) items[fill[index(cellOf(position(i)))]++] = std::uint32_t(i);
     double largest = 0.0, minFill = 1.0;
-    std::size_t active = 0;
-    for (std::size_t m = 0; m < movers.size(); ++m) {
+    std::size_t active = 0, open = 0;
+    const std::ptrdiff_t nm = std::ptrdiff_t(movers.size());
+#pragma omp parallel for schedule(static) reduction(+ : active, open) reduction(min : minFill)
+    for (std::ptrdiff_t m = 0; m < nm; ++m) {
       const Vec& xa = x[movers[m]];
       const std::array<int, 3> c = cellOf(xa);
       Vec grad = Vec::Zero();
@@ -138,7 +148,14 @@ PackingResult packFluid(std::vector<Eigen::Vector3d>& x, std::span<const Eigen::
             for (std::uint32_t s = start[cell]; s < start[cell + 1]; ++s) {
               const std::uint32_t b = items[s];
               if (b == movers[m]) continue;
-              const Vec d = domain.minimumImage<double>(Vec(xa - position(b)));
+              Vec d = xa - position(b);  // both in the box: one period at most
+              for (int k = 0; k < 3; ++k)
+                if (domain.periodic[k]) {
+                  if (d[k] > half[k])
+                    d[k] -= period[k];
+                  else if (d[k] < -half[k])
+                    d[k] += period[k];
+                }
               const double r = d.norm();
               if (!(r < cutoff) || r == 0.0) continue;
               const double vb = b < n ? volume : fixedVolume[b - n];
@@ -148,7 +165,7 @@ PackingResult packFluid(std::vector<Eigen::Vector3d>& x, std::span<const Eigen::
           }
       if (fillSum < kOpenFraction) {
         shift[m] = Vec::Zero();
-        if (it == 0) ++result.open;
+        ++open;
         continue;
       }
       ++active;
@@ -165,6 +182,7 @@ PackingResult packFluid(std::vector<Eigen::Vector3d>& x, std::span<const Eigen::
       largest = std::max(largest, shift[m].norm());
       x[movers[m]] = p;
     }
+    if (it == 0) result.open = open;
     result.iterations = it + 1;
     result.moved = active;
     result.lastShift = largest;

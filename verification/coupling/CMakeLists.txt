@@ -26,3 +26,14 @@ target_link_libraries(coupling_buoyancy_test PRIVATE demsph_run)
 demsph_add_test(coupling_buoyancy_paper_test SOURCES buoyancy_test.cpp LABELS paper)
 target_link_libraries(coupling_buoyancy_paper_test PRIVATE demsph_run)
 target_compile_definitions(coupling_buoyancy_paper_test PRIVATE DEMSPH_PAPER=1)
+# The Stokes suite with the dummy-particle coupling (data/cases/stokes, docs/validation.md): R/l = 2 in the
+# default set (every run 10–70 s in Release: label `long`), R/l = 4 and the observed order under `paper`.
+demsph_add_test(coupling_stokes_test SOURCES stokes_test.cpp LABELS default long)
+target_link_libraries(coupling_stokes_test PRIVATE demsph_run)
+demsph_add_test(coupling_stokes_paper_test SOURCES stokes_test.cpp LABELS paper)
+target_link_libraries(coupling_stokes_paper_test PRIVATE demsph_run)
+target_compile_definitions(coupling_stokes_paper_test PRIVATE DEMSPH_PAPER=1)
+# The fluid a dummy-particle case starts with: the count of the sites kept and their packing (the twelve
+# placements: 13 s in Release, label `long`).
+demsph_add_test(coupling_fluid_packing_test SOURCES fluid_packing_test.cpp LONG "TheFluidFillsTheBoxLessTheBodyAtAnyPlacement")
+target_link_libraries(coupling_fluid_packing_test PRIVATE demsph_run)

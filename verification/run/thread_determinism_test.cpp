@@ -8,6 +8,8 @@
 //   fluid only   the shipped shear wave (3600 particles: 8 chunks of the pair loop), 20 steps;
 //   coupled      the paper's free icosahedron between a fixed and a moving plate (7888 particles, 801
 //                bodies: three body grids, the DEM's broad phase for the free grain), 6 steps;
+//   dummy        the Stokes suite's settling grain with the dummy-particle coupling (its shell, the packing,
+//                the mean pressure gradient), 6 steps;
 //   DEM only     the shipped grain bed (18 grains on a tiled floor) until the grains rest on it (24 contacts
 //                evaluated in parallel).
 #include <gtest/gtest.h>
@@ -89,6 +91,14 @@ TEST(Threads, ACoupledRunIsTheSameOnOneAndTwoThreads) {
   doc["time"] = {{"end", 2e-8}};
   doc["output"] = {{"interval", 1e-8}, {"vtk", true}};
   expectSameOnOneAndTwoThreads(doc, "icosahedron_free.json", "bodies_000002.vtp");
+}
+
+TEST(Threads, ADummyParticleRunIsTheSameOnOneAndTwoThreads) {
+  // The settling grain of the Stokes suite: a free grain's shell, the packing, the mean pressure gradient.
+  json doc = shipped("data/cases/stokes/settling_grain.json");
+  doc["time"] = {{"end", 2e-8}};
+  doc["output"] = {{"interval", 1e-8}, {"vtk", true}};
+  expectSameOnOneAndTwoThreads(doc, "settling_grain.json", "fluid_000002.vtp");
 }
 
 TEST(Threads, ADemRunIsTheSameOnOneAndTwoThreads) {
