@@ -19,6 +19,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -38,6 +39,8 @@ struct PackingResult {
   /// The smallest Σ_b V_b W_ab of the particles near a body that the packing moves, at its last step [-]: 1
   /// where the fluid and the dummy particles fill every kernel; less next to a wall thinner than the support.
   double minFill = 1.0;
+  /// Particles moved off a surface at the end (kMinStandOffOverL) [-].
+  std::size_t nudged = 0;
 };
 
 /// Shift coefficient C [-], the largest shift of one step [l], the stop criterion [l], the most steps [-], the
@@ -47,6 +50,8 @@ inline constexpr double kPackingCoefficient = 0.2;
 inline constexpr double kPackingMaxShiftOverL = 0.1;
 inline constexpr double kPackingToleranceOverL = 1e-3;
 inline constexpr std::size_t kPackingSteps = 50;
+/// The least distance of a packed particle from a body's surface [l].
+inline constexpr double kMinStandOffOverL = 0.1;
 inline constexpr double kOpenFraction = 0.9;
 /// A run warns when the least Σ V W near a body is below this [-]: the lattice with its dummy particles gives 1,
 /// a plate one lattice layer thick 0.92 (its fluid misses the second layer of the wall).
@@ -188,6 +193,31 @@ PackingResult packFluid(std::vector<Eigen::Vector3d>& x, std::span<const Eigen::
     result.lastShift = largest;
     result.minFill = minFill;
     if (largest < kPackingToleranceOverL * l) break;
+  }
+  // No particle starts on or in a surface: one closer than kMinStandOffOverL l to a body, or inside it (the
+  // count rule can keep a site just inside a vertex whose cell is mostly outside; the packing leaves a few on
+  // the edges of a body whose faces run through the lattice's sites, where the pushes balance) is moved out
+  // along the normal of its nearest face to that distance.
+  const double standOff = kMinStandOffOverL * l;
+  for (const std::uint32_t a : movers) {
+    for (const geometry::ConvexPolyhedron& b : bodies) {
+      const Vec q = b.centroid() + domain.minimumImage<double>(Vec(x[a] - b.centroid()));
+      double outside = -std::numeric_limits<double>::infinity();
+      const geometry::Face* nearest = nullptr;
+      for (const geometry::Face& f : b.faces()) {
+        const double d = f.plane.signedDistance(q);
+        if (d > outside) {
+          outside = d;
+          nearest = &f;
+        }
+      }
+      if (nearest && outside < standOff) {
+        Vec p = x[a] + (standOff - outside) * nearest->plane.normal;
+        domain.wrap<double>(p);
+        x[a] = p;
+        ++result.nudged;
+      }
+    }
   }
   return result;
 }
