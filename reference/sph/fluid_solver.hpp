@@ -210,6 +210,7 @@ class FluidSolver {
     std::size_t scratch = 0;
     for (const RowScratch& r : scratch_)
       scratch += sizeof(Real) * r.columns.capacity() + sizeof(std::uint32_t) * r.slots.capacity();
+    for (const std::vector<Rate>& r : reduceScratch_) scratch += sizeof(Rate) * r.capacity();
     return sizeof(Vec) *
                (s.x.capacity() + s.v.capacity() + s.a.capacity() + vHalf_.capacity() + vEst_.capacity()) +
            sizeof(Vec) * (boundaryAccel_.capacity() + refAccel_.capacity()) +
@@ -379,28 +380,45 @@ class FluidSolver {
       gather(vel);
     }
     pairs_ = pairLoop();
-    // Each particle's rate: the chunk buffers that hold it, in chunk order.
+    // Each particle's rate: the chunk buffers that hold it, in chunk order; block by block of slots (any
+    // split gives the same sums: each slot's are taken in chunk order).
     const auto& order = list_.order();
     const auto& chunks = list_.chunks();
-    const std::size_t chunkCount = chunks.size();
-    const std::uint32_t n32 = std::uint32_t(n);
     const Vec g = params_.gravity.cast<Real>();
-    const std::ptrdiff_t count = std::ptrdiff_t(n);
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t s = 0; s < count; ++s) {
-      Real ax = 0, ay = 0, az = 0, dr = 0;
-      for (std::size_t k = 0; k < chunkCount; ++k) {
-        const std::uint32_t l = chunks[k].local(std::uint32_t(s), n32);
-        if (l >= chunks[k].span) continue;
-        const Rate& r = rates_[rateOffset_[k] + l];
-        ax += r.ax;
-        ay += r.ay;
-        az += r.az;
-        dr += r.drho;
+    const std::ptrdiff_t blocks = std::ptrdiff_t((n + kReduceBlock - 1) / kReduceBlock);
+    reduceScratch_.resize(std::size_t(maxThreads()));
+#pragma omp parallel
+    {
+      std::vector<Rate>& sum = reduceScratch_[std::size_t(threadIndex())];
+      sum.resize(kReduceBlock);
+#pragma omp for schedule(static)
+      for (std::ptrdiff_t blk = 0; blk < blocks; ++blk) {
+        const std::size_t b0 = std::size_t(blk) * kReduceBlock, b1 = std::min(n, b0 + kReduceBlock);
+        std::fill(sum.begin(), sum.begin() + std::ptrdiff_t(b1 - b0), Rate{0, 0, 0, 0});
+        for (std::size_t k = 0; k < chunks.size(); ++k) {
+          // The chunk's cover [base, base + span) as at most two runs of slots, each met with [b0, b1).
+          const std::size_t base = chunks[k].base, span = chunks[k].span;
+          const Rate* buffer = rates_.data() + rateOffset_[k];
+          const std::size_t runs[2][2] = {{base, std::min(n, base + span)}, {0, base + span > n ? base + span - n : 0}};
+          for (const auto& run : runs) {
+            const std::size_t lo = std::max(run[0], b0), hi = std::min(run[1], b1);
+            const Rate* from = buffer + (run[0] == base ? lo - base : lo + (n - base));
+            for (std::size_t s = lo; s < hi; ++s, ++from) {
+              Rate& r = sum[s - b0];
+              r.ax += from->ax;
+              r.ay += from->ay;
+              r.az += from->az;
+              r.drho += from->drho;
+            }
+          }
+        }
+        for (std::size_t s = b0; s < b1; ++s) {
+          const std::uint32_t i = order[s];
+          const Rate& r = sum[s - b0];
+          state_.a[i] = g + Vec(r.ax, r.ay, r.az);
+          state_.drho[i] = r.drho;
+        }
       }
-      const std::uint32_t i = order[s];
-      state_.a[i] = g + Vec(ax, ay, az);
-      state_.drho[i] = dr;
     }
   }
 
@@ -479,8 +497,7 @@ class FluidSolver {
     return pairs;
   }
 
-  /// One thread's columns of one row (pairLoopColumns), 64-byte aligned so that the vectorised sums split
-  /// their packets the same way in every buffer.
+  /// One thread's columns of one row (pairLoopColumns), aligned to a cache line (64 bytes).
   struct RowScratch {
     std::vector<Real> columns;
     std::vector<std::uint32_t> slots;
@@ -511,6 +528,8 @@ class FluidSolver {
                     const Real* __restrict vxs, const Real* __restrict vys, const Real* __restrict vzs,
                     Real* __restrict axs, Real* __restrict ays, Real* __restrict azs, Real* __restrict drs,
                     Real invRhoA) const {
+      // The constants in locals: the outputs cannot alias them, so the loop vectorises.
+      const Real eps = this->eps, m = this->m, twoEtaM = this->twoEtaM;
       for (std::uint32_t t = 0; t < cnt; ++t) {
         const Real r2 = r2s[t];
         const Real denom = Real(1) / (rs[t] * (r2 + eps));  // 1 / (r (r² + 0.01 h²))
@@ -532,8 +551,8 @@ class FluidSolver {
   ///   Π_ab = (−α c μ + β μ²) 2/(ρ_a + ρ_b),  μ = h vr / (r² + η_art),
   /// else Π_ab = 0, and
   ///   dv_a/dt += [−m (p_a/ρ_a² + p_b/ρ_b² + Π_ab) F] r_ab,   dρ_a/dt += m F vr,
-  /// the terms of ArtificialViscosityLiggghts::acceleration and of ratesReference, regrouped; a select, not a
-  /// branch, so that the loop vectorises. `aux` is ρ.
+  /// the terms of ArtificialViscosityLiggghts::acceleration and of ratesReference, regrouped. μ is formed from
+  /// min(vr, 0) (no branch, so that the loop vectorises). `aux` is ρ.
   struct ArtificialColumns {
     Real m, h, alphaC, beta, etaArt;
     explicit ArtificialColumns(const FluidSolver& s)
@@ -548,13 +567,15 @@ class FluidSolver {
                     const Real* __restrict vxs, const Real* __restrict vys, const Real* __restrict vzs,
                     Real* __restrict axs, Real* __restrict ays, Real* __restrict azs, Real* __restrict drs,
                     Real rhoA) const {
+      // The constants in locals: the outputs cannot alias them, so the loop vectorises.
+      const Real m = this->m, h = this->h, alphaC = this->alphaC, beta = this->beta, etaArt = this->etaArt;
       for (std::uint32_t t = 0; t < cnt; ++t) {
         const Real F = dWs[t] / rs[t];
         const Real dx = dxs[t], dy = dys[t], dz = dzs[t];
         const Real vr = vxs[t] * dx + vys[t] * dy + vzs[t] * dz;
-        const Real mu = h * vr / (r2s[t] + etaArt);
+        const Real mu = h * std::min(vr, Real(0)) / (r2s[t] + etaArt);  // 0, and so Π_ab = 0, unless approaching
         const Real pi = (-alphaC * mu + beta * mu * mu) * Real(2) / (rhoA + auxs[t]);
-        const Real s = -m * (pps[t] + (vr < Real(0) ? pi : Real(0))) * F;
+        const Real s = -m * (pps[t] + pi) * F;
         axs[t] = s * dx;
         ays[t] = s * dy;
         azs[t] = s * dz;
@@ -634,7 +655,7 @@ class FluidSolver {
       Eigen::Map<Column>(rs, cnt) = Eigen::Map<const Column>(r2s, cnt).sqrt();
       for (std::uint32_t t = 0; t < cnt; ++t) dWs[t] = norm * Kernel::template dfdq<Real>(rs[t] * invH);
       terms(cnt, r2s, rs, dWs, pps, auxs, dxs, dys, dzs, vxs, vys, vzs, axs, ays, azs, drs, si.aux);
-      // (3) Newton's third law for b; the sums for a (Eigen's packet reduction).
+      // (3) Newton's third law for b; the sums for a.
       for (std::uint32_t t = 0; t < cnt; ++t) {
         Rate& rb = rate[chunk.local(bs[t], n)];
         rb.ax -= axs[t];
@@ -643,17 +664,45 @@ class FluidSolver {
         rb.drho += drs[t];
       }
       if (cnt > 0) {
+        const Rate sum = rowSums(cnt, axs, ays, azs, drs);
         Rate& ra = rate[chunk.local(a, n)];
-        ra.ax += Eigen::Map<const Column>(axs, cnt).sum();
-        ra.ay += Eigen::Map<const Column>(ays, cnt).sum();
-        ra.az += Eigen::Map<const Column>(azs, cnt).sum();
-        ra.drho += Eigen::Map<const Column>(drs, cnt).sum();
+        ra.ax += sum.ax;
+        ra.ay += sum.ay;
+        ra.az += sum.az;
+        ra.drho += sum.drho;
       }
     }
     return pairs;
   }
 
+  /// The four column sums of one row, each over two interleaved partial sums (terms t even and odd), joined
+  /// at the end: a fixed order for a given count, in two independent chains.
+  static Rate rowSums(std::uint32_t cnt, const Real* __restrict ax, const Real* __restrict ay,
+                      const Real* __restrict az, const Real* __restrict dr) {
+    Real x0 = 0, x1 = 0, y0 = 0, y1 = 0, z0 = 0, z1 = 0, d0 = 0, d1 = 0;
+    std::uint32_t t = 0;
+    for (; t + 1 < cnt; t += 2) {
+      x0 += ax[t];
+      x1 += ax[t + 1];
+      y0 += ay[t];
+      y1 += ay[t + 1];
+      z0 += az[t];
+      z1 += az[t + 1];
+      d0 += dr[t];
+      d1 += dr[t + 1];
+    }
+    if (t < cnt) {
+      x0 += ax[t];
+      y0 += ay[t];
+      z0 += az[t];
+      d0 += dr[t];
+    }
+    return Rate{x0 + x1, y0 + y1, z0 + z1, d0 + d1};
+  }
+
   static constexpr std::size_t kColumns = 15;
+  /// Slots per block of the reduction of the chunks' buffers [-].
+  static constexpr std::size_t kReduceBlock = 2048;
   /// At most this many chunks (buffers over all particles each) in the cell-list reference path [-].
   static constexpr std::size_t kReferenceChunks = 4;
 
@@ -671,6 +720,7 @@ class FluidSolver {
   std::vector<Rate> rates_;                 ///< the chunks' buffers, chunk k's at rateOffset_[k]
   std::vector<std::size_t> rateOffset_;
   std::vector<RowScratch> scratch_;         ///< pairLoopColumns: one per thread
+  std::vector<std::vector<Rate>> reduceScratch_;  ///< ratesVerlet's reduction: one block per thread
   std::vector<Vec> refAccel_;               ///< the reference path: per chunk, accelerations of all particles
   std::vector<Real> refDrho_;               ///< and their dρ/dt
   std::vector<Vec> vHalf_, vEst_;
