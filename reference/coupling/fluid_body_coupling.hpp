@@ -239,7 +239,7 @@ class FluidBodyCoupling {
   static constexpr std::size_t kBlock = 512;
   /// The body grids' cell width [× the support q_s h]; the skin of the free bodies' grid [× h] and of the
   /// grids of bodies that do not move or move rigidly (it only absorbs the rounding of their drift) [× h].
-  static constexpr double kCellOverCutoff = 0.5, kFreeSkinOverH = 0.5, kRigidSkinOverH = 1e-3;
+  static constexpr double kCellOverCutoff = 1.0 / 3.0, kFreeSkinOverH = 0.5, kRigidSkinOverH = 1e-3;
 
   /// `assemblyOf[i]`: the assembly of body i (consecutive integers from 0); `torque`: model.coupling_torque.
   FluidBodyCoupling(const kernels::WallFluid& fluid, const sph::Domain& domain, std::vector<std::uint32_t> assemblyOf,
@@ -276,6 +276,10 @@ class FluidBodyCoupling {
     if (groupedBodies_ != nb) makeGroups(bodies);
     for (Group& g : groups_)
       if (g.grid.stale(centre_, g.members, offset_)) g.grid.build(centre_, radius_, assemblyOf_, g.members, offset_);
+    // What the search and the law read of a body, in one record.
+    ref_.resize(nb);
+    for (std::size_t i = 0; i < nb; ++i)
+      ref_[i] = BodyRef{Vec3(centre_[i] + offset_[i]), offset_[i], radius_[i], shape_[i], bodies[i].body.omega()};
 
     const std::size_t n = state.size();
     const std::size_t blocks = (n + kBlock - 1) / kBlock;
@@ -405,9 +409,10 @@ class FluidBodyCoupling {
             break;
           }
           const std::uint32_t bi = e->body & BodyGrid::kBodyMask;
-          const Vec3 shift = g.grid.shift(e->body) + offset_[bi];  // xg − shift: the image next to the body
-          const Vec3 d = xg - (centre_[bi] + shift);
-          const double radius = radius_[bi];
+          const BodyRef& ref = ref_[bi];
+          const Vec3& image = g.grid.shift(e->body);
+          const Vec3 d = (xg - image) - ref.gridCentre;
+          const double radius = ref.radius;
           const double reach = radius + cutoff_;
           const double d2 = d.squaredNorm();
           if (d2 > reach * reach) continue;
@@ -415,8 +420,8 @@ class FluidBodyCoupling {
           // point inside is at most its bounding radius deep).
           const double limit = found.signedDistance + radius;
           if (seen && d2 >= limit * limit) continue;
-          const Vec3 xp = xg - shift;
-          const geometry::ConvexPolyhedron& shape = *shape_[bi];
+          const Vec3 xp = (xg - image) - ref.offset;  // the particle's image next to the body
+          const geometry::ConvexPolyhedron& shape = *ref.shape;
           double planes = -INFINITY;  // the largest face-plane distance: a lower bound of the surface distance
           for (const geometry::Face& f : shape.faces()) planes = std::max(planes, f.plane.signedDistance(xp));
           if (planes > cutoff_ || (seen && planes >= found.signedDistance)) continue;
@@ -458,7 +463,7 @@ class FluidBodyCoupling {
       }
     }
     const Vec3 lever = b.point - body.x;
-    const Vec3 vSurface = body.v + body.omega().cross(lever);
+    const Vec3 vSurface = body.v + ref_[b.body].omega.cross(lever);
     kernels::WallContact c;
     c.distance = std::max(b.signedDistance, minDistance_);
     c.normal = normal;
@@ -484,6 +489,14 @@ class FluidBodyCoupling {
   std::vector<Vec3> centre_, offset_;  ///< offset: BodyGrid::stale
   std::vector<double> radius_;
   std::vector<const geometry::ConvexPolyhedron*> shape_;
+  struct BodyRef {
+    Vec3 gridCentre;  ///< centre + offset: where the body's grid expects it [m]
+    Vec3 offset;      ///< BodyGrid::stale [m]
+    double radius;    ///< bounding radius [m]
+    const geometry::ConvexPolyhedron* shape;
+    Vec3 omega;       ///< world angular velocity [rad/s]
+  };
+  std::vector<BodyRef> ref_;
   std::vector<char> wetted_;  ///< per body: a contact in the last apply
   std::vector<Block> blocks_;
 };

@@ -192,8 +192,9 @@ class DemSolver {
   }
 
  private:
-  /// Place the bodies' shapes at their poses: every body that moves; a fixed one once (again only if its pose
-  /// was changed from outside, through bodies()).
+  /// Place the bodies' shapes at their poses: a free body from its local shape every step; a fixed one once
+  /// (again only if its pose was changed from outside, through bodies()); a prescribed one that only
+  /// translated by shifting its world shape, else from its local shape.
   void updateWorldShapes() {
     const std::ptrdiff_t count = std::ptrdiff_t(bodies_.size());
 #pragma omp parallel for schedule(dynamic, 16) if (count > 16)
@@ -201,10 +202,16 @@ class DemSolver {
       const std::size_t i = std::size_t(k);
       const DemBody& b = bodies_[i];
       const geometry::Pose pose = b.body.pose();
-      if (b.body.motion == Motion::Fixed && placed_[i] && pose.position == placedPose_[i].position &&
-          pose.orientation.coeffs() == placedPose_[i].orientation.coeffs())
-        continue;
-      world_[i].assignTransformed(b.local, pose);
+      const bool turned = !placed_[i] || pose.orientation.coeffs() != placedPose_[i].orientation.coeffs();
+      if (!turned && b.body.motion != Motion::Free) {
+        if (pose.position == placedPose_[i].position) continue;  // a fixed body: placed once
+        // A prescribed body that moved without turning (its known motion, a translation): shift the shape
+        // (no copy of its faces; the shift of every step rounds in the vertices, ~1e-16 of their coordinates).
+        world_[i].assignTransformed(world_[i],
+                                    geometry::Pose{Vec3(pose.position - placedPose_[i].position), geometry::Quat::Identity()});
+      } else {
+        world_[i].assignTransformed(b.local, pose);
+      }
       spheres_[i] = dem::BoundingSphere{b.body.x, b.radius(), b.body.motion == Motion::Free};
       placed_[i] = 1;
       placedPose_[i] = pose;

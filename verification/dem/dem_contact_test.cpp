@@ -13,6 +13,7 @@
 #include <map>
 #include <utility>
 #include <numbers>
+#include <sstream>
 #include <type_traits>
 
 #include "dem/dem_scenes.hpp"
@@ -218,6 +219,47 @@ TEST(HertzContact, RestitutionFallsWithDampingAndDependsOnDampingTimesSpeedOnly)
     EXPECT_LT(e1, previous) << "c v = " << cv;
     previous = e1;
   }
+}
+
+// The world shapes follow the poses (DemSolver places a fixed body once and shifts a prescribed one that only
+// translates, instead of placing it anew from its local shape): after 2000 steps a translating and a turning
+// prescribed grain, a fixed one and a free one have every vertex where local.transformed(pose) puts it, to
+// 1.4e-14 m (the shift of each step rounds each coordinate, below 1 cm, by at most a few ulp of 1.7e-18 m:
+// 2000 × 4 ulp; measured 3e-16 m for the sliding grain, 0 for the others).
+TEST(DemPlacement, EveryBodysWorldShapeFollowsItsPose) {
+  using Solver = dem::DemSolver<k::HalfspaceOverlap, k::GeneralizedHertz, k::NoFriction>;
+  const k::Material m{1e9, 0.25, 0.0, 0.0};
+  const g::ConvexPolyhedron grain = g::shapes::randomGrain({18, 7, 1e-3, 0.7});
+  std::vector<dem::DemBody> bodies;
+  bodies.push_back(makeBody("sliding", grain, 2500, g::Pose{Vec3(0, 0, 0), g::Quat::Identity()}, m,
+                            dem::Motion::Prescribed));
+  bodies[0].body.prescribedV = Vec3(0.3, -0.1, 0.05);
+  bodies.push_back(makeBody("turning", grain, 2500, g::Pose{Vec3(0.01, 0, 0), g::Quat::Identity()}, m,
+                            dem::Motion::Prescribed));
+  bodies[1].body.prescribedV = Vec3(0, 0.2, 0);
+  bodies[1].body.prescribedOmega = Vec3(30, 10, -20);
+  bodies.push_back(makeBody("fixed", grain, 2500, g::Pose{Vec3(0, 0.01, 0), g::Quat::Identity()}, m,
+                            dem::Motion::Fixed));
+  bodies.push_back(makeBody("free", grain, 2500, g::Pose{Vec3(0, 0, 0.01), g::Quat::Identity()}, m));
+  bodies[3].body.v = Vec3(0.1, 0.2, 0.3);
+  bodies[3].body.setOmega(Vec3(5, -4, 3));
+  Solver solver(bodies, dem::DemParams{});
+  for (int step = 0; step < 2000; ++step) solver.step(1e-5);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const dem::DemBody& b = solver.bodies()[i];
+    const g::ConvexPolyhedron expected = b.local.transformed(b.body.pose());
+    const auto& got = solver.worldShape(i).vertices();
+    ASSERT_EQ(got.size(), expected.vertices().size());
+    double worst = 0.0;
+    for (std::size_t v = 0; v < got.size(); ++v) worst = std::max(worst, (got[v] - expected.vertices()[v]).norm());
+    EXPECT_NEAR(worst, 0.0, 1.4e-14) << b.name;
+    std::ostringstream text;
+    text << worst;
+    RecordProperty("vertex_error_m_" + b.name, text.str());
+  }
+  // The sample moved: the sliding grain by 2000 × 1e-5 s × 0.32 m/s = 6.4 mm, the turning one by 0.75 rad.
+  EXPECT_GT((solver.bodies()[0].body.x - bodies[0].body.x).norm(), 6e-3);
+  EXPECT_GT(solver.bodies()[1].body.q.angularDistance(bodies[1].body.q), 0.5);
 }
 
 #endif  // !DEMSPH_DEM_SLOW

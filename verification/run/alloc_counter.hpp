@@ -2,7 +2,7 @@
 // replaces the global operator new and delete of the executable it is linked into, so that every allocation
 // through them (std containers, make_unique, ...) is counted. Eigen's aligned allocations of dynamic-size
 // matrices go through malloc and are not counted; demsph's state is std::vector of fixed-size vectors.
-// Single-threaded: the counters are plain globals.
+// The counters are atomic: allocations on the solver's OpenMP threads count too.
 #pragma once
 
 #include <cstddef>
@@ -15,8 +15,8 @@ struct HeapStats {
   std::size_t allocations = 0;  ///< calls to operator new since the last resetPeak [-]
 };
 
-/// The counters.
-const HeapStats& heapStats();
+/// The counters now.
+HeapStats heapStats();
 
 /// Start a measurement: peak = live, allocations = 0.
 void resetPeak();

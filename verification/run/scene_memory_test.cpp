@@ -12,6 +12,7 @@
 
 #include "run/alloc_counter.hpp"
 #include "run/scene_paths.hpp"
+#include "sph/parallel.hpp"
 #include "run_test_support.hpp"
 
 namespace demsph::verification {
@@ -24,8 +25,11 @@ struct Measured {
   HeapStats heap;
 };
 
+/// One thread: the loops' per-thread scratch and the order of allocations on different threads would make the
+/// peak depend on the thread count and the schedule.
 template <class F>
 Measured measure(F&& run) {
+  const sph::ScopedThreads serial(1);
   const fs::path dir = freshDir(std::to_string(heapStats().allocations));
   std::ostringstream log;
   const run::RunOptions options{dir, true, 1e9, &log};
