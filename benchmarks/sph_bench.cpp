@@ -17,11 +17,13 @@
 
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <string>
 
 #include "kernels/registry.hpp"
 #include "sph/fluid_solver.hpp"
+#include "sph/parallel.hpp"
 #include "sph_physics/sph_scenes.hpp"
 
 namespace demsph::benchmarks {
@@ -136,6 +138,55 @@ void sizesQuintic(benchmark::internal::Benchmark* b) {
   for (int sites : {14, 22, 32, 47}) b->Arg(sites);
   b->Unit(benchmark::kMillisecond);
 }
+
+/// CPU time of the process, all threads [s].
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+/// The scale of one run (issue 17): the cubic spline, double, Morris, on sites³ particles (10⁴ … 10⁶) and
+/// `threads` threads, 30 steps (two list rebuilds at this drift), timed on the wall. Counters
+/// ns/particle_step (wall; and cpu_ns/particle_step over the CPU time of all threads), peak_rss_bytes/particle
+/// (what the solver, its scene included, added to the process's peak resident set) and
+/// solver_bytes/particle.
+void BM_FluidScale(benchmark::State& state) {
+  const int sites = static_cast<int>(state.range(0));
+  const sph::ScopedThreads use(static_cast<int>(state.range(1)));
+  resetPeakRss();
+  const long rss0 = statusKiB("VmRSS");
+  auto solver = Solver<kernels::CubicSpline, kernels::MorrisViscosity, double>(
+      v::PaperFluid::params(kSpacing), {v::PaperFluid::eta}, v::periodicBox(sites, sites, sites, kSpacing),
+      scene<kernels::CubicSpline, double>(sites));
+  const double dt = kDtFactor * solver.limits().min();
+  const std::size_t n = solver.state().size();
+  const std::size_t builds0 = solver.listBuilds();
+  const double cpu0 = processCpuSeconds();
+  for (auto _ : state) {
+    solver.step(dt);
+    benchmark::DoNotOptimize(solver.state().a.data());
+  }
+  const double cpu = processCpuSeconds() - cpu0;
+  const double particleSteps = double(n) * double(state.iterations());
+  state.counters["particles"] = double(n);
+  state.counters["ns/particle_step"] =
+      benchmark::Counter(particleSteps * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["cpu_ns/particle_step"] = 1e9 * cpu / particleSteps;
+  state.counters["list_builds/step"] = double(solver.listBuilds() - builds0) / double(state.iterations());
+  state.counters["solver_bytes/particle"] = double(solver.memoryBytes()) / double(n);
+  const long hwm = statusKiB("VmHWM");
+  if (hwm >= 0 && rss0 >= 0)
+    state.counters["peak_rss_bytes/particle"] = 1024.0 * double(hwm - rss0) / double(n);
+}
+// 10⁴, 3·10⁴, 10⁵, 3·10⁵ and 10⁶ particles (the last ~250 MB and ~1 min): run them by name,
+// --benchmark_filter=BM_FluidScale (docs/benchmarks.md).
+BENCHMARK(BM_FluidScale)
+    ->ArgsProduct({{22, 32, 47, 68, 100}, {1, 2}})
+    ->ArgNames({"sites", "threads"})
+    ->Iterations(30)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // One line per member of the registries (kernels/registry.hpp: SmoothingKernels × Scalars).
 BENCHMARK_TEMPLATE(BM_FluidStep, kernels::CubicSpline, double)->Apply(sizes);

@@ -137,27 +137,27 @@ class FluidSolver {
   }
 
   /// One Velocity Verlet step; `external` as in computeRates, called once, with the positions at t + dt and
-  /// the estimated velocities v + dt a.
+  /// the estimated velocities v + dt a. While the rates are evaluated, state().v holds the half-step
+  /// velocities v + ½dt a (no array of its own: 24 bytes a particle in double).
   template <class External = NoExternal>
   void step(double dt, External&& external = {}) {
     const Real dtr = Real(dt), half = Real(0.5) * Real(dt);
     const std::size_t n = state_.size();
-    vHalf_.resize(n);
     vEst_.resize(n);
     prepareCarry();
     const std::ptrdiff_t count = std::ptrdiff_t(n);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
-      vHalf_[i] = state_.v[i] + half * state_.a[i];
       vEst_[i] = state_.v[i] + dtr * state_.a[i];
-      state_.x[i] += dtr * vHalf_[i];
+      state_.v[i] += half * state_.a[i];  // v½
+      state_.x[i] += dtr * state_.v[i];
       if (outsideBox(state_.x[i])) domain_.wrap<Real>(state_.x[i]);
       addDensity(std::size_t(i), half * state_.drho[i]);
     }
     computeRates(vEst_, external);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
-      state_.v[i] = vHalf_[i] + half * state_.a[i];
+      state_.v[i] += half * state_.a[i];
       addDensity(std::size_t(i), half * state_.drho[i]);
     }
   }
@@ -212,7 +212,7 @@ class FluidSolver {
       scratch += sizeof(Real) * r.columns.capacity() + sizeof(std::uint32_t) * r.slots.capacity();
     for (const std::vector<Rate>& r : reduceScratch_) scratch += sizeof(Rate) * r.capacity();
     return sizeof(Vec) *
-               (s.x.capacity() + s.v.capacity() + s.a.capacity() + vHalf_.capacity() + vEst_.capacity()) +
+               (s.x.capacity() + s.v.capacity() + s.a.capacity() + vEst_.capacity()) +
            sizeof(Vec) * (boundaryAccel_.capacity() + refAccel_.capacity()) +
            sizeof(Real) * (s.rho.capacity() + s.drho.capacity() + s.p.capacity() + rhoCarry_.capacity() +
                            refDrho_.capacity()) +
@@ -723,7 +723,7 @@ class FluidSolver {
   std::vector<std::vector<Rate>> reduceScratch_;  ///< ratesVerlet's reduction: one block per thread
   std::vector<Vec> refAccel_;               ///< the reference path: per chunk, accelerations of all particles
   std::vector<Real> refDrho_;               ///< and their dρ/dt
-  std::vector<Vec> vHalf_, vEst_;
+  std::vector<Vec> vEst_;  ///< step(): v + dt a, the velocities the rates see [m/s]
   std::vector<Real> rhoCarry_;  ///< float only: the compensation of the density sums (addDensity) [kg/m³]
   std::size_t pairs_ = 0;
   std::size_t firstBoundary_ = 0;  ///< set in the constructor

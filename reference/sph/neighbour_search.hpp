@@ -221,7 +221,6 @@ class VerletList {
   std::array<Vec, 27> shifts_{};
   std::vector<std::uint32_t> order_;
   std::vector<Vec> xRef_;  ///< positions at the build, by slot (wrapped into the box)
-  std::vector<Vec> scratch_;  ///< build(): the wrapped positions by particle
   std::vector<Chunk> chunks_;
   std::size_t maxRow_ = 0;
 };

@@ -218,7 +218,7 @@ void VerletList<Real>::build(const std::vector<Vec>& x, const Domain& domain, Re
   // wrap() may round lo + y up to hi: such a coordinate is moved one ulp below hi (image() and the
   // skin's margin absorb an ulp).
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(x.size());
-  scratch_.resize(x.size());
+  xRef_.resize(x.size());  // first by particle, then permuted into slot order
   const Vec lo = domain.lo.cast<Real>(), hi = domain.hi.cast<Real>();
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -229,14 +229,30 @@ void VerletList<Real>::build(const std::vector<Vec>& x, const Domain& domain, Re
       if (!(w[k] >= lo[k])) w[k] = lo[k];
       if (!(w[k] < hi[k])) w[k] = std::nextafter(hi[k], lo[k]);
     }
-    scratch_[i] = w;
+    xRef_[i] = w;
   }
-  cells_.build(scratch_, domain, cutoff_ + skin_, 2);  // throws for periodic axes shorter than 3 cutoff
+  cells_.build(xRef_, domain, cutoff_ + skin_, 2);  // throws for periodic axes shorter than 3 cutoff
   if (!cells_.insideBox()) throw std::logic_error("VerletList: wrapped positions outside the box");
   order_ = cells_.order();
-  xRef_.resize(x.size());
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t s2 = 0; s2 < n; ++s2) xRef_[s2] = scratch_[order_[s2]];
+  {
+    // xRef_[s] = (by particle)[order_[s]], in place, cycle by cycle (a bit per particle, no second array).
+    std::vector<bool> done(x.size(), false);
+    for (std::size_t first = 0; first < x.size(); ++first) {
+      if (done[first]) continue;
+      const Vec saved = xRef_[first];
+      std::size_t s2 = first;
+      while (true) {
+        done[s2] = true;
+        const std::size_t from = order_[s2];
+        if (from == first) {
+          xRef_[s2] = saved;
+          break;
+        }
+        xRef_[s2] = xRef_[from];
+        s2 = from;
+      }
+    }
+  }
 
   // Chunks of whole cells, cut where the slot count passes k · n / chunks.
   const std::size_t chunkCount = chunkCountFor(x.size());
