@@ -196,15 +196,21 @@ class DemSolver {
   /// (again only if its pose was changed from outside, through bodies()); a prescribed one that only
   /// translated by shifting its world shape, else from its local shape.
   void updateWorldShapes() {
-    const std::ptrdiff_t count = std::ptrdiff_t(bodies_.size());
+    moved_.clear();  // the bodies to place (a serial scan; the placing in parallel when there are many)
+    for (std::uint32_t i = 0; i < bodies_.size(); ++i) {
+      const geometry::Pose pose = bodies_[i].body.pose();
+      if (!placed_[i] || bodies_[i].body.motion == Motion::Free || pose.position != placedPose_[i].position ||
+          pose.orientation.coeffs() != placedPose_[i].orientation.coeffs())
+        moved_.push_back(i);
+    }
+    const std::ptrdiff_t count = std::ptrdiff_t(moved_.size());
 #pragma omp parallel for schedule(dynamic, 16) if (count > 16)
     for (std::ptrdiff_t k = 0; k < count; ++k) {
-      const std::size_t i = std::size_t(k);
+      const std::size_t i = moved_[std::size_t(k)];
       const DemBody& b = bodies_[i];
       const geometry::Pose pose = b.body.pose();
       const bool turned = !placed_[i] || pose.orientation.coeffs() != placedPose_[i].orientation.coeffs();
       if (!turned && b.body.motion != Motion::Free) {
-        if (pose.position == placedPose_[i].position) continue;  // a fixed body: placed once
         // A prescribed body that moved without turning (its known motion, a translation): shift the shape
         // (no copy of its faces; the shift of every step rounds in the vertices, ~1e-16 of their coordinates).
         world_[i].assignTransformed(world_[i],
@@ -262,6 +268,7 @@ class DemSolver {
   std::vector<Contact> contacts_;
   std::vector<Vec3> omega_;  ///< world angular velocities at the force evaluation [rad/s]
   std::vector<char> placed_;               ///< per body: its world shape placed at placedPose_
+  std::vector<std::uint32_t> moved_;       ///< updateWorldShapes: the bodies it places
   std::vector<geometry::Pose> placedPose_;
 };
 

@@ -153,8 +153,9 @@ class FluidSolver {
       state_.x[i] += dtr * state_.v[i];
       if (outsideBox(state_.x[i])) domain_.wrap<Real>(state_.x[i]);
       addDensity(std::size_t(i), half * state_.drho[i]);
+      state_.p[i] = Eos::pressure(params_.eos, state_.rho[i]);  // the rates' pressures, in the same pass
     }
-    computeRates(vEst_, external);
+    computeRates(vEst_, external, false);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
       state_.v[i] += half * state_.a[i];
@@ -236,12 +237,16 @@ class FluidSolver {
       if (rhoCarry_.size() != state_.size()) rhoCarry_.assign(state_.size(), Real(0));
   }
 
+  /// The rates from the positions, `vel` and the densities; the pressures from the densities first unless
+  /// the caller has just set them (`pressures` false: step()).
   template <class External>
-  void computeRates(const std::vector<Vec>& vel, External& external) {
+  void computeRates(const std::vector<Vec>& vel, External& external, bool pressures = true) {
     const std::size_t n = state_.size();
     const std::ptrdiff_t count = std::ptrdiff_t(n);
+    if (pressures) {
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < count; ++i) state_.p[i] = Eos::pressure(params_.eos, state_.rho[i]);
+      for (std::ptrdiff_t i = 0; i < count; ++i) state_.p[i] = Eos::pressure(params_.eos, state_.rho[i]);
+    }
     if (search_ == PairSearch::verletList)
       ratesVerlet(vel);
     else
