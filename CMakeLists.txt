@@ -34,6 +34,10 @@ endif()
 add_subdirectory(reference)
 add_subdirectory(kernels)
 
+# Every test runs on one OpenMP thread (its results do not depend on the count: the tests that check that set
+# their own), and a thread that waits sleeps instead of spinning: `ctest -j2` on two cores is not slowed by
+# threads spinning for a core another test holds.
+set(DEMSPH_TEST_ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 if(DEMSPH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -11,7 +11,7 @@ add_test(NAME bench_geometry_smoke
          COMMAND demsph_bench_geometry --benchmark_min_time=0.01
                  --benchmark_filter=BM_Overlap/overlapping|BM_Overlap/separated_edge_edge|BM_ClosestPoint/outside_gap_10pct)
 # A scene that could not be drawn reports "ERROR OCCURRED" but exits 0: make that (and a stale filter) fail.
-set_tests_properties(bench_geometry_smoke PROPERTIES LABELS bench TIMEOUT 120
+set_tests_properties(bench_geometry_smoke PROPERTIES LABELS bench ENVIRONMENT "${DEMSPH_TEST_ENVIRONMENT}" TIMEOUT 120
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")
 
 # The SPH fluid solver: FluidSolver::step over the smoothing-kernel registry, double and float, 10³ … 10⁵ particles
@@ -24,7 +24,7 @@ set_target_properties(demsph_bench_sph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 add_test(NAME bench_sph_smoke
          COMMAND demsph_bench_sph --benchmark_min_time=0.01
                  "--benchmark_filter=^BM_FluidStep(Reference)?<kernels::CubicSpline,.double>/10$|^BM_FluidStep<kernels::WendlandC2,.float>/10$")
-set_tests_properties(bench_sph_smoke PROPERTIES LABELS bench TIMEOUT 120
+set_tests_properties(bench_sph_smoke PROPERTIES LABELS bench ENVIRONMENT "${DEMSPH_TEST_ENVIRONMENT}" TIMEOUT 120
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")
 
 # The DEM: narrow phase per detector (pairs/s) and a bed of 10³ grains (body-steps/s, contacts/s); scenes from
@@ -36,7 +36,7 @@ set_target_properties(demsph_bench_dem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 # Smoke run (< 1 s): every detector once on both pair scenes and the small bed; no timing checked.
 add_test(NAME bench_dem_smoke
          COMMAND demsph_bench_dem --benchmark_min_time=0.01 "--benchmark_filter=BM_Detect|BM_DemBed<.*>/n:4$")
-set_tests_properties(bench_dem_smoke PROPERTIES LABELS bench TIMEOUT 120
+set_tests_properties(bench_dem_smoke PROPERTIES LABELS bench ENVIRONMENT "${DEMSPH_TEST_ENVIRONMENT}" TIMEOUT 120
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")
 
 # The accuracy-versus-cost grids of data/studies/ (one benchmark per run, counters rel_error, particle_steps/s,
@@ -49,7 +49,7 @@ add_test(NAME bench_study_smoke
          COMMAND demsph_bench_study
                  "--benchmark_filter=^BM_Study/shear_wave/kernel=cubic_spline,h_ratio=1.2,spacing=1um,scalar=double/"
                  ${PROJECT_SOURCE_DIR}/data/studies/shear_wave.json)
-set_tests_properties(bench_study_smoke PROPERTIES LABELS bench TIMEOUT 300
+set_tests_properties(bench_study_smoke PROPERTIES LABELS bench ENVIRONMENT "${DEMSPH_TEST_ENVIRONMENT}" TIMEOUT 300
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")
 
 # "Model only what a scene requires": a fluid-only and a DEM-only scene through their own path and through the
@@ -61,5 +61,5 @@ target_include_directories(demsph_bench_scene PRIVATE ${PROJECT_SOURCE_DIR}/veri
 target_compile_definitions(demsph_bench_scene PRIVATE DEMSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(demsph_bench_scene PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_test(NAME bench_scene_smoke COMMAND demsph_bench_scene --benchmark_min_time=0.001)
-set_tests_properties(bench_scene_smoke PROPERTIES LABELS bench TIMEOUT 300
+set_tests_properties(bench_scene_smoke PROPERTIES LABELS bench ENVIRONMENT "${DEMSPH_TEST_ENVIRONMENT}" TIMEOUT 300
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")

@@ -35,7 +35,7 @@ function(demsph_add_test name)
     set(long_rule "  if(t MATCHES \"${ARG_LONG}\")\n    set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels};long\")\n  endif()\n")
   endif()
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake
-       "foreach(t IN LISTS ${name}_tests)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels}\")\n${long_rule}endforeach()\n")
+       "foreach(t IN LISTS ${name}_tests)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels}\" ENVIRONMENT \"${DEMSPH_TEST_ENVIRONMENT}\")\n${long_rule}endforeach()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
 endfunction()
 

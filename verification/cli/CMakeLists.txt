@@ -14,7 +14,7 @@ function(demsph_add_cli_test name)
            COMMAND ${CMAKE_COMMAND} -DDEMSPH=$<TARGET_FILE:demsph> "-DARGS=${args}" -DEXIT_CODE=${ARG_EXIT_CODE}
                    "-DSTDOUT_REGEX=${ARG_STDOUT_REGEX}" "-DSTDERR_REGEX=${ARG_STDERR_REGEX}"
                    -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run_cli.cmake)
-  set_tests_properties(${name} PROPERTIES LABELS default TIMEOUT 30)
+  set_tests_properties(${name} PROPERTIES LABELS default TIMEOUT 30 ENVIRONMENT "${DEMSPH_TEST_ENVIRONMENT}")
 endfunction()
 
 set(cases ${PROJECT_SOURCE_DIR}/data/cases)

@@ -35,7 +35,7 @@ function(demsph_add_run_cli_test name)
                    "-DSTDERR_NOT_REGEX=${ARG_STDERR_NOT_REGEX}" -DOUT_DIR=${out} "-DFILES=${files}"
                    "-DSUMMARY=${summary}" -DNO_NONFINITE=${ARG_NO_NONFINITE}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_check.cmake)
-  set_tests_properties(${name} PROPERTIES LABELS default TIMEOUT 300)
+  set_tests_properties(${name} PROPERTIES LABELS default TIMEOUT 300 ENVIRONMENT "${DEMSPH_TEST_ENVIRONMENT}")
 endfunction()
 
 set(sph ${PROJECT_SOURCE_DIR}/data/cases/sph)
@@ -85,12 +85,13 @@ demsph_add_run_cli_test(cli_run_bad_option ARGS run ${sph}/shear_wave.json --out
   STDERR_REGEX "run: unknown option '--fast'")
 demsph_add_run_cli_test(cli_run_help ARGS --help EXIT_CODE 0 STDOUT_REGEX "run CASE\\.json --out DIR \\[--quiet\\]")
 # --threads: the count in summary.json (the results do not depend on it: verification/run/thread_determinism_test);
-# without it, OMP_NUM_THREADS sets it; a count that is not a whole number >= 1 is a usage error.
+# without it, OMP_NUM_THREADS sets it (3 here: neither the tests' 1 nor this machine's core count); a count that
+# is not a whole number >= 1 is a usage error.
 demsph_add_run_cli_test(cli_run_threads ARGS run ${sph}/periodic_momentum.json --out @OUT@ --quiet --threads 2
   EXIT_CODE 0 STDERR_NOT_REGEX "." SUMMARY "status=ok" "threads=2")
 demsph_add_run_cli_test(cli_run_threads_from_environment ARGS run ${sph}/periodic_momentum.json --out @OUT@ --quiet
-  EXIT_CODE 0 STDERR_NOT_REGEX "." SUMMARY "status=ok" "threads=1")
-set_tests_properties(cli_run_threads_from_environment PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+  EXIT_CODE 0 STDERR_NOT_REGEX "." SUMMARY "status=ok" "threads=3")
+set_tests_properties(cli_run_threads_from_environment PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=3;OMP_WAIT_POLICY=passive")
 demsph_add_run_cli_test(cli_run_bad_threads ARGS run ${sph}/shear_wave.json --out @OUT@ --threads 0 EXIT_CODE 2
   STDERR_REGEX "run: --threads expects a whole number >= 1, found '0'")
 

@@ -8,8 +8,8 @@
 //   fluid only   the shipped shear wave (3600 particles: 8 chunks of the pair loop), 20 steps;
 //   coupled      the paper's free icosahedron between a fixed and a moving plate (7888 particles, 801
 //                bodies: three body grids, the DEM's broad phase for the free grain), 6 steps;
-//   DEM only     the shipped grain bed (18 grains on a tiled floor) until the grains rest on it (24 contacts
-//                evaluated in parallel).
+//   DEM only     the shipped grain bed (18 grains on a tiled floor) until the grains land on it (24
+//                contacts evaluated in parallel), 6600 steps.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -64,15 +64,20 @@ Outcome runOn(int threads, const json& doc, const std::string& file, const std::
   return o;
 }
 
-void expectSameOnOneAndTwoThreads(const json& doc, const std::string& file, const std::string& lastVtp) {
+/// The outcome on one thread, after checking that it equals the outcome on two.
+Outcome expectSameOnOneAndTwoThreads(const json& doc, const std::string& file, const std::string& lastVtp) {
   const Outcome one = runOn(1, doc, file, "_1"), two = runOn(2, doc, file, "_2");
   EXPECT_EQ(one.threads, 1u);
   EXPECT_EQ(two.threads, 2u);
-  ASSERT_TRUE(one.hashes.count(lastVtp)) << lastVtp << " not written";
-  ASSERT_TRUE(one.hashes.count("series.csv"));
+  if (!one.hashes.count(lastVtp)) {
+    ADD_FAILURE() << lastVtp << " not written";
+    return one;
+  }
+  EXPECT_TRUE(one.hashes.count("series.csv"));
   EXPECT_EQ(one.hashes, two.hashes);
   EXPECT_EQ(one.summary, two.summary);
   ::testing::Test::RecordProperty("final_state_hash", std::to_string(one.hashes.at(lastVtp)));
+  return one;
 }
 
 json shipped(const std::string& relative) { return cases::loadJsonFile(sourcePath(relative)); }
@@ -93,11 +98,10 @@ TEST(Threads, ACoupledRunIsTheSameOnOneAndTwoThreads) {
 
 TEST(Threads, ADemRunIsTheSameOnOneAndTwoThreads) {
   json doc = shipped("data/cases/dem/grain_bed.json");
-  doc["time"] = {{"end", 0.02}};
-  doc["output"] = {{"interval", 0.01}, {"vtk", true}};
-  const Outcome one = runOn(1, doc, "grain_bed.json", "_probe");
-  ASSERT_GE(one.summary["contacts_max"].get<int>(), 10);  // the grains do reach the floor and one another
-  expectSameOnOneAndTwoThreads(doc, "grain_bed.json", "bodies_000002.vtp");
+  doc["time"] = {{"end", 0.015}};
+  doc["output"] = {{"interval", 0.0075}, {"vtk", true}};
+  const Outcome one = expectSameOnOneAndTwoThreads(doc, "grain_bed.json", "bodies_000002.vtp");
+  EXPECT_GE(one.summary["contacts_max"].get<int>(), 10);  // the grains do reach the floor and one another
 }
 
 }  // namespace
