@@ -1,4 +1,4 @@
-// The README's set-up commands, .ci/run and .ci/sanitize stay in step: CI must run exactly what a user is told to run.
+// The README's set-up commands and .ci/run stay in step: CI must run exactly what a user is told to run.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -25,34 +25,35 @@ std::string commandAfter(const std::vector<std::string>& readme, const std::stri
   return {};
 }
 
-bool containsLine(const std::vector<std::string>& lines, const std::string& wanted) {
-  for (const std::string& l : lines)
-    if (l == wanted) return true;
-  return false;
+/// The index of the line of `lines` equal to `wanted`, or lines.size() if there is none.
+std::size_t lineIndex(const std::vector<std::string>& lines, const std::string& wanted) {
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (lines[i] == wanted) return i;
+  return lines.size();
 }
 
 const std::string kSource = DEMSPH_SOURCE_DIR;
 
 }  // namespace
 
-TEST(ReadmeCommands, CiRunsCommandTwo) {
+// .ci/run runs command 2 (the Release build and the whole suite) and, after it, the sanitizer command, each
+// verbatim on a line of its own.
+TEST(ReadmeCommands, CiRunsCommandTwoThenTheSanitizerCommand) {
   const auto readme = readLines(kSource + "/README.md");
   const auto ci = readLines(kSource + "/.ci/run");
   const std::string command2 = commandAfter(readme, "<!-- command-2 -->");
+  const std::string sanitize = commandAfter(readme, "<!-- command-sanitize -->");
   ASSERT_FALSE(command2.empty()) << "README.md has no code block after <!-- command-2 -->";
+  ASSERT_FALSE(sanitize.empty()) << "README.md has no code block after <!-- command-sanitize -->";
   EXPECT_NE(command2.find("ctest"), std::string::npos) << "command 2 must run the suite through ctest";
-  EXPECT_TRUE(containsLine(ci, command2)) << ".ci/run does not contain README command 2 verbatim:\n" << command2;
-}
-
-TEST(ReadmeCommands, SanitizeRunsTheSanitizerCommand) {
-  const auto readme = readLines(kSource + "/README.md");
-  const auto script = readLines(kSource + "/.ci/sanitize");
-  const std::string command = commandAfter(readme, "<!-- command-sanitize -->");
-  ASSERT_FALSE(command.empty()) << "README.md has no code block after <!-- command-sanitize -->";
-  EXPECT_NE(command.find("-DDEMSPH_SANITIZE=ON"), std::string::npos)
+  EXPECT_NE(sanitize.find("-DDEMSPH_SANITIZE=ON"), std::string::npos)
       << "the sanitizer command must enable DEMSPH_SANITIZE";
-  EXPECT_TRUE(containsLine(script, command))
-      << ".ci/sanitize does not contain the README's sanitizer command verbatim:\n" << command;
+  EXPECT_NE(sanitize.find("ctest"), std::string::npos) << "the sanitizer command must run the suite through ctest";
+  const std::size_t at2 = lineIndex(ci, command2), atSanitize = lineIndex(ci, sanitize);
+  EXPECT_LT(at2, ci.size()) << ".ci/run does not contain README command 2 verbatim:\n" << command2;
+  EXPECT_LT(atSanitize, ci.size()) << ".ci/run does not contain the README's sanitizer command verbatim:\n"
+                                   << sanitize;
+  EXPECT_LT(at2, atSanitize) << ".ci/run must run command 2 first, then the sanitizer command";
 }
 
 TEST(ReadmeCommands, CommandOneInstallsBuildsAndRunsTheHeadline) {
