@@ -65,6 +65,9 @@ TEST(ReadmeCommands, CommandOneInstallsBuildsAndRunsTheHeadline) {
   for (const char* pkg : {"g++", "cmake", "libeigen3-dev", "libboost-dev", "nlohmann-json3-dev", "libgtest-dev",
                           "libbenchmark-dev", "liggghts"})
     EXPECT_NE(command1.find(std::string(" ") + pkg), std::string::npos) << "command 1 does not install " << pkg;
-  // The headline: the paper's Couette flow, whose plate force the run prints beside η A V / s.
+  // It builds the CLI only (the tests are command 2's), then runs the headline: the paper's Couette flow, whose
+  // plate force the run prints beside η A V / s.
+  EXPECT_NE(command1.find("cmake --build build -j2 --target demsph && "), std::string::npos)
+      << "command 1 must build only the demsph target";
   EXPECT_NE(command1.find("demsph run data/cases/paper/couette_s10_l1.json --out "), std::string::npos);
 }
