@@ -2,11 +2,18 @@
 # geometry, brute-force oracle, Monte Carlo with a stated bound).
 include(GoogleTest)
 
-# demsph_add_test(NAME SOURCES... [LABELS l1 l2]): one GTest executable, its tests discovered by ctest.
+# demsph_add_test(NAME SOURCES... [LABELS l1 l2] [LONG regex] [PAPER regex]): one GTest executable, its tests
+# discovered by ctest, each labelled by its name:
+#  - a test of a suite whose name ends in "Slow" (ShearWaveSlow.X, or ShearWaveSlow/<type> for a typed suite)
+#    is the longer variant of a default test (verification/slow_mode.hpp): label `slow` instead of LABELS;
+#  - PAPER: the tests whose names match it run one of the paper's validation cases in full: label `paper`
+#    instead of LABELS;
+#  - LONG: the tests whose names match it get the label `long` too (a physics run of more than ~10 s in
+#    Release: the sanitizer run leaves them out, README);
+#  - the others get LABELS (default: `default`).
+# So a source is compiled once, whatever labels its tests have.
 function(demsph_add_test name)
-  # LONG: a regular expression; the executable's tests whose names match it get the label `long` too (a
-  # physics run of more than ~10 s in Release: the sanitizer run leaves them out, README).
-  cmake_parse_arguments(ARG "" "LONG" "SOURCES;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LONG;PAPER" "SOURCES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE demsph_geometry demsph_kernels demsph_warnings GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/verification)
@@ -15,27 +22,19 @@ function(demsph_add_test name)
   if(NOT labels)
     set(labels default)
   endif()
-  # gtest_discover_tests(PROPERTIES LABELS a b) would keep only the first label: set them on the discovered
-  # list in an include file of our own, read after the discovery file.
-  # Without DEMSPH_BUILD_SLOW_TESTS a `slow` executable is declared (so that callers may still set its
-  # properties) but neither built by default nor registered with ctest.
-  if("slow" IN_LIST labels AND NOT DEMSPH_BUILD_SLOW_TESTS)
-    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL TRUE)
-    return()
+  gtest_discover_tests(${name} TEST_LIST ${name}_tests DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests(PROPERTIES LABELS a b) would keep only the first label, and labels by name need the
+  # discovered names: set them in an include file of our own, read after the discovery file.
+  set(rules "  set(l \"${labels}\")\n  if(t MATCHES \"^[A-Za-z0-9_]*Slow[./]\")\n    set(l slow)\n")
+  if(ARG_PAPER)
+    string(APPEND rules "  elseif(t MATCHES \"${ARG_PAPER}\")\n    set(l paper)\n")
   endif()
-  # A `slow` twin of a default executable has the same gtest names: suffix them, or the labels (set by test
-  # name below) of one would land on the other and `ctest -LE slow` would skip the default copies too.
-  set(suffix "")
-  if("slow" IN_LIST labels)
-    set(suffix ".slow")
-  endif()
-  gtest_discover_tests(${name} TEST_LIST ${name}_tests TEST_SUFFIX "${suffix}" DISCOVERY_TIMEOUT 60)
-  set(long_rule "")
+  string(APPEND rules "  endif()\n")
   if(ARG_LONG)
-    set(long_rule "  if(t MATCHES \"${ARG_LONG}\")\n    set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels};long\")\n  endif()\n")
+    string(APPEND rules "  if(t MATCHES \"${ARG_LONG}\")\n    list(APPEND l long)\n  endif()\n")
   endif()
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake
-       "foreach(t IN LISTS ${name}_tests)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels}\")\n${long_rule}endforeach()\n")
+       "foreach(t IN LISTS ${name}_tests)\n${rules}  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"\${l}\")\nendforeach()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
 endfunction()
 

@@ -1,16 +1,13 @@
 # SPH–polyhedron coupling (kernels/coupling, reference/coupling): the wall laws against closed forms and
 # quadrature, the coupling loop against brute force; the Couette and grain cases of the paper (couette_test:
-# a short default variant; the full cases of data/cases/paper under the label `paper`; buoyancy_test: the
-# buoyancy column).
+# a short default variant, and the full cases of data/cases/paper in the suites *Paper, label `paper`;
+# buoyancy_test: the buoyancy column, and its convergence in l under `paper`).
 demsph_add_test(coupling_wall_test SOURCES wall_coupling_test.cpp)
 target_include_directories(coupling_wall_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(coupling_wall_test PRIVATE demsph_dem)
 # The paper-variant short run repeats the wall_integral one's code path (label `long`: not under the sanitizers).
-demsph_add_test(coupling_couette_test SOURCES couette_test.cpp LONG "ThePapersCouplingIsBiasedHigh")
+demsph_add_test(coupling_couette_test SOURCES couette_test.cpp LONG "ThePapersCouplingIsBiasedHigh" PAPER "Paper[.]")
 target_link_libraries(coupling_couette_test PRIVATE demsph_run)
-demsph_add_test(coupling_couette_paper_test SOURCES couette_test.cpp LABELS paper)
-target_link_libraries(coupling_couette_paper_test PRIVATE demsph_run)
-target_compile_definitions(coupling_couette_paper_test PRIVATE DEMSPH_PAPER=1)
 demsph_add_test(coupling_grain_test SOURCES grain_test.cpp)
 target_link_libraries(coupling_grain_test PRIVATE demsph_run)
 # A grain spinning in fluid at rest: the symmetric-stress torque term (exact) and Stokes' torque (the shipped
@@ -18,8 +15,5 @@ target_link_libraries(coupling_grain_test PRIVATE demsph_run)
 demsph_add_test(coupling_rotating_grain_test SOURCES rotating_grain_test.cpp LONG "ItsTorqueIsStokesTorque")
 target_link_libraries(coupling_rotating_grain_test PRIVATE demsph_run)
 # The buoyancy column: 13 s in a Release build (label `long`: left out of the sanitizer run, see README).
-demsph_add_test(coupling_buoyancy_test SOURCES buoyancy_test.cpp LABELS default long)
+demsph_add_test(coupling_buoyancy_test SOURCES buoyancy_test.cpp LABELS default long PAPER "^BuoyancyPaper[.]")
 target_link_libraries(coupling_buoyancy_test PRIVATE demsph_run)
-demsph_add_test(coupling_buoyancy_paper_test SOURCES buoyancy_test.cpp LABELS paper)
-target_link_libraries(coupling_buoyancy_paper_test PRIVATE demsph_run)
-target_compile_definitions(coupling_buoyancy_paper_test PRIVATE DEMSPH_PAPER=1)

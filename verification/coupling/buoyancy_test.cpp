@@ -6,7 +6,7 @@
 //   - Buoyancy: ρ g V = 7.23e-8 N. The virtual-particle coupling misses it at the shipped resolution and
 //     converges with l (docs/validation.md, "Buoyancy"): 0.678 ρ g V at a/l = 4, 0.84 at 6, 0.904 at 8 (observed
 //     order 1.75; Richardson-extrapolated 1.00). The default test runs the shipped case (a/l = 4); the `paper`
-//     twin (DEMSPH_PAPER) runs a/l = 6 beside it and checks that the deficit shrinks at that order.
+//     test (BuoyancyPaper) runs a/l = 6 beside it and checks that the deficit shrinks at that order.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -76,7 +76,6 @@ void expectWeightCarried(const Forces& f) {
       << "floor " << f.floor << " N, lid " << f.lid << " N, cube " << f.cube << " N, weight " << weight << " N";
 }
 
-#ifndef DEMSPH_PAPER
 // The shipped case (a/l = 4, 8 µs). The buoyancy target (3 %) is missed here at 0.678 ρ g V; the bounds check
 // the pressure's transmission through the coupling: below the target's +3 % (the coupling adds no force of its
 // own) and above 0.6 (a third of the measured deficit again: a lost face, a reversed or missing repulsion,
@@ -88,11 +87,10 @@ TEST(Buoyancy, TheColumnCarriesItsWeightAndPushesTheCubeUp) {
   EXPECT_LT(f.cube / kBuoyancy, 1.03);
   std::cout << "buoyancy at a/l = 4: " << f.cube / kBuoyancy << " rho g V\n";
 }
-#else
 // a/l = 4 and 6: the deficit 1 − F/(ρ g V) shrinks by (4/6)^p with the observed order p = 1.75 of the
 // three-resolution study (ratio 0.49); accepted for p in [1, 3], ratio 0.30 … 0.67 — slower than first order
 // or faster than third would mean the l = 2/3 µm case measures something else. Each level carries its weight.
-TEST(Buoyancy, TheDeficitShrinksWithTheSpacing) {
+TEST(BuoyancyPaper, TheDeficitShrinksWithTheSpacing) {
   const Forces coarse = runColumn(10);
   const Forces fine = runColumn(15);
   expectWeightCarried(coarse);
@@ -104,7 +102,6 @@ TEST(Buoyancy, TheDeficitShrinksWithTheSpacing) {
   EXPECT_GT(d1 / d0, std::pow(4.0 / 6.0, 3.0));
   EXPECT_LT(d1 / d0, 4.0 / 6.0);
 }
-#endif
 
 }  // namespace
 }  // namespace demsph::verification

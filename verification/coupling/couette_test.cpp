@@ -4,8 +4,9 @@
 //
 // Default set: couette_s5_l1 shortened (a 9 × 9 µm periodic cross-section instead of 20 × 10, 0.5 µs instead
 // of 5 µs, so 3 × t99 = 0.168 µs; 405 particles, 142 steps: about 25 s under AddressSanitizer) for both wall
-// couplings. With DEMSPH_PAPER (label `paper`): the five cases in full, for both wall couplings; and the
-// Poiseuille flow between the same plates (poiseuille_s10_l1.json), the paper's model of docs/cross-check.md.
+// couplings. The suites CouettePaper and PoiseuillePaper (label `paper`): the five cases in full, for both wall
+// couplings; and the Poiseuille flow between the same plates (poiseuille_s10_l1.json), the paper's model of
+// docs/cross-check.md.
 //
 // Targets (the coupling issue): the paper's coupling ("virtual_particle") within +0 … +12 % of η A V / s for
 // s >= 2 µm (the paper measured +5 … +10 %); ours ("wall_integral") within 2 % for s/l >= 5 and a velocity
@@ -96,8 +97,6 @@ void report(const std::string& name, const std::string& wall, const CouetteResul
             << " F_inf, inside solids = " << r.inside << "\n";
 }
 
-#ifndef DEMSPH_PAPER
-
 TEST(CouetteShort, WallIntegralGivesTheAnalyticForceProfileAndStartUp) {
   const CouetteResult r = runCouette("couette_s5_l1", "wall_integral", true);
   report("couette_s5_l1 (short)", "wall_integral", r);
@@ -126,8 +125,6 @@ TEST(CouetteShort, ThePapersCouplingIsBiasedHighWithSlip) {
   EXPECT_LT(r.firstLayer, 0.17);
   EXPECT_EQ(r.inside, 0u);
 }
-
-#else
 
 class CouettePaper : public ::testing::TestWithParam<std::string> {};
 
@@ -208,7 +205,6 @@ INSTANTIATE_TEST_SUITE_P(PaperCases, CouettePaper,
                          ::testing::Values("couette_s1_l1", "couette_s2_l1", "couette_s5_l1", "couette_s10_l1",
                                            "couette_s10_l2"));
 
-#endif
 
 }  // namespace
 }  // namespace demsph::verification

@@ -1,33 +1,29 @@
 # DEM verification (reference/dem): statements of rigid-body physics against independent values — closed-form
 # mass properties, conservation laws of the torque-free rotor, the Jacobi-elliptic solution of Euler's
-# equations, the symmetric top's regular precession. Each file gives a default executable (seconds in Release;
-# small enough for a Debug + ASan build) and a *_slow one (label `slow`, DEMSPH_DEM_SLOW=1) with longer runs.
+# equations, the symmetric top's regular precession. Each executable runs in seconds in Release (small enough
+# for a Debug + ASan build); rigid_body_test, dem_contact_test and pile_test also hold longer runs in suites
+# named *Slow (label `slow`, verification/slow_mode.hpp).
 function(demsph_dem_test name source)
   cmake_parse_arguments(ARG "" "LONG" "" ${ARGN})
   demsph_add_test(${name} SOURCES ${source} LONG "${ARG_LONG}")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/reference)
-  demsph_add_test(${name}_slow SOURCES ${source} LABELS slow)
-  target_include_directories(${name}_slow PRIVATE ${PROJECT_SOURCE_DIR}/reference)
-  target_compile_definitions(${name}_slow PRIVATE DEMSPH_DEM_SLOW=1)
 endfunction()
 
 demsph_dem_test(dem_rigid_body_test rigid_body_test.cpp)
 
 # Contact variants and the contact loop (kernels/contact, kernels/detectors, reference/dem/dem_solver.hpp).
-# contact_law_test and broad_phase_test have no slow variant; dem_contact_test's slow twin runs only the Hertz
-# refinement over more orientations (the other tests would repeat the default ones).
+# dem_contact_test's slow suite runs only the Hertz refinement, finer and over more orientations (the other
+# tests would repeat the default ones).
 demsph_add_test(dem_contact_law_test SOURCES contact_law_test.cpp)
 target_include_directories(dem_contact_law_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(dem_contact_law_test PRIVATE demsph_dem)
 demsph_dem_test(dem_contact_test dem_contact_test.cpp)
 target_link_libraries(dem_contact_test PRIVATE demsph_dem)
-target_link_libraries(dem_contact_test_slow PRIVATE demsph_dem)
 demsph_add_test(dem_broad_phase_test SOURCES broad_phase_test.cpp)
 target_include_directories(dem_broad_phase_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(dem_broad_phase_test PRIVATE demsph_dem)
 demsph_dem_test(dem_pile_test pile_test.cpp LONG "^DemPile[.]")
 target_link_libraries(dem_pile_test PRIVATE demsph_dem)
-target_link_libraries(dem_pile_test_slow PRIVATE demsph_dem)
 demsph_add_test(dem_incline_test SOURCES incline_test.cpp)
 target_include_directories(dem_incline_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(dem_incline_test PRIVATE demsph_dem)

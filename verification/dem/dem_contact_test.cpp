@@ -18,15 +18,10 @@
 #include "dem/dem_scenes.hpp"
 #include "geometry/geometry_oracles.hpp"
 #include "kernels/registry.hpp"
+#include "slow_mode.hpp"
 
-#ifndef DEMSPH_DEM_SLOW
-#define DEMSPH_DEM_SLOW 0
-#endif
-#if DEMSPH_DEM_SLOW
-#define HERTZ_SUITE HertzContactSlow
-#else
-#define HERTZ_SUITE HertzContact
-#endif
+// HertzContactSlow (label `slow`, verification/slow_mode.hpp): the two refinement tests one level finer and
+// over more orientations.
 
 namespace demsph::verification {
 namespace {
@@ -36,7 +31,6 @@ namespace k = demsph::kernels;
 using g::Vec3;
 constexpr double kPi = std::numbers::pi;
 
-#if !DEMSPH_DEM_SLOW  // the slow twin runs only the Hertz tests, finer
 template <class Detector>
 class ContactBalance : public ::testing::Test {};
 using Detectors = ::testing::Types<k::HalfspaceOverlap, k::BoundingSphere, k::SinglePlane>;
@@ -77,7 +71,6 @@ TYPED_TEST(ContactBalance, NewtonsThirdLawAndAngularMomentumBalanceHoldForRandom
   EXPECT_LE(touching, 0.7 * pairs);
 }
 
-#endif  // !DEMSPH_DEM_SLOW
 
 /// The geodesic ball of inradius R and 20·4^level faces, built once per (R, level): construction is O(faces²),
 /// ~1 s for 5120 faces, more than the contacts it is used for.
@@ -102,7 +95,7 @@ double pressedSphereForce(const g::ConvexPolyhedron& ball, double R, double d, c
   return solver.contacts().empty() ? 0.0 : solver.contacts()[0].normalForce;
 }
 
-TEST(HERTZ_SUITE, RefinedPolyhedralSphereApproachesHertzForceIndentation) {
+DEMSPH_TEST_AND_SLOW(HertzContact, RefinedPolyhedralSphereApproachesHertzForceIndentation) {
   // Mean |F/F_ref − 1| over random orientations at d/R = 0.05 and 0.1, F_ref = (4/3) E* sqrt(R) d^1.5
   // sqrt(1 − d/(3R)) (the law on an exact sphere; plain Hertz is reported too). The faceted ball's lowest
   // vertex or face differs from the sphere by the facets' sagitta s ∝ 4^−level, which enters as ~s/d: each
@@ -111,7 +104,7 @@ TEST(HERTZ_SUITE, RefinedPolyhedralSphereApproachesHertzForceIndentation) {
   // (1280 faces, default) or 1.5 % (5120 faces, slow: the 5120-face ball takes ~1 s to build in Release).
   const k::Material m{1e9, 0.3, 0.0, 0.0};
   const double Estar = k::contactModulus(m, m), R = 1e-3;
-  const int levels = DEMSPH_DEM_SLOW ? 5 : 4, orientations = DEMSPH_DEM_SLOW ? 24 : 6;
+  const int levels = slowRun() ? 5 : 4, orientations = slowRun() ? 24 : 6;
   std::vector<double> errLaw;
   for (int level = 0; level < levels; ++level) {
     Rng rng(99);
@@ -134,7 +127,7 @@ TEST(HERTZ_SUITE, RefinedPolyhedralSphereApproachesHertzForceIndentation) {
               << "exact-sphere law " << 100 * errLaw.back() << " %, vs Hertz " << 100 * sumHertz / n << " %\n";
   }
   for (int level = 3; level < levels; ++level) EXPECT_LT(errLaw[level], 0.5 * errLaw[level - 1]) << "level " << level;
-  EXPECT_LT(errLaw[levels - 1], DEMSPH_DEM_SLOW ? 0.015 : 0.025);
+  EXPECT_LT(errLaw[levels - 1], slowRun() ? 0.015 : 0.025);
 }
 
 struct Impact {
@@ -174,7 +167,7 @@ Impact dropBall(int level, double R, double v, const k::Material& m, double step
   return out;
 }
 
-TEST(HERTZ_SUITE, UndampedImpactHasHertzDurationPeakForceAndRebound) {
+DEMSPH_TEST_AND_SLOW(HertzContact, UndampedImpactHasHertzDurationPeakForceAndRebound) {
   // Hertz for a sphere of radius R, mass m at speed v on a rigid-free half-space pair of modulus E*:
   // d_max = (15 m v² / (16 E* sqrt R))^(2/5), F_max = (4/3) E* sqrt(R) d_max^1.5, t_c = 2.868 (m²/(R E*² v))^(1/5).
   // E = 1e7 Pa gives d_max/R ≈ 7 %, deep against the facets' sagitta (0.4 % of R at 1280 faces, 0.1 % at 5120).
@@ -182,7 +175,7 @@ TEST(HERTZ_SUITE, UndampedImpactHasHertzDurationPeakForceAndRebound) {
   // the law is off Hertz by sqrt(1 − d/3R) ≈ 1 − d/(6R) (−1.2 % at d_max), and the contact time is counted in
   // whole steps of t_c/50 (2 %): 4 % on t_c and F_max. Without damping the rebound speed equals the impact
   // speed to the energy error of Verlet at 50 steps per contact (measured 1e-5): 1e-3.
-  const int level = DEMSPH_DEM_SLOW ? 4 : 3;
+  const int level = slowRun() ? 4 : 3;
   const k::Material m{1e7, 0.3, 0.0, 0.0};
   const double R = 1e-3, v = 1.0, Estar = k::contactModulus(m, m);
   const Impact im = dropBall(level, R, v, m);
@@ -200,7 +193,6 @@ TEST(HERTZ_SUITE, UndampedImpactHasHertzDurationPeakForceAndRebound) {
   EXPECT_NEAR(im.vOutNorm, v, 1e-3 * v);
 }
 
-#if !DEMSPH_DEM_SLOW
 TEST(HertzContact, RestitutionFallsWithDampingAndDependsOnDampingTimesSpeedOnly) {
   // e = v_out / v_in. With Fn = K d^1.5 (1 + c ḋ), scaling d by d_max(v) and t by d_max/v leaves
   // x'' = −x^1.5 (1 + (c v) x'): e depends on c·v alone. The faceted ball breaks the power law slightly, and the
@@ -220,7 +212,6 @@ TEST(HertzContact, RestitutionFallsWithDampingAndDependsOnDampingTimesSpeedOnly)
   }
 }
 
-#endif  // !DEMSPH_DEM_SLOW
 
 }  // namespace
 }  // namespace demsph::verification

@@ -14,10 +14,6 @@
 #include "geometry/geometry_oracles.hpp"
 #include "kernels/registry.hpp"
 
-#ifndef DEMSPH_DEM_SLOW
-#define DEMSPH_DEM_SLOW 0
-#endif
-
 namespace demsph::verification {
 namespace {
 
@@ -94,11 +90,9 @@ void expectSettled(const PileResult& r) {
   EXPECT_GT(r.contacts, 0u);
 }
 
-#if DEMSPH_DEM_SLOW
-TEST(DemPileSlow, TwoHundredGrainsSettleWithoutTunnelling) { expectSettled(settlePile(6, 6, 0.6)); }
-#else
 TEST(DemPile, EightGrainsSettleWithoutTunnelling) { expectSettled(settlePile(2, 2, 0.4, 3e5)); }
-#endif
+// Label `slow` (its suite's name, verification/CMakeLists.txt): 75 s in Release.
+TEST(DemPileSlow, TwoHundredGrainsSettleWithoutTunnelling) { expectSettled(settlePile(6, 6, 0.6)); }
 
 }  // namespace
 }  // namespace demsph::verification

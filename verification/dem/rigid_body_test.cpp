@@ -12,7 +12,8 @@
 //    (closed form for the orientation) and the asymmetric top's body-frame ω (Jacobi elliptic functions);
 //    velocity Verlet is exact for a constant force;
 //  * prescribed and fixed motion.
-// DEMSPH_DEM_SLOW=1 (the `slow` executable): 1e5 steps instead of 1e4, more flips, one more refinement.
+// The suites RigidBodyTorqueFreeSlow, RigidBodyDzhanibekovSlow and RigidBodyOrderSlow (label `slow`,
+// verification/slow_mode.hpp): 1e5 steps instead of 1e4, more flips, one more refinement.
 #include "dem/rigid_body.hpp"
 
 #include <gtest/gtest.h>
@@ -29,19 +30,7 @@
 
 #include "geometry/mass_properties.hpp"
 #include "geometry/shapes.hpp"
-
-#ifndef DEMSPH_DEM_SLOW
-#define DEMSPH_DEM_SLOW 0
-#endif
-
-// The slow executable's suites are named <Suite>Slow: ctest names must differ between the two executables,
-// because demsph_add_test sets the labels by test name, so with equal names the `slow` label also lands on
-// the default executable's tests (and `ctest -LE slow`, the ASan run, would skip them).
-#if DEMSPH_DEM_SLOW
-#define RIGID_BODY_SUITE(name) name##Slow
-#else
-#define RIGID_BODY_SUITE(name) name
-#endif
+#include "slow_mode.hpp"
 
 namespace demsph::verification {
 namespace {
@@ -132,7 +121,7 @@ EulerTop eulerTop(const RigidBody& b) {
 
 // Closed form against the tetrahedral decomposition: both exact, 1e-12 covers the O(100) rounded operations
 // of the decomposition on O(1) numbers.
-TEST(RIGID_BODY_SUITE(RigidBodyMassProperties), BoxMassAndPrincipalMomentsMatchClosedForm) {
+TEST(RigidBodyMassProperties, BoxMassAndPrincipalMomentsMatchClosedForm) {
   const double a = kBoxEdges.x(), b = kBoxEdges.y(), c = kBoxEdges.z();
   const g::Pose pose = genericPose();
   const RigidBody body = asymmetricBox();
@@ -155,7 +144,7 @@ TEST(RIGID_BODY_SUITE(RigidBodyMassProperties), BoxMassAndPrincipalMomentsMatchC
 // The principal-frame shape: centroid at the origin, diagonal inertia equal to the body's moments, and placed
 // by body.pose() it is the input shape placed by the input pose, vertex by vertex. 1e-12 × the length scale:
 // two compositions of O(1) rotations and translations (~1e-15 each); the inertia off-diagonals 1e-12 × I3.
-TEST(RIGID_BODY_SUITE(RigidBodyMassProperties), PrincipalFrameShapeRoundTrip) {
+TEST(RigidBodyMassProperties, PrincipalFrameShapeRoundTrip) {
   const std::vector<g::ConvexPolyhedron> shapes{
       g::shapes::box(kBoxEdges), g::shapes::tetrahedron(1.5),
       g::shapes::randomGrain({.planes = 18, .seed = 7, .radius = 1.0, .minRatio = 0.5}),
@@ -185,7 +174,7 @@ TEST(RIGID_BODY_SUITE(RigidBodyMassProperties), PrincipalFrameShapeRoundTrip) {
   }
 }
 
-TEST(RIGID_BODY_SUITE(RigidBodyMassProperties), RejectsNonPositiveDensity) {
+TEST(RigidBodyMassProperties, RejectsNonPositiveDensity) {
   EXPECT_THROW(dem::makeRigidBody(g::shapes::cube(1.0), 0.0, g::Pose{}, nullptr), std::invalid_argument);
   EXPECT_THROW(dem::makeRigidBody(g::shapes::cube(1.0), -1.0, g::Pose{}, nullptr), std::invalid_argument);
   EXPECT_THROW(dem::makeRigidBody(g::shapes::cube(1.0), NAN, g::Pose{}, nullptr), std::invalid_argument);
@@ -194,7 +183,7 @@ TEST(RIGID_BODY_SUITE(RigidBodyMassProperties), RejectsNonPositiveDensity) {
 // ---------------------------------------------------------------------------------------------------------
 // State accessors: ω = I_w⁻¹ L, T = ½ m v² + ½ Σ I_i ω_bi², v(p) = v + ω × r.
 // Round-off on O(1) numbers: 1e-13.
-TEST(RIGID_BODY_SUITE(RigidBodyState), OmegaEnergyAndPointVelocityAreConsistent) {
+TEST(RigidBodyState, OmegaEnergyAndPointVelocityAreConsistent) {
   RigidBody b = asymmetricBox();
   const Vec3 w(0.3, -0.7, 0.5), v(1.0, 0.5, -2.0);
   b.v = v;
@@ -210,7 +199,7 @@ TEST(RIGID_BODY_SUITE(RigidBodyState), OmegaEnergyAndPointVelocityAreConsistent)
 
 // A zero principal moment (not a real body: makeRigidBody rejects it) is handled without NaN: that axis takes
 // no angular velocity and does not rotate.
-TEST(RIGID_BODY_SUITE(RigidBodyState), ZeroInertiaComponentStaysFinite) {
+TEST(RigidBodyState, ZeroInertiaComponentStaysFinite) {
   RigidBody b;
   b.mass = 1.0;
   b.inertia = Vec3(0.0, 1.0, 2.0);
@@ -225,7 +214,8 @@ TEST(RIGID_BODY_SUITE(RigidBodyState), ZeroInertiaComponentStaysFinite) {
 // ---------------------------------------------------------------------------------------------------------
 // Torque-free asymmetric rotor
 
-constexpr int kTorqueFreeSteps = DEMSPH_DEM_SLOW ? 100000 : 10000;
+/// 1e4 steps, 1e5 in the slow test.
+int torqueFreeSteps() { return slowRun() ? 100000 : 10000; }
 
 struct TorqueFreeRun {
   double maxErrE = 0, maxErrFirstTenth = 0, maxErrLastTenth = 0;  // max |E − E0|/E0 [-]
@@ -259,9 +249,9 @@ TorqueFreeRun runTorqueFree(double dt, int steps) {
 }
 
 // dt = 0.02 s, |ω| dt = 0.018, over 1e4 steps (200 s ≈ 30 rotations) or 1e5 (slow).
-TEST(RIGID_BODY_SUITE(RigidBodyTorqueFree), EnergyErrorBoundedAndAngularMomentumConserved) {
-  const TorqueFreeRun r = runTorqueFree(0.02, kTorqueFreeSteps);
-  const TorqueFreeRun half = runTorqueFree(0.01, kTorqueFreeSteps);
+DEMSPH_TEST_AND_SLOW(RigidBodyTorqueFree, EnergyErrorBoundedAndAngularMomentumConserved) {
+  const TorqueFreeRun r = runTorqueFree(0.02, torqueFreeSteps());
+  const TorqueFreeRun half = runTorqueFree(0.01, torqueFreeSteps());
   RecordProperty("max_rel_energy_error", sci(r.maxErrE));
   RecordProperty("max_rel_energy_error_half_dt", sci(half.maxErrE));
   RecordProperty("max_rel_energy_error_first_tenth", sci(r.maxErrFirstTenth));
@@ -308,12 +298,13 @@ double meanFlipInterval(const std::vector<double>& flips) {
   return (flips.back() - flips.front()) / double(flips.size() - 1);
 }
 
-constexpr double kFlipHalfPeriods = DEMSPH_DEM_SLOW ? 20.2 : 6.2;  // run length in units of T/2
+/// The run length in units of T/2: 6.2, 20.2 in the slow test.
+double flipHalfPeriods() { return slowRun() ? 20.2 : 6.2; }
 
 // A spin of 1 rad/s about the intermediate axis, perturbed by ε = 1e-3 on the others, on both sides of the
 // separatrix M² = 2E I2: (ε, 1, ε) has M² > 2E I2, (2ε, 1, ε/2) has M² < 2E I2. T/2 = 35.139 s and
 // 31.260 s (k = 1 − 3.7e-7 and 1 − 2.4e-6). dt = 0.02 s (|ω| dt = 0.02) and dt/2.
-TEST(RIGID_BODY_SUITE(RigidBodyDzhanibekov), FlipIntervalMatchesEllipticHalfPeriod) {
+DEMSPH_TEST_AND_SLOW(RigidBodyDzhanibekov, FlipIntervalMatchesEllipticHalfPeriod) {
   const double eps = 1e-3;
   const std::array<Vec3, 2> starts{Vec3(eps, 1.0, eps), Vec3(2 * eps, 1.0, 0.5 * eps)};
   const std::array<bool, 2> above{true, false};
@@ -324,8 +315,8 @@ TEST(RIGID_BODY_SUITE(RigidBodyDzhanibekov), FlipIntervalMatchesEllipticHalfPeri
     const EulerTop top = eulerTop(b);
     ASSERT_EQ(top.aboveIntermediate(), above[c]);
     const double halfPeriod = 0.5 * top.period();
-    const std::vector<double> flips = flipTimes(b, 0.02, kFlipHalfPeriods * halfPeriod);
-    const std::vector<double> flipsHalf = flipTimes(b, 0.01, kFlipHalfPeriods * halfPeriod);
+    const std::vector<double> flips = flipTimes(b, 0.02, flipHalfPeriods() * halfPeriod);
+    const std::vector<double> flipsHalf = flipTimes(b, 0.01, flipHalfPeriods() * halfPeriod);
     ASSERT_GE(flips.size(), 5u);
     ASSERT_EQ(flips.size(), flipsHalf.size());
     const double err = meanFlipInterval(flips) / halfPeriod - 1.0;
@@ -345,11 +336,11 @@ TEST(RIGID_BODY_SUITE(RigidBodyDzhanibekov), FlipIntervalMatchesEllipticHalfPeri
 // ---------------------------------------------------------------------------------------------------------
 // Observed order against exact solutions
 
-#if DEMSPH_DEM_SLOW
-const std::vector<double> kOrderSteps{0.04, 0.02, 0.01, 0.005};  // [s]
-#else
-const std::vector<double> kOrderSteps{0.04, 0.02, 0.01};  // [s]
-#endif
+/// The steps of the order tests [s]: 0.04, 0.02, 0.01, and 0.005 in the slow test.
+std::vector<double> orderSteps() {
+  if (slowRun()) return {0.04, 0.02, 0.01, 0.005};
+  return {0.04, 0.02, 0.01};
+}
 constexpr double kOrderEndTime = 20.0;  // [s], ≈ 1.5–3 rotations at |ω| ≈ 1 rad/s
 
 /// log2 of the error ratios of consecutive halvings of dt.
@@ -375,7 +366,7 @@ Quat symmetricTopOrientation(const RigidBody& b0, int s, double t) {
 
 // Measured orientation errors at t = 20 s for dt = 0.04, 0.02, 0.01, 0.005 s: 1.2289e-4, 3.0718e-5,
 // 7.6794e-6, 1.9198e-6 rad: orders 2.0001, 2.0000, 2.0000. Required: 2 ± 0.1 (the tolerance).
-TEST(RIGID_BODY_SUITE(RigidBodyOrder), SymmetricTopOrientationIsSecondOrder) {
+DEMSPH_TEST_AND_SLOW(RigidBodyOrder, SymmetricTopOrientationIsSecondOrder) {
   // A 1 × 1 × 3 m prism: symmetry axis = body axis 1 (smallest moment). The two equal moments, equal to
   // round-off from the decomposition, are set exactly equal so that the closed form applies.
   RigidBody b0 = dem::makeRigidBody(g::shapes::box(Vec3(1.0, 1.0, 3.0)), kDensity, genericPose(), nullptr);
@@ -384,7 +375,7 @@ TEST(RIGID_BODY_SUITE(RigidBodyOrder), SymmetricTopOrientationIsSecondOrder) {
   b0.setOmega(b0.q * Vec3(0.8, 0.5, -0.3));
   const Quat exact = symmetricTopOrientation(b0, 0, kOrderEndTime);
   std::vector<double> errors;
-  for (double dt : kOrderSteps) {
+  for (double dt : orderSteps()) {
     RigidBody b = b0;
     for (long n = 0, steps = std::lround(kOrderEndTime / dt); n < steps; ++n) freeStep(b, dt);
     errors.push_back(b.q.angularDistance(exact));
@@ -392,7 +383,7 @@ TEST(RIGID_BODY_SUITE(RigidBodyOrder), SymmetricTopOrientationIsSecondOrder) {
   const std::vector<double> orders = observedOrders(errors);
   for (std::size_t i = 0; i < orders.size(); ++i) {
     RecordProperty("order_" + std::to_string(i), sci(orders[i]));
-    EXPECT_NEAR(orders[i], 2.0, 0.1) << "dt " << kOrderSteps[i] << " → " << kOrderSteps[i + 1];
+    EXPECT_NEAR(orders[i], 2.0, 0.1) << "dt " << orderSteps()[i] << " → " << orderSteps()[i + 1];
   }
 }
 
@@ -400,7 +391,7 @@ TEST(RIGID_BODY_SUITE(RigidBodyOrder), SymmetricTopOrientationIsSecondOrder) {
 // M² > 2E I2 (k = 0.6005, T = 12.64 s), (0.9, 0, 0.3) rad/s has M² < 2E I2 (k = 0.4163, T = 13.19 s).
 // Measured |Δω|/|ω0| at t = 20 s for dt = 0.04 … 0.005 s: 1.3750e-4, 3.4378e-5, 8.5948e-6, 2.1487e-6 and
 // 4.4252e-5, 1.1061e-5, 2.7650e-6, 6.9125e-7: orders 2.0000 ± 0.0003. Required: 2 ± 0.1.
-TEST(RIGID_BODY_SUITE(RigidBodyOrder), AsymmetricTopBodyOmegaIsSecondOrder) {
+DEMSPH_TEST_AND_SLOW(RigidBodyOrder, AsymmetricTopBodyOmegaIsSecondOrder) {
   for (const Vec3& w0 : {Vec3(0.6, 0.0, 0.8), Vec3(0.9, 0.0, 0.3)}) {
     SCOPED_TRACE(w0.transpose());
     RigidBody b0 = asymmetricBox();
@@ -409,7 +400,7 @@ TEST(RIGID_BODY_SUITE(RigidBodyOrder), AsymmetricTopBodyOmegaIsSecondOrder) {
     ASSERT_NEAR((top.omega(0.0) - w0).norm(), 0.0, 1e-14);  // the elliptic solution starts where we start
     const Vec3 exact = top.omega(kOrderEndTime);
     std::vector<double> errors;
-    for (double dt : kOrderSteps) {
+    for (double dt : orderSteps()) {
       RigidBody b = b0;
       for (long n = 0, steps = std::lround(kOrderEndTime / dt); n < steps; ++n) freeStep(b, dt);
       errors.push_back((bodyOmega(b) - exact).norm() / w0.norm());
@@ -420,7 +411,7 @@ TEST(RIGID_BODY_SUITE(RigidBodyOrder), AsymmetricTopBodyOmegaIsSecondOrder) {
 
 // Velocity Verlet integrates a constant force exactly: x = x0 + v0 t + F t²/(2m), v = v0 + F t/m; and a
 // constant torque gives L = L0 + T t. Only round-off of the 1000 summed increments: 1e-12 relative.
-TEST(RIGID_BODY_SUITE(RigidBodyOrder), ConstantForceAndTorqueAreIntegratedExactly) {
+TEST(RigidBodyOrder, ConstantForceAndTorqueAreIntegratedExactly) {
   RigidBody b = asymmetricBox();
   const Vec3 x0 = b.x, v0(0.5, -1.0, 2.0), F(3e3, -1e3, 2e3), T(10.0, 20.0, -5.0);
   b.v = v0;
@@ -447,7 +438,7 @@ TEST(RIGID_BODY_SUITE(RigidBodyOrder), ConstantForceAndTorqueAreIntegratedExactl
 // A prescribed body turns by exactly |ω| t about ω̂ and moves by V t, whatever the forces; its v and ω are the
 // prescribed ones. 2000 compositions of rotations, each rounded to ~1e-16: 1e-12 rad; positions 1e-12
 // relative.
-TEST(RIGID_BODY_SUITE(RigidBodyPrescribed), RotatesByOmegaTimesTime) {
+TEST(RigidBodyPrescribed, RotatesByOmegaTimesTime) {
   RigidBody b = asymmetricBox();
   b.motion = Motion::Prescribed;
   b.prescribedV = Vec3(0.1, -0.2, 0.05);
@@ -471,7 +462,7 @@ TEST(RIGID_BODY_SUITE(RigidBodyPrescribed), RotatesByOmegaTimesTime) {
 }
 
 // A fixed body ignores forces and torques: pose and momenta bit-for-bit unchanged.
-TEST(RIGID_BODY_SUITE(RigidBodyFixed), IgnoresForcesAndTorques) {
+TEST(RigidBodyFixed, IgnoresForcesAndTorques) {
   RigidBody b = asymmetricBox();
   b.motion = Motion::Fixed;
   const RigidBody start = b;

@@ -18,22 +18,15 @@
 #include "geometry/convex_polyhedron.hpp"
 #include "geometry/geometry_oracles.hpp"
 #include "geometry/shapes.hpp"
+#include "slow_mode.hpp"
 
-// DEMSPH_GEOMETRY_SLOW=1 (the `slow` executable geometry_topology_slow_test): 10 000 grains instead of 1000,
-// geodesic spheres up to level 4.
-#ifndef DEMSPH_GEOMETRY_SLOW
-#define DEMSPH_GEOMETRY_SLOW 0
-#endif
-#if DEMSPH_GEOMETRY_SLOW
-#define GEOMETRY_SUITE(name) name##Slow
-#else
-#define GEOMETRY_SUITE(name) name
-#endif
-
+// The suites TopologySlow (label `slow`, verification/slow_mode.hpp) repeat the sampled statements with
+// 10 000 grains instead of 1000 and geodesic spheres up to level 4.
 namespace demsph::verification {
 namespace {
 
-constexpr int kScale = DEMSPH_GEOMETRY_SLOW ? 10 : 1;
+/// The number of samples relative to the default test: 10 in the slow one.
+int scale() { return slowRun() ? 10 : 1; }
 
 namespace g = demsph::geometry;
 using g::ConvexPolyhedron;
@@ -116,7 +109,7 @@ void expectClosedConvexManifold(const ConvexPolyhedron& poly, std::span<const g:
   }
 }
 
-TEST(GEOMETRY_SUITE(Topology), RegularSolidsAndBoxesAreClosedConvexManifolds) {
+TEST(Topology, RegularSolidsAndBoxesAreClosedConvexManifolds) {
   expectClosedConvexManifold(g::shapes::tetrahedron(1.0), {}, "tetrahedron");
   expectClosedConvexManifold(g::shapes::cube(1.0), {}, "cube");
   expectClosedConvexManifold(g::shapes::box({3.0, 0.2, 1.0}), {}, "box");
@@ -129,10 +122,10 @@ TEST(GEOMETRY_SUITE(Topology), RegularSolidsAndBoxesAreClosedConvexManifolds) {
 // vertex lies outside that sphere; the circumradius decreases towards r as the sphere is refined. Their
 // vertices where 5 or 6 planes meet are a test of degenerate (more than 3 planes) vertices. Levels 0–2 here
 // (level 3 takes ~10 s to build under the sanitizers; it is built in overlap_test); 0–4 in the slow variant.
-TEST(GEOMETRY_SUITE(Topology), GeodesicSpheresAreClosedAndCircumscribeTheirSphere) {
+DEMSPH_TEST_AND_SLOW(Topology, GeodesicSpheresAreClosedAndCircumscribeTheirSphere) {
   const double r = 0.8;
   double previousGap = 1e300;
-  for (int level = 0; level <= (DEMSPH_GEOMETRY_SLOW ? 4 : 2); ++level) {
+  for (int level = 0; level <= (slowRun() ? 4 : 2); ++level) {
     const ConvexPolyhedron s = g::shapes::geodesicSphere(r, level);
     expectClosedConvexManifold(s, {}, "geodesic level " + std::to_string(level));
     EXPECT_EQ(s.faces().size(), 20u << (2 * level));
@@ -153,18 +146,18 @@ TEST(GEOMETRY_SUITE(Topology), GeodesicSpheresAreClosedAndCircumscribeTheirSpher
 std::vector<RandomGrainParams> grainSample() {
   std::vector<RandomGrainParams> out;
   const double ratios[] = {0.7, 0.4, 0.9, 0.55};
-  for (int i = 0; i < 1000 * kScale; ++i)
+  for (int i = 0; i < 1000 * scale(); ++i)
     out.push_back({.planes = 4 + i % 27,
                    .seed = 1000u + 7u * static_cast<unsigned>(i),
                    .radius = 1.0,
                    .minRatio = ratios[i % 4]});
-  for (int i = 0; i < 12 * kScale; ++i)
+  for (int i = 0; i < 12 * scale(); ++i)
     out.push_back(
         {.planes = 50, .seed = 90000u + static_cast<unsigned>(i), .radius = 2.5, .minRatio = ratios[i % 4]});
   return out;
 }
 
-TEST(GEOMETRY_SUITE(Topology), EulerFormulaHoldsForThousandRandomGrains) {
+DEMSPH_TEST_AND_SLOW(Topology, EulerFormulaHoldsForThousandRandomGrains) {
   int withDroppedPlanes = 0, checked = 0;
   for (const RandomGrainParams& p : grainSample()) {
     const std::vector<g::Plane> planes = g::shapes::randomGrainPlanes(p);
@@ -188,7 +181,7 @@ TEST(GEOMETRY_SUITE(Topology), EulerFormulaHoldsForThousandRandomGrains) {
 
 // With every plane at the same distance (minRatio = 1) each plane is tangent to a common sphere, whose
 // tangent point lies inside every other half-space: no plane is redundant, so faces == planes.
-TEST(GEOMETRY_SUITE(Topology), GrainsOfTangentPlanesKeepEveryFace) {
+TEST(Topology, GrainsOfTangentPlanesKeepEveryFace) {
   for (int i = 0; i < 100; ++i) {
     const RandomGrainParams p{
         .planes = 4 + i % 40, .seed = 5000u + static_cast<unsigned>(i), .radius = 1.0, .minRatio = 1.0};
@@ -199,7 +192,7 @@ TEST(GEOMETRY_SUITE(Topology), GrainsOfTangentPlanesKeepEveryFace) {
 
 // The clipped vertex set equals the brute-force one (all plane triples solved by Cramer's rule, kept if
 // inside every half-space), vertex for vertex within kMergeRelTol·L, and the faces sit on the same planes.
-TEST(GEOMETRY_SUITE(Topology), RandomGrainVerticesMatchBruteForceEnumeration) {
+DEMSPH_TEST_AND_SLOW(Topology, RandomGrainVerticesMatchBruteForceEnumeration) {
   const std::vector<RandomGrainParams> sample = grainSample();
   for (std::size_t i = 0; i < sample.size(); i += 3) {
     const RandomGrainParams& p = sample[i];
@@ -224,7 +217,7 @@ bool bitIdentical(const g::Vec3& a, const g::Vec3& b) {
 
 // Reproducibility (the seed fully determines the grain): the same parameters twice give bit-identical planes
 // and vertices; different seeds give different planes.
-TEST(GEOMETRY_SUITE(RandomGrain), SameSeedGivesBitIdenticalPlanesAndVertices) {
+TEST(RandomGrain, SameSeedGivesBitIdenticalPlanesAndVertices) {
   for (const RandomGrainParams& p :
        {RandomGrainParams{}, RandomGrainParams{.planes = 30, .seed = 77},
         RandomGrainParams{.planes = 50, .seed = 123456789, .radius = 1e-5, .minRatio = 0.3}}) {
@@ -243,7 +236,7 @@ TEST(GEOMETRY_SUITE(RandomGrain), SameSeedGivesBitIdenticalPlanesAndVertices) {
   }
 }
 
-TEST(GEOMETRY_SUITE(RandomGrain), DifferentSeedsGiveDifferentGrains) {
+TEST(RandomGrain, DifferentSeedsGiveDifferentGrains) {
   std::set<std::array<double, 4>> firstPlanes;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
     const auto planes = g::shapes::randomGrainPlanes({.planes = 18, .seed = seed});
@@ -263,7 +256,7 @@ TEST(GEOMETRY_SUITE(RandomGrain), DifferentSeedsGiveDifferentGrains) {
 //   mean normal component within 4σ = 4/sqrt(3N) of 0, mean n_z² within 4·sqrt(4/45/N) of 1/3;
 //   mean offset within 4σ = 4·(1 − minRatio)·radius/sqrt(12 N) of (1 + minRatio)·radius/2;
 //   the first normals alone (N = 2000) are uniform by the same statistics.
-TEST(GEOMETRY_SUITE(RandomGrain), PlanesFollowTheDocumentedDistribution) {
+TEST(RandomGrain, PlanesFollowTheDocumentedDistribution) {
   const double radius = 2.0, minRatio = 0.6;
   const int grains = 2000, perGrain = 18;
   g::Vec3 sumAll = g::Vec3::Zero(), sumFirst = g::Vec3::Zero();

@@ -17,22 +17,15 @@
 #include "geometry/geometry_oracles.hpp"
 #include "geometry/mass_properties.hpp"
 #include "geometry/shapes.hpp"
+#include "slow_mode.hpp"
 
-// DEMSPH_GEOMETRY_SLOW=1 (the `slow` executable overlap_slow_test): 10× the random pairs and the geodesic
-// sphere refined once more (level 4, 5120 faces).
-#ifndef DEMSPH_GEOMETRY_SLOW
-#define DEMSPH_GEOMETRY_SLOW 0
-#endif
-#if DEMSPH_GEOMETRY_SLOW
-#define GEOMETRY_SUITE(name) name##Slow
-#else
-#define GEOMETRY_SUITE(name) name
-#endif
-
+// The suite OverlapSlow (label `slow`, verification/slow_mode.hpp) repeats the sampled statements with 10× the
+// random pairs and the geodesic sphere refined once more (level 4, 5120 faces).
 namespace demsph::verification {
 namespace {
 
-constexpr int kScale = DEMSPH_GEOMETRY_SLOW ? 10 : 1;
+/// The number of samples relative to the default test: 10 in the slow one.
+int scale() { return slowRun() ? 10 : 1; }
 
 namespace g = demsph::geometry;
 namespace cf = closed_form;
@@ -96,7 +89,7 @@ void expectOverlap(const OverlapResult& r, double volume, const Vec3& centroid, 
 // A = 2×2×2 box at the origin, B = unit cube at (1.3, 0.1, −0.2): B crosses only A's +x face, so the overlap
 // is the box [0.8, 1] × [−0.4, 0.6] × [−0.7, 0.3]: Vo = 0.2, Co = (0.9, 0.1, −0.2); the only overlap face on
 // A's planes is x = 1, so n_f = +x (from A into B) and d = 0.2. Mirrored to A's −y face: n_f = −y.
-TEST(GEOMETRY_SUITE(Overlap), BoxesThroughOneFaceByHand) {
+TEST(Overlap, BoxesThroughOneFaceByHand) {
   const ConvexPolyhedron A = g::shapes::box({2, 2, 2});
   const ConvexPolyhedron B = g::shapes::cube(1.0).transformed(at({1.3, 0.1, -0.2}));
   const OverlapResult r = g::overlap(A, B);
@@ -111,7 +104,7 @@ TEST(GEOMETRY_SUITE(Overlap), BoxesThroughOneFaceByHand) {
 // 0.3, 0), d = (Lx·0.2 + Ly·0.3)/|(0.2, 0.3)| = 0.12/√0.13. The intersection polyhedron carries owners: A's
 // faces sum to area 0.5, B's to 0.2 + 0.3 + 2·0.06, and the vector areas of all faces cancel (closed
 // surface).
-TEST(GEOMETRY_SUITE(Overlap), BoxesThroughAnEdgeByHand) {
+TEST(Overlap, BoxesThroughAnEdgeByHand) {
   const ConvexPolyhedron A = g::shapes::box({2, 2, 2});
   const ConvexPolyhedron B = g::shapes::cube(1.0).transformed(at({1.2, 1.3, 0.1}));
   expectOverlap(g::overlap(A, B), 0.06, {0.85, 0.9, 0.1}, {0.2, 0.3, 0}, 0.12 / std::sqrt(0.13), 1.0);
@@ -141,7 +134,7 @@ TEST(GEOMETRY_SUITE(Overlap), BoxesThroughAnEdgeByHand) {
 // (1, ±1, 0)/√2) and its top and bottom (which cancel): Σ A_i n_i = 2h·x̂, so n_f = +x and d = h.
 // The other way round, the turned cube B reaches with its edge into the face x = 1 of the 2×2×2 box A, to
 // depth h = 0.2: the triangle now has its apex on B's edge: Vo = h², Co = (1 − h/3, 0, 0), n_f = +x, d = h.
-TEST(GEOMETRY_SUITE(Overlap), CubeTurned45DegreesByHand) {
+TEST(Overlap, CubeTurned45DegreesByHand) {
   const double h = std::sqrt(0.5) - 0.5;
   const ConvexPolyhedron A = g::shapes::cube(1.0).transformed(at(Vec3::Zero(), aboutZ(std::numbers::pi / 4)));
   const ConvexPolyhedron B = g::shapes::box({1, 3, 3}).transformed(at({1.0, 0, 0}));
@@ -156,7 +149,7 @@ TEST(GEOMETRY_SUITE(Overlap), CubeTurned45DegreesByHand) {
 
 // n_f points from A into B, so the force on B, +Fn·n_f, pushes B away from A: for unit cubes 0.9 apart along
 // ±x, ±y, ±z the normal is the unit offset (Vo = 0.1, d = 0.1), and swapping the arguments flips it.
-TEST(GEOMETRY_SUITE(Overlap), NormalPointsFromAIntoB) {
+TEST(Overlap, NormalPointsFromAIntoB) {
   const ConvexPolyhedron A = g::shapes::cube(1.0);
   for (int axis = 0; axis < 3; ++axis)
     for (double sign : {1.0, -1.0}) {
@@ -170,7 +163,7 @@ TEST(GEOMETRY_SUITE(Overlap), NormalPointsFromAIntoB) {
 // Coplanar faces (two equal cubes side by side, their top, bottom and side faces on common planes): the
 // overlap faces on the shared planes lie on A's planes as much as on B's and cancel in pairs, so they must
 // not tilt n_f: it stays ±x exactly, with Vo = 0.2, Co = (0.4, 0, 0), d = 0.2 (a resting stack in DEM).
-TEST(GEOMETRY_SUITE(Overlap), CoplanarFacesDoNotTiltTheNormal) {
+TEST(Overlap, CoplanarFacesDoNotTiltTheNormal) {
   const ConvexPolyhedron A = g::shapes::cube(1.0);
   const ConvexPolyhedron B = g::shapes::cube(1.0).transformed(at({0.8, 0, 0}));
   expectOverlap(g::overlap(A, B), 0.2, {0.4, 0, 0}, {1, 0, 0}, 0.2, 1.0);
@@ -182,7 +175,7 @@ TEST(GEOMETRY_SUITE(Overlap), CoplanarFacesDoNotTiltTheNormal) {
 // of edge e with axes R e_k: e·Σ_k |n_f·R e_k|. B is turned by a generic rotation so that its faces' vector
 // areas cancel only up to rounding. With the arguments swapped (A inside B) every overlap face lies on A and
 // they sum to rounding noise, not to a direction: the normal must still be the centroid direction, flipped.
-TEST(GEOMETRY_SUITE(Overlap), ContainedBodyUsesCentroidDirection) {
+TEST(Overlap, ContainedBodyUsesCentroidDirection) {
   const Vec3 c(0.3, 0.2, 0.1);
   const Vec3 n = c.normalized();
   const g::Quat q = g::Quat(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
@@ -246,7 +239,7 @@ OracleOverlap bruteForceOverlap(const ConvexPolyhedron& a, const ConvexPolyhedro
 // Co = (½, ½, 0) − (ε/2) n; A's two faces in it have equal areas, so n_f = n; d = ε. Tolerance 1e-9 relative
 // for Vo (rounding ~1e-16 on coordinates over a size ε = 1e-3: ~3e-13 in ε³), 1e-12 for the rest. At ε = 0
 // the edges only touch: no overlap.
-TEST(GEOMETRY_SUITE(Overlap), CrossedEdgesOverlapInAPyramidOfVolumeTwoThirdsEpsilonCubed) {
+TEST(Overlap, CrossedEdgesOverlapInAPyramidOfVolumeTwoThirdsEpsilonCubed) {
   const ConvexPolyhedron A = g::shapes::cube(1.0);
   const g::Quat q = g::Quat(Eigen::AngleAxisd(-std::numbers::pi / 4, Vec3::UnitZ())) *
                     g::Quat(Eigen::AngleAxisd(std::numbers::pi / 4, Vec3::UnitX()));
@@ -269,7 +262,7 @@ TEST(GEOMETRY_SUITE(Overlap), CrossedEdgesOverlapInAPyramidOfVolumeTwoThirdsEpsi
 // domain): Vo, n_f and d are unchanged and Co moves with the bodies. The moved vertices carry rounding
 // eps·|t| ≈ 2000·1.1e-16 L = 2.2e-13 L, so the perturbation bounds of the random-pair test apply with
 // δ = 10·eps·(|t| + L) (the factor 10 for the O(10) interpolations that compound along a clipped edge).
-TEST(GEOMETRY_SUITE(Overlap), FarFromTheOriginTheOverlapOnlyMoves) {
+TEST(Overlap, FarFromTheOriginTheOverlapOnlyMoves) {
   Rng rng(4);
   int overlapping = 0;
   for (int i = 0; i < 60; ++i) {
@@ -332,14 +325,19 @@ struct PairCase {
   OracleOverlap oracle;
 };
 const std::vector<PairCase>& exactPairCases() {
-  static const std::vector<PairCase> cases = [] {
+  auto make = [](int count) {
     std::vector<PairCase> out;
-    for (Pair& p : randomPairs(300 * kScale, 8)) {
+    for (Pair& p : randomPairs(count, 8)) {
       OracleOverlap o = bruteForceOverlap(p.a, p.b);
       out.push_back({std::move(p), std::move(o)});
     }
     return out;
-  }();
+  };
+  if (slowRun()) {
+    static const std::vector<PairCase> slow = make(3000);
+    return slow;
+  }
+  static const std::vector<PairCase> cases = make(300);
   return cases;
 }
 
@@ -364,7 +362,7 @@ OverlapTolerance toleranceFor(const OracleOverlap& o, double lengthScale) {
 // 300 random pairs against the brute-force intersection: the overlapping flag, Vo, Co, n_f and d within the
 // perturbation bounds above. The sample is representative: 30–70 % of the pairs overlap, and among those
 // both shallow (Vo < 5 % of the smaller grain) and deep (> 30 %) contacts occur.
-TEST(GEOMETRY_SUITE(Overlap), RandomGrainPairsMatchBruteForceIntersection) {
+DEMSPH_TEST_AND_SLOW(Overlap, RandomGrainPairsMatchBruteForceIntersection) {
   int overlapping = 0, shallow = 0, deep = 0;
   std::array<double, 4> worst{};  // largest error / tolerance seen (volume, centroid, normal, depth)
   const std::vector<PairCase>& cases = exactPairCases();
@@ -405,15 +403,15 @@ TEST(GEOMETRY_SUITE(Overlap), RandomGrainPairsMatchBruteForceIntersection) {
   RecordProperty("deep", deep);
   for (int k = 0; k < 4; ++k)
     RecordProperty("worstErrorOverTolerance" + std::to_string(k), std::to_string(worst[k]));
-  EXPECT_GE(overlapping, 90 * kScale);   // 30 %
-  EXPECT_LE(overlapping, 210 * kScale);  // 70 %
-  EXPECT_GE(shallow, 10 * kScale);
-  EXPECT_GE(deep, 10 * kScale);
+  EXPECT_GE(overlapping, 90 * scale());   // 30 %
+  EXPECT_LE(overlapping, 210 * scale());  // 70 %
+  EXPECT_GE(shallow, 10 * scale());
+  EXPECT_GE(deep, 10 * scale());
 }
 
 // Swapping A and B gives the same Vo, Co and d and the opposite n_f (overlap.hpp), within the perturbation
 // bounds above (the two orders clip in a different order and round differently).
-TEST(GEOMETRY_SUITE(Overlap), SwappingBodiesFlipsOnlyTheNormal) {
+DEMSPH_TEST_AND_SLOW(Overlap, SwappingBodiesFlipsOnlyTheNormal) {
   int overlapping = 0;
   for (const auto& [p, oracle] : exactPairCases()) {
     const OverlapResult ab = g::overlap(p.a, p.b), ba = g::overlap(p.b, p.a);
@@ -428,8 +426,8 @@ TEST(GEOMETRY_SUITE(Overlap), SwappingBodiesFlipsOnlyTheNormal) {
     EXPECT_LE(std::abs(ab.depth - ba.depth), 2 * t.depth);
     if (HasFailure()) break;
   }
-  EXPECT_GE(overlapping, 90 * kScale);
-  EXPECT_LE(overlapping, 210 * kScale);
+  EXPECT_GE(overlapping, 90 * scale());
+  EXPECT_LE(overlapping, 210 * scale());
 }
 
 // Monte Carlo over the intersection of the two bounding boxes, N = 30 000 samples per pair, 80 pairs: the
@@ -437,11 +435,11 @@ TEST(GEOMETRY_SUITE(Overlap), SwappingBodiesFlipsOnlyTheNormal) {
 // library volume of 0 with no hit passes and with many hits fails); Co within 4 standard errors where the
 // estimate has at least 300 inside samples. Two-sided 6.3e-5 per check, < 2 % over all (at most 320) checks;
 // with the fixed seeds a reproducible pass.
-TEST(GEOMETRY_SUITE(Overlap), RandomGrainPairsMatchMonteCarlo) {
+DEMSPH_TEST_AND_SLOW(Overlap, RandomGrainPairsMatchMonteCarlo) {
   constexpr long kSamples = 30000;
   int withCentroid = 0, overlapping = 0;
   std::uint64_t seed = 500;
-  const std::vector<Pair> pairs = randomPairs(80 * kScale, 21);
+  const std::vector<Pair> pairs = randomPairs(80 * scale(), 21);
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     SCOPED_TRACE("pair " + std::to_string(i));
     const Pair& p = pairs[i];
@@ -463,9 +461,9 @@ TEST(GEOMETRY_SUITE(Overlap), RandomGrainPairsMatchMonteCarlo) {
       for (int k = 0; k < 3; ++k) EXPECT_LE(zScore(r.centroid[k], mc.centroid[k]), 4.0) << "component " << k;
     }
   }
-  EXPECT_GE(overlapping, 24 * kScale);  // 30–70 % of 80
-  EXPECT_LE(overlapping, 56 * kScale);
-  EXPECT_GE(withCentroid, 20 * kScale);
+  EXPECT_GE(overlapping, 24 * scale());  // 30–70 % of 80
+  EXPECT_LE(overlapping, 56 * scale());
+  EXPECT_GE(withCentroid, 20 * scale());
 }
 
 // ----------------------------------------------------------------------------- faceted sphere on a plane
@@ -479,12 +477,12 @@ TEST(GEOMETRY_SUITE(Overlap), RandomGrainPairsMatchMonteCarlo) {
 // d = δ + s (1e-12 R); the cap error |Vo/cap − 1| decreasing with the level and below 2 % at level 3 (the
 // sandwich alone allows 4.7 % there; in the slow variant below 0.5 % at level 4, where the sagitta is 4×
 // smaller); |d − δ| <= R_c − R, decreasing.
-TEST(GEOMETRY_SUITE(Overlap), GeodesicSpherePressedIntoBoxApproachesSphericalCap) {
+DEMSPH_TEST_AND_SLOW(Overlap, GeodesicSpherePressedIntoBoxApproachesSphericalCap) {
   const double R = 1.0, delta = 0.2 * R;
   const double cap = cf::capVolume(R, delta);
   const ConvexPolyhedron box = g::shapes::box({10, 10, 10}).transformed(at({0, 0, -R + delta - 5.0}));
   double previousError = 1e300, previousSagitta = 1e300;
-  const int finest = DEMSPH_GEOMETRY_SLOW ? 4 : 3;
+  const int finest = slowRun() ? 4 : 3;
   for (int level = 1; level <= finest; ++level) {
     SCOPED_TRACE("level " + std::to_string(level));
     const ConvexPolyhedron sphere = g::shapes::geodesicSphere(R, level);
@@ -513,12 +511,12 @@ TEST(GEOMETRY_SUITE(Overlap), GeodesicSpherePressedIntoBoxApproachesSphericalCap
     previousSagitta = Rc - R;
     RecordProperty("capError_level" + std::to_string(level), std::to_string(error));
   }
-  EXPECT_LE(previousError, DEMSPH_GEOMETRY_SLOW ? 0.005 : 0.02);
+  EXPECT_LE(previousError, slowRun() ? 0.005 : 0.02);
 }
 
 // Pressed flat on one of its faces (the box's top face parallel to that face, at distance R − δ from the
 // centre) the contact is a cut parallel to a tangent plane: n_f is that face's normal and d = δ exactly.
-TEST(GEOMETRY_SUITE(Overlap), GeodesicSpherePressedOnAFaceHasDepthDelta) {
+TEST(Overlap, GeodesicSpherePressedOnAFaceHasDepthDelta) {
   const double R = 1.0, delta = 0.05;
   const ConvexPolyhedron sphere = g::shapes::geodesicSphere(R, 2);
   const Vec3 n = sphere.faces()[7].plane.normal;

@@ -9,12 +9,11 @@ demsph_add_test(run_dispatch_test SOURCES run_dispatch_test.cpp)
 target_link_libraries(run_dispatch_test PRIVATE demsph_run)
 demsph_add_test(run_loop_test SOURCES run_loop_test.cpp)
 target_link_libraries(run_loop_test PRIVATE demsph_run)
-# Boundary-particle walls (fluid.walls): keys, scene, solver; the Couette flow against LIGGGHTS under `paper`.
-demsph_add_test(run_boundary_particles_test SOURCES boundary_particles_test.cpp)
+# Boundary-particle walls (fluid.walls): keys, scene, solver; the Couette flow against LIGGGHTS under `paper`
+# (BoundaryParticleWallsPaper, 25 s).
+demsph_add_test(run_boundary_particles_test SOURCES boundary_particles_test.cpp
+                PAPER "^BoundaryParticleWallsPaper[.]")
 target_link_libraries(run_boundary_particles_test PRIVATE demsph_run)
-demsph_add_test(run_boundary_particles_paper_test SOURCES boundary_particles_test.cpp LABELS paper)
-target_link_libraries(run_boundary_particles_paper_test PRIVATE demsph_run)
-target_compile_definitions(run_boundary_particles_paper_test PRIVATE DEMSPH_PAPER=1)
 
 # End-to-end runs of build/bin/demsph, checked by run_cli_check.cmake (exit code, stdout/stderr, the files
 # written and the values in summary.json, read with string(JSON)).

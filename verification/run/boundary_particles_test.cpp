@@ -24,8 +24,6 @@ namespace fs = std::filesystem;
 
 const fs::path kCase = sourcePath("data/cases/liggghts/couette_boundary_particles.json");
 
-#ifndef DEMSPH_PAPER
-
 json shipped() { return json::parse(readText(kCase)); }
 
 CaseDef parse(const json& doc) { return parseCase(doc, "couette_boundary_particles.json", kCase.parent_path()); }
@@ -176,7 +174,6 @@ TEST(BoundaryParticleWalls, WallsKeepTheirVelocityAndTakeTheFluidsReactions) {
   }
 }
 
-#else
 // ---- the Couette flow against LIGGGHTS ------------------------------------------------------------------------
 
 // The shipped case (the deck's geometry B, 5 µs): the fluid's force on the fixed wall, mean of the last 1 µs,
@@ -185,7 +182,7 @@ TEST(BoundaryParticleWalls, WallsKeepTheirVelocityAndTakeTheFluidsReactions) {
 // v_est and two half steps), which the steady state does not see. Velocity profile: within 1 % of the wall
 // speed of LIGGGHTS' profile, which is within 1 % of the linear one in every bin (the README), so 2 % of
 // 5 m/s against v = 5 y/s. Density within the range LIGGGHTS reported widened by 1 kg/m³: 1121.5 … 1137.7.
-TEST(BoundaryParticleWalls, CouetteForceAndProfileAgreeWithLiggghts) {
+TEST(BoundaryParticleWallsPaper, CouetteForceAndProfileAgreeWithLiggghts) {
   const CaseDef def = readCase(kCase);
   const fs::path dir = freshDir();
   std::ostringstream log;
@@ -209,7 +206,6 @@ TEST(BoundaryParticleWalls, CouetteForceAndProfileAgreeWithLiggghts) {
   }
   fs::remove_all(dir);
 }
-#endif
 
 }  // namespace
 }  // namespace demsph::verification

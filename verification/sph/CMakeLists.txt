@@ -13,7 +13,6 @@ demsph_sph_variant_test(sph_eos_test SOURCES eos_test.cpp)
 demsph_sph_variant_test(sph_viscosity_test SOURCES viscosity_test.cpp)
 demsph_sph_variant_test(sph_registry_test SOURCES registry_test.cpp)
 demsph_sph_variant_test(sph_neighbour_search_test SOURCES neighbour_search_test.cpp)
-# The same oracle comparisons with 8× the particles (64× the brute-force work), larger lattices with every offset
-# and side of the 3 l shell: label `slow` (~25 s in Release).
-demsph_sph_variant_test(sph_neighbour_search_slow_test SOURCES neighbour_search_test.cpp LABELS slow)
-target_compile_definitions(sph_neighbour_search_slow_test PRIVATE DEMSPH_SPH_SLOW=1)
+# neighbour_search_test also holds the oracle comparisons with 8× the particles (64× the brute-force work),
+# larger lattices with every offset and side of the 3 l shell: CellListMatchesBruteForceSlow, label `slow`
+# (~25 s in Release).

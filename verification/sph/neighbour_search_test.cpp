@@ -14,8 +14,9 @@
 //     cells, including a far cluster); unwrapped positions along periodic axes (the minimum-image fallback of
 //     neighbour_search_impl.hpp); boxes of exactly 3 cells along periodic axes; open axes of 1 and 2 cells;
 //     coincident particles; reuse of one CellList; the exception for short periodic axes.
-// Typed over kernels::Scalars (double, float). DEMSPH_SPH_SLOW=1 builds the `slow` variant (label `slow`): 8× the
-// particles (3200 random ones: 64× the brute-force work), larger lattices with every offset and side of the shell.
+// Typed over kernels::Scalars (double, float). The suite CellListMatchesBruteForceSlow (label `slow`,
+// verification/slow_mode.hpp) repeats the sampled tests with 8× the particles (3200 random ones: 64× the
+// brute-force work), larger lattices with every offset and side of the shell.
 // The default sizes keep a Debug+ASan run, where the O(N²) oracle costs ~2 µs a pair, within half a minute.
 #include <gtest/gtest.h>
 
@@ -33,21 +34,8 @@
 
 #include "kernels/registry.hpp"
 #include "sph/domain.hpp"
+#include "slow_mode.hpp"
 #include "sph/neighbour_search.hpp"
-
-#ifndef DEMSPH_SPH_SLOW
-#define DEMSPH_SPH_SLOW 0
-#endif
-// The slow variant's suite is called CellListMatchesBruteForceSlow, so that the two executables' ctest names differ
-// (the indirection expands the name before gtest pastes it).
-#if DEMSPH_SPH_SLOW
-#define CELL_LIST_SUITE CellListMatchesBruteForceSlow
-#else
-#define CELL_LIST_SUITE CellListMatchesBruteForce
-#endif
-#define CELL_LIST_TEST_(suite, name) TYPED_TEST(suite, name)
-#define CELL_LIST_TEST(name) CELL_LIST_TEST_(CELL_LIST_SUITE, name)
-#define CELL_LIST_SUITE_(suite, types, names) TYPED_TEST_SUITE(suite, types, names)
 
 namespace demsph::verification {
 namespace {
@@ -57,7 +45,8 @@ namespace mp = boost::mp11;
 using sph::CellList;
 using sph::Domain;
 
-constexpr int kScale = DEMSPH_SPH_SLOW ? 8 : 1;
+/// The number of particles relative to the default test: 8 in the slow one.
+int scale() { return slowRun() ? 8 : 1; }
 
 template <class Real>
 using Vec = sph::Vec3T<Real>;
@@ -275,18 +264,21 @@ struct RegistryNames {
 };
 
 template <class Real>
-class CELL_LIST_SUITE : public ::testing::Test {};
+class CellListMatchesBruteForce : public ::testing::Test {};
+template <class Real>
+class CellListMatchesBruteForceSlow : public ::testing::Test {};
 using ScalarTypes = mp::mp_rename<k::Scalars, ::testing::Types>;
-CELL_LIST_SUITE_(CELL_LIST_SUITE, ScalarTypes, RegistryNames);
+TYPED_TEST_SUITE(CellListMatchesBruteForce, ScalarTypes, RegistryNames);
+TYPED_TEST_SUITE(CellListMatchesBruteForceSlow, ScalarTypes, RegistryNames);
 
 // Random positions (seeded), box 1.0 × 1.3 × 0.8 m at a non-zero origin, every subset of periodic axes, cutoffs
 // 0.15, 0.19, 0.24 m (400 particles: mean 5 … 22 neighbours; 3200 in the slow variant: 43 … 176; 3.3 … 8.7
 // cells per axis, never an integer). Representative: the pair count is within 5σ of its expectation E (σ from
 // relativeSpreadOfPairs: 1/sqrt(E) in periodic boxes, plus the spread of the points' wall losses along open
 // axes), and E itself is >= 3 neighbours per particle.
-CELL_LIST_TEST(RandomPositionsInEveryPeriodicity) {
+DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, RandomPositionsInEveryPeriodicity) {
   using Real = TypeParam;
-  const int n = 400 * kScale;
+  const int n = 400 * scale();
   Random random(97);
   CellList<Real> list;
   for (int mask = 0; mask < 8; ++mask) {
@@ -313,18 +305,18 @@ CELL_LIST_TEST(RandomPositionsInEveryPeriodicity) {
 // (x = lo + (i + ½) l). The default runs one offset and one side of the shell per subset (subset m: offset
 // ½ (m mod 2), above the shell if bit 1 of m is set: every combination of offset and side occurs, the fully
 // periodic box is above, the fully open one below); the slow variant runs all four for every subset.
-CELL_LIST_TEST(SimpleCubicLatticeAtPaperSmoothingLength) {
+DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, SimpleCubicLatticeAtPaperSmoothingLength) {
   using Real = TypeParam;
   const double l = 1e-6;
   CellList<Real> list;
   for (int mask = 0; mask < 8; ++mask) {
     const std::array<bool, 3> periodic = periodicAxes(mask);
     for (double offset : {0.0, 0.5}) {
-      if (!DEMSPH_SPH_SLOW && offset != 0.5 * (mask % 2)) continue;
+      if (!slowRun() && offset != 0.5 * (mask % 2)) continue;
       for (auto [factor, expectedNeighbours] : {std::pair{1 - 1e-4, 92}, std::pair{1 + 1e-4, 122}}) {
-        if (!DEMSPH_SPH_SLOW && (factor > 1) != bool(mask & 2)) continue;
+        if (!slowRun() && (factor > 1) != bool(mask & 2)) continue;
         // The fewest periodic sites for 3 cells: 9 below the shell (3 × 2.9997 l), 10 above (3 × 3.0003 l).
-        const int periodicSide = DEMSPH_SPH_SLOW ? 12 : factor < 1 ? 9 : 10, openSide = DEMSPH_SPH_SLOW ? 9 : 7;
+        const int periodicSide = slowRun() ? 12 : factor < 1 ? 9 : 10, openSide = slowRun() ? 9 : 7;
         std::array<int, 3> side{};
         int expectedInterior = 1;
         for (int k = 0; k < 3; ++k) {
@@ -368,7 +360,7 @@ CELL_LIST_TEST(SimpleCubicLatticeAtPaperSmoothingLength) {
 // pair sets must agree exactly (no borderline pairs), and every particle with all its images (all of them in
 // the periodic box, the centre (3, 3, 3) of the open one) has the 92 neighbours strictly inside the 3 l shell
 // (its 30 sites at r = 3 l excluded).
-CELL_LIST_TEST(PairsExactlyAtCutoffAreExcluded) {
+TYPED_TEST(CellListMatchesBruteForce, PairsExactlyAtCutoffAreExcluded) {
   using Real = TypeParam;
   CellList<Real> list;
   for (int mask : {7, 0}) {
@@ -396,9 +388,9 @@ CELL_LIST_TEST(PairsExactlyAtCutoffAreExcluded) {
 // Open axes: a third of the particles beyond the faces (up to 0.4 L out on either side) and a tight cluster of 20
 // particles 50 m outside, all clamped into edge cells; periodic axes keep their particles inside. Representative:
 // >= 20 % of the particles outside the box when some axis is open, and >= 3 neighbours per particle on average.
-CELL_LIST_TEST(ParticlesOutsideOpenBoxes) {
+DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, ParticlesOutsideOpenBoxes) {
   using Real = TypeParam;
-  const int n = 400 * kScale;
+  const int n = 400 * scale();
   Random random(4711);
   CellList<Real> list;
   for (int mask = 0; mask < 7; ++mask) {  // at least one open axis
@@ -440,9 +432,9 @@ CELL_LIST_TEST(ParticlesOutsideOpenBoxes) {
 // Positions outside the box along periodic axes (not wrapped: each coordinate moved by k L, k in −2 … 2, as a
 // caller that does not wrap would pass them): the pairs are still those of the minimum image. Representative:
 // >= 50 % of the particles are moved, >= 3 neighbours per particle on average.
-CELL_LIST_TEST(UnwrappedPositionsAlongPeriodicAxes) {
+DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, UnwrappedPositionsAlongPeriodicAxes) {
   using Real = TypeParam;
-  const int n = 400 * kScale;
+  const int n = 400 * scale();
   Random random(271828);
   CellList<Real> list;
   for (int mask = 1; mask < 8; ++mask) {  // at least one periodic axis
@@ -470,10 +462,10 @@ CELL_LIST_TEST(UnwrappedPositionsAlongPeriodicAxes) {
 // Periodic axes of exactly 3 cells (L = 3 cutoff, dyadic so the ratio is exact) and of 3.7 cutoffs, open axes of
 // 1 cell (L < cutoff, L = 1.5 cutoff) and 2 cells (2.5 cutoff): every neighbour cell is distinct or skipped.
 // Representative: >= 5 neighbours per particle.
-CELL_LIST_TEST(BoxesOfFewCellsPerAxis) {
+DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, BoxesOfFewCellsPerAxis) {
   using Real = TypeParam;
   const double cutoff = 0.25;
-  const int n = 300 * kScale;
+  const int n = 300 * scale();
   Random random(31);
   CellList<Real> list;
   struct Case {
@@ -499,7 +491,7 @@ CELL_LIST_TEST(BoxesOfFewCellsPerAxis) {
 
 // Degenerate inputs: no particle, one particle, two at a known separation (across the periodic face: the minimum
 // image, d = x_0 − x_1 = +0.2 m along x, not −0.8 m), and 40 coincident particles (C(40, 2) = 780 pairs with d = 0).
-CELL_LIST_TEST(DegenerateParticleSets) {
+TYPED_TEST(CellListMatchesBruteForce, DegenerateParticleSets) {
   using Real = TypeParam;
   const Domain domain = makeDomain({0, 0, 0}, {1, 1, 1}, {true, false, false});
   CellList<Real> list;
@@ -526,13 +518,13 @@ CELL_LIST_TEST(DegenerateParticleSets) {
 
 // One CellList rebuilt for different particle sets, boxes and cutoffs (a large case, a small one, the large one
 // again) gives the oracle's pairs every time: no state survives a build().
-CELL_LIST_TEST(RebuildForgetsPreviousState) {
+DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, RebuildForgetsPreviousState) {
   using Real = TypeParam;
   Random random(5);
   const Domain big = makeDomain({0, 0, 0}, {2, 2, 2}, {true, true, true});
   const Domain small = makeDomain({-1, -1, -1}, {0.75, 0.75, 0.75}, {false, true, false});
-  const Positions<Real> xBig = uniformIn<Real>(big, 600 * kScale, random);
-  const Positions<Real> xSmall = uniformIn<Real>(small, 200 * kScale, random);
+  const Positions<Real> xBig = uniformIn<Real>(big, 600 * scale(), random);
+  const Positions<Real> xSmall = uniformIn<Real>(small, 200 * scale(), random);
   CellList<Real> list;
   const Comparison first = compareWithOracle<Real>(list, xBig, big, Real(0.3));
   const Comparison second = compareWithOracle<Real>(list, xSmall, small, Real(0.25));
@@ -544,7 +536,7 @@ CELL_LIST_TEST(RebuildForgetsPreviousState) {
 
 // build() refuses a periodic axis shorter than 3 cutoffs with std::invalid_argument naming the axis ("axis x" /
 // "axis 0" style), accepts exactly 3 cutoffs, and accepts any length along an open axis.
-CELL_LIST_TEST(RejectsPeriodicAxisShorterThanThreeCutoffs) {
+TYPED_TEST(CellListMatchesBruteForce, RejectsPeriodicAxisShorterThanThreeCutoffs) {
   using Real = TypeParam;
   const Real cutoff = Real(0.25);
   const Positions<Real> x{Vec<Real>(Real(0.1), Real(0.1), Real(0.1))};

@@ -10,7 +10,8 @@
 //    periodic box; it is not an invariant of the continuity density. What is checked is the sum rule above,
 //    against G_a from the brute-force pair oracle.)
 // The scene: a jittered lattice (±0.1 l) of PEG300 with random velocities of 1 m/s (Mach 0.01) and densities
-// ρ0 (1 ± 0.001): the cubic spline and Wendland C2 in both scalar types, and the quintic spline in `slow`.
+// ρ0 (1 ± 0.001): the cubic spline and Wendland C2 in both scalar types; ConservationSlow (label `slow`) runs
+// 400 steps instead of 10 and adds the quintic spline.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,7 +28,8 @@ namespace demsph::verification {
 namespace {
 
 constexpr double kSpacing = 1e-6;  // [m]
-constexpr int kSteps = DEMSPH_SPH_SLOW ? 400 : 10;
+/// The steps of the runs: 10, 400 in the slow tests.
+int steps() { return slowRun() ? 400 : 10; }
 
 template <class Kernel, class Real>
 using Solver = sph::FluidSolver<Kernel, kernels::TaitEos, kernels::MorrisViscosity, Real>;
@@ -63,14 +65,17 @@ double momentumScale(const sph::FluidState<Real>& s) {
 template <class T>
 class Conservation : public ::testing::Test {};
 TYPED_TEST_SUITE(Conservation, DefaultKernelScalarCases, KernelScalarNames);
+template <class T>
+class ConservationSlow : public ::testing::Test {};
+TYPED_TEST_SUITE(ConservationSlow, KernelScalarCases, KernelScalarNames);
 
-TYPED_TEST(Conservation, MassIsExact) {
+DEMSPH_TYPED_TEST_AND_SLOW(Conservation, MassIsExact) {
   using Kernel = typename TypeParam::Kernel;
   using Real = typename TypeParam::Real;
   auto solver = randomFluid<Kernel, Real>(Eigen::Vector3d::Zero());
   const std::size_t n0 = solver.state().size();
   const double dt = 0.5 * solver.limits().min();
-  for (int n = 0; n < kSteps; ++n) solver.step(dt);
+  for (int n = 0; n < steps(); ++n) solver.step(dt);
   EXPECT_EQ(solver.state().size(), n0);
   // The particle mass is ρ0 l³, set once: exact (the same rounding as Real(ρ0 l³)).
   EXPECT_EQ(solver.state().mass, Real(PaperFluid::rho0 * kSpacing * kSpacing * kSpacing));
@@ -83,24 +88,24 @@ TYPED_TEST(Conservation, MassIsExact) {
 // of up to 40 steps (10 by default, 400 in `slow`, where it scales) 40 ε = 9e-15, tolerance 1e-14 (measured:
 // 2e-17 after 40 steps). In float the velocities are themselves rounded each step, by 6e-8 |v| of random
 // sign, a drift of 6e-8 S/√N per step: 40 × 2e-9, tolerance 1e-7 (measured: 2e-9 after 40 steps).
-TYPED_TEST(Conservation, MomentumIsConservedToRoundOffWithoutBodyForce) {
+DEMSPH_TYPED_TEST_AND_SLOW(Conservation, MomentumIsConservedToRoundOffWithoutBodyForce) {
   using Kernel = typename TypeParam::Kernel;
   using Real = typename TypeParam::Real;
   auto solver = randomFluid<Kernel, Real>(Eigen::Vector3d::Zero());
   const Eigen::Vector3d p0 = momentum(solver.state());
   const double scale = momentumScale(solver.state());
   const double dt = 0.5 * solver.limits().min();
-  for (int n = 0; n < kSteps; ++n) solver.step(dt);
+  for (int n = 0; n < steps(); ++n) solver.step(dt);
   const double drift = (momentum(solver.state()) - p0).norm() / scale;
-  this->RecordProperty("relative_momentum_drift", sci(drift));
-  const double tol = (std::is_same_v<Real, double> ? 1e-14 : 1e-7) * std::max(1.0, kSteps / 40.0);
+  RecordProperty("relative_momentum_drift", sci(drift));
+  const double tol = (std::is_same_v<Real, double> ? 1e-14 : 1e-7) * std::max(1.0, steps() / 40.0);
   EXPECT_NEAR(drift, 0.0, tol);
 }
 
 // With gravity g, every step adds M g dt to the momentum (Σ_a a_a = N g, the pair terms cancel): P(t) − P(0)
 // = M g t. Tolerance: the same round-off budget as above, relative to S + |M g t| (measured: the gain equals
 // M g t to 2e-15 in double, 3e-8 in float).
-TYPED_TEST(Conservation, MomentumGrowsAsTotalMassTimesGravityTimesTime) {
+DEMSPH_TYPED_TEST_AND_SLOW(Conservation, MomentumGrowsAsTotalMassTimesGravityTimesTime) {
   using Kernel = typename TypeParam::Kernel;
   using Real = typename TypeParam::Real;
   // A large g, so that M g t is not negligible beside S: 1e6 m/s² (t ≈ 1e-7 s, g t ≈ 0.1 m/s).
@@ -109,12 +114,12 @@ TYPED_TEST(Conservation, MomentumGrowsAsTotalMassTimesGravityTimesTime) {
   const Eigen::Vector3d p0 = momentum(solver.state());
   const double scale = momentumScale(solver.state());
   const double dt = 0.5 * solver.limits().min();
-  for (int n = 0; n < kSteps; ++n) solver.step(dt);
+  for (int n = 0; n < steps(); ++n) solver.step(dt);
   const double totalMass = double(solver.state().mass) * double(solver.state().size());
-  const Eigen::Vector3d expected = totalMass * g * (kSteps * dt);
+  const Eigen::Vector3d expected = totalMass * g * (steps() * dt);
   const Eigen::Vector3d gained = momentum(solver.state()) - p0;
-  this->RecordProperty("gained_over_expected_minus_1", sci(gained[2] / expected[2] - 1.0));
-  const double tol = (std::is_same_v<Real, double> ? 1e-14 : 1e-7) * std::max(1.0, kSteps / 40.0);
+  RecordProperty("gained_over_expected_minus_1", sci(gained[2] / expected[2] - 1.0));
+  const double tol = (std::is_same_v<Real, double> ? 1e-14 : 1e-7) * std::max(1.0, steps() / 40.0);
   EXPECT_NEAR((gained - expected).norm() / (scale + expected.norm()), 0.0, tol);
   // The gain is along g: M g t to 1 % (a two-sided check that it is there at all).
   EXPECT_NEAR(gained[2] / expected[2], 1.0, 0.01);
@@ -125,7 +130,7 @@ TYPED_TEST(Conservation, MomentumGrowsAsTotalMassTimesGravityTimesTime) {
 // to ε: a random walk of √(10⁵) ε ≈ 300 ε relative to the sum of magnitudes: 1e-13 in double, 2e-5 in float
 // (tolerances 1e-13, 1e-5; measured 1e-16, 3e-8: the terms of a row largely cancel, so the rounding is
 // smaller than the bound).
-TYPED_TEST(Conservation, DensitySumRateEqualsTwiceVelocityDotKernelGradientSum) {
+DEMSPH_TYPED_TEST_AND_SLOW(Conservation, DensitySumRateEqualsTwiceVelocityDotKernelGradientSum) {
   using Kernel = typename TypeParam::Kernel;
   using Real = typename TypeParam::Real;
   auto solver = randomFluid<Kernel, Real>(Eigen::Vector3d::Zero());
@@ -149,8 +154,8 @@ TYPED_TEST(Conservation, DensitySumRateEqualsTwiceVelocityDotKernelGradientSum) 
     rule += t;
     ruleAbs += std::abs(t);
   }
-  this->RecordProperty("sum_rate_over_sum_abs", sci(sum / sumAbs));
-  this->RecordProperty("sum_rule_residual", sci((sum - rule) / (sumAbs + ruleAbs)));
+  RecordProperty("sum_rate_over_sum_abs", sci(sum / sumAbs));
+  RecordProperty("sum_rule_residual", sci((sum - rule) / (sumAbs + ruleAbs)));
   const double tol = std::is_same_v<Real, double> ? 1e-13 : 1e-5;
   EXPECT_NEAR((sum - rule) / (sumAbs + ruleAbs), 0.0, tol);
   // Off the lattice the sum is not zero: G_a ≠ 0 for a disordered configuration (measured 5e-3 of Σ|dρ/dt|
@@ -160,7 +165,7 @@ TYPED_TEST(Conservation, DensitySumRateEqualsTwiceVelocityDotKernelGradientSum) 
 
 // On a perfect lattice G_a = 0 by symmetry, so Σ dρ/dt = 0 with any velocities: to round-off relative to
 // Σ|dρ/dt| (the same budget as above; measured 2e-16 in double, 1e-7 in float).
-TYPED_TEST(Conservation, DensitySumRateVanishesOnAPerfectLattice) {
+DEMSPH_TYPED_TEST_AND_SLOW(Conservation, DensitySumRateVanishesOnAPerfectLattice) {
   using Kernel = typename TypeParam::Kernel;
   using Real = typename TypeParam::Real;
   auto solver = randomFluid<Kernel, Real>(Eigen::Vector3d::Zero(), /*jitter=*/0.0);
@@ -169,7 +174,7 @@ TYPED_TEST(Conservation, DensitySumRateVanishesOnAPerfectLattice) {
     sum += double(r);
     sumAbs += std::abs(double(r));
   }
-  this->RecordProperty("sum_rate_over_sum_abs", sci(sum / sumAbs));
+  RecordProperty("sum_rate_over_sum_abs", sci(sum / sumAbs));
   const double tol = std::is_same_v<Real, double> ? 1e-13 : 1e-5;
   EXPECT_NEAR(sum / sumAbs, 0.0, tol);
 }

@@ -132,15 +132,13 @@ struct SolverCase {
   using Viscosity = V;
   using Real = R;
 };
-// `slow`: every kernel × viscosity × scalar. Default: the cubic spline and Wendland C2 with the Morris
-// viscosity (the fused loop) and the cubic spline with the artificial viscosity (the generic loop), in both
-// scalars; the runs over many steps with the cubic spline only (the reference loop is slow in a Debug build).
-#if DEMSPH_SPH_SLOW
-using SolverCases = mp::mp_rename<
+// FastPathSlow and FastPathRunSlow (label `slow`): every kernel × viscosity × scalar. Default: the cubic spline
+// and Wendland C2 with the Morris viscosity (the fused loop) and the cubic spline with the artificial viscosity
+// (the generic loop), in both scalars; the runs over many steps with the cubic spline only (the reference loop
+// is slow in a Debug build).
+using AllSolverCases = mp::mp_rename<
     mp::mp_product<SolverCase, kernels::SmoothingKernels, kernels::Viscosities, kernels::Scalars>,
     ::testing::Types>;
-using RunCases = SolverCases;
-#else
 using SolverCases = mp::mp_rename<
     mp::mp_append<mp::mp_product<SolverCase, mp::mp_list<kernels::CubicSpline, kernels::WendlandC2>,
                                  mp::mp_list<kernels::MorrisViscosity>, kernels::Scalars>,
@@ -151,7 +149,6 @@ using RunCases =
     ::testing::Types<SolverCase<kernels::CubicSpline, kernels::MorrisViscosity, double>,
                      SolverCase<kernels::CubicSpline, kernels::MorrisViscosity, float>,
                      SolverCase<kernels::CubicSpline, kernels::ArtificialViscosityLiggghts, double>>;
-#endif
 struct SolverCaseNames {
   template <class T>
   static std::string GetName(int) {
@@ -222,11 +219,14 @@ double relativeDifference(const std::vector<Real>& a, const std::vector<Real>& b
 template <class T>
 class FastPath : public ::testing::Test {};
 TYPED_TEST_SUITE(FastPath, SolverCases, SolverCaseNames);
+template <class T>
+class FastPathSlow : public ::testing::Test {};
+TYPED_TEST_SUITE(FastPathSlow, AllSolverCases, SolverCaseNames);
 
 // After construction and after one step: the same accelerations and density rates to 1e-12 (double) of their
 // largest magnitude — the criterion; the sums are the same terms in another order, each rounded to ε,
 // ~10² terms per particle: 1e-14 expected — and 1e-5 in float (10² × ε_float = 6e-6). Equal pair counts.
-TYPED_TEST(FastPath, RatesEqualTheReferencePathsAfterOneStep) {
+DEMSPH_TYPED_TEST_AND_SLOW(FastPath, RatesEqualTheReferencePathsAfterOneStep) {
   using Real = typename TypeParam::Real;
   const double tol = std::is_same_v<Real, double> ? 1e-12 : 1e-5;
   auto fast = makeSolver<TypeParam>(1.0, sph::PairSearch::verletList);
@@ -251,7 +251,7 @@ TYPED_TEST(FastPath, RatesEqualTheReferencePathsAfterOneStep) {
     cells.step(dt);
     brute.step(dt);
   }
-  this->RecordProperty("largest_relative_difference", sci(worst));
+  RecordProperty("largest_relative_difference", sci(worst));
   EXPECT_GT(fast.pairCount(),
             50 * fast.state().size() / 2);  // the sample holds the pairs it should (h = 1.5 l)
 }
@@ -264,8 +264,11 @@ TYPED_TEST(FastPath, RatesEqualTheReferencePathsAfterOneStep) {
 template <class T>
 class FastPathRun : public ::testing::Test {};
 TYPED_TEST_SUITE(FastPathRun, RunCases, SolverCaseNames);
+template <class T>
+class FastPathRunSlow : public ::testing::Test {};
+TYPED_TEST_SUITE(FastPathRunSlow, AllSolverCases, SolverCaseNames);
 
-TYPED_TEST(FastPathRun, RunWithRebuildsAndFaceCrossingsMatchesTheReferenceLoop) {
+DEMSPH_TYPED_TEST_AND_SLOW(FastPathRun, RunWithRebuildsAndFaceCrossingsMatchesTheReferenceLoop) {
   using Real = typename TypeParam::Real;
   const double tol = std::is_same_v<Real, double> ? 1e-9 : 1e-4;
   const Eigen::Vector3d drift(30.0, 20.0, 10.0);
@@ -293,12 +296,12 @@ TYPED_TEST(FastPathRun, RunWithRebuildsAndFaceCrossingsMatchesTheReferenceLoop) 
   EXPECT_NEAR(relativeDifference(fast.state().v, brute.state().v), 0.0, tol);
   EXPECT_NEAR(relativeDifference(fast.state().rho, brute.state().rho), 0.0, tol);
   EXPECT_NEAR(relativeDifference(fast.state().a, brute.state().a), 0.0, tol);
-  this->RecordProperty("position_difference_over_l", sci(dx / kSpacing));
-  this->RecordProperty("velocity_difference", sci(relativeDifference(fast.state().v, brute.state().v)));
+  RecordProperty("position_difference_over_l", sci(dx / kSpacing));
+  RecordProperty("velocity_difference", sci(relativeDifference(fast.state().v, brute.state().v)));
 }
 
 // Determinism: the same run twice gives the same state, bit for bit.
-TYPED_TEST(FastPath, RunIsDeterministic) {
+DEMSPH_TYPED_TEST_AND_SLOW(FastPath, RunIsDeterministic) {
   const Eigen::Vector3d drift(30.0, 20.0, 10.0);
   auto first = makeSolver<TypeParam>(10.0, sph::PairSearch::verletList, drift);
   auto second = makeSolver<TypeParam>(10.0, sph::PairSearch::verletList, drift);

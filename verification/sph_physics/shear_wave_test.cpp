@@ -18,7 +18,8 @@
 //  * the target, error < 2 % at >= 20 particles per wavelength: the cubic spline meets it at 20
 //    (1.6 %), Wendland C2 and the quintic spline only at 40 (2.5 %, 3.2 % at 20; 1.3 %, 1.2 % at 40, `slow`).
 // Kernels: all three in double, the cubic spline and Wendland C2 also in float (the quintic in float in
-// `slow`). A run is made once per process and shared by the tests that read it.
+// the suites *Slow, label `slow`, which also run 40 particles per wavelength). A run is made once per process
+// and shared by the tests that read it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,18 +57,21 @@ double latticePlateau() {
 template <class T>
 class ShearWave : public ::testing::Test {};
 TYPED_TEST_SUITE(ShearWave, KernelDoubleCubicFloatCases, KernelScalarNames);
+template <class T>
+class ShearWaveSlow : public ::testing::Test {};
+TYPED_TEST_SUITE(ShearWaveSlow, KernelScalarCases, KernelScalarNames);
 
 // The measured amplitude is the discrete method's: the lattice sum of the Morris term times the integrator's
 // recursion. Tolerance: double 1e-6 — the layers slide by U t ≈ 1e-3 l during the run, which changes the
 // lattice sum at second order (the rate is even in the shift), ~1e-6 (measured: below 2e-9); float 1e-5 — the
 // positions carry ε_float · L ≈ 1e-6 l of rounding, the weights and the updates 6e-8 each over 16–37 steps
 // (measured: below 4e-7).
-TYPED_TEST(ShearWave, AmplitudeFollowsTheLatticeSumOfTheMorrisOperator) {
+DEMSPH_TYPED_TEST_AND_SLOW(ShearWave, AmplitudeFollowsTheLatticeSumOfTheMorrisOperator) {
   using Kernel = typename TypeParam::Kernel;
   using Real = typename TypeParam::Real;
   const double tol = std::is_same_v<Real, double> ? 1e-6 : 1e-5;
   std::vector<int> resolutions = {10, 20};
-  if (DEMSPH_SPH_SLOW) resolutions.push_back(40);
+  if (slowRun()) resolutions.push_back(40);
   for (int perWavelength : resolutions) {
     SCOPED_TRACE("particles per wavelength " + std::to_string(perWavelength));
     const ShearWaveResult r = runShearWave<Kernel, Real>(perWavelength);
@@ -75,10 +79,10 @@ TYPED_TEST(ShearWave, AmplitudeFollowsTheLatticeSumOfTheMorrisOperator) {
     // The wave stays a sine along x: other components (RMS, relative to the amplitude) below 1e-5, ten times
     // the sliding layers' second-order effect (measured: below 1.3e-6).
     EXPECT_NEAR(r.shapeResidual, 0.0, 1e-5);
-    this->RecordProperty("error_vs_continuum_" + std::to_string(perWavelength), sci(r.error()));
-    this->RecordProperty("vs_lattice_sum_" + std::to_string(perWavelength),
+    RecordProperty("error_vs_continuum_" + std::to_string(perWavelength), sci(r.error()));
+    RecordProperty("vs_lattice_sum_" + std::to_string(perWavelength),
                          sci(r.measured / r.predicted - 1.0));
-    this->RecordProperty("shape_residual_" + std::to_string(perWavelength), sci(r.shapeResidual));
+    RecordProperty("shape_residual_" + std::to_string(perWavelength), sci(r.shapeResidual));
   }
 }
 
@@ -89,12 +93,15 @@ TYPED_TEST(ShearWave, AmplitudeFollowsTheLatticeSumOfTheMorrisOperator) {
 template <class T>
 class ShearWaveConvergence : public ::testing::Test {};
 TYPED_TEST_SUITE(ShearWaveConvergence, KernelDoubleCases, KernelScalarNames);
+template <class T>
+class ShearWaveConvergenceSlow : public ::testing::Test {};
+TYPED_TEST_SUITE(ShearWaveConvergenceSlow, KernelDoubleCases, KernelScalarNames);
 
-TYPED_TEST(ShearWaveConvergence, ErrorFallsAtSecondOrderToTheLatticePlateau) {
+DEMSPH_TYPED_TEST_AND_SLOW(ShearWaveConvergence, ErrorFallsAtSecondOrderToTheLatticePlateau) {
   using Kernel = typename TypeParam::Kernel;
   using Real = typename TypeParam::Real;
   std::vector<int> resolutions = {10, 20};
-  if (DEMSPH_SPH_SLOW) resolutions.push_back(40);
+  if (slowRun()) resolutions.push_back(40);
   std::vector<double> errors;
   for (int n : resolutions) errors.push_back(runShearWave<Kernel, Real>(n).error());
   const double plateau = latticePlateau<Kernel>();
@@ -108,9 +115,9 @@ TYPED_TEST(ShearWaveConvergence, ErrorFallsAtSecondOrderToTheLatticePlateau) {
     EXPECT_GT(order, 0.5);
     EXPECT_LT(order, 2.5);
     EXPECT_NEAR(orderAbove, 2.0, 0.3);
-    this->RecordProperty("order_" + std::to_string(resolutions[i]) + "_" + std::to_string(resolutions[i + 1]),
+    RecordProperty("order_" + std::to_string(resolutions[i]) + "_" + std::to_string(resolutions[i + 1]),
                          sci(order));
-    this->RecordProperty(
+    RecordProperty(
         "order_above_plateau_" + std::to_string(resolutions[i]) + "_" + std::to_string(resolutions[i + 1]),
         sci(orderAbove));
   }
@@ -134,16 +141,14 @@ TYPED_TEST(ShearWaveConvergence, TwentyPerWavelengthAgainstTheTwoPercentTarget) 
   }
 }
 
-#if DEMSPH_SPH_SLOW
 // At 40 particles per wavelength every kernel meets the target.
-TYPED_TEST(ShearWaveConvergence, ErrorBelowTwoPercentAtFortyPerWavelength) {
+TYPED_TEST(ShearWaveConvergenceSlow, ErrorBelowTwoPercentAtFortyPerWavelength) {
   using Kernel = typename TypeParam::Kernel;
   using Real = typename TypeParam::Real;
   const double e = runShearWave<Kernel, Real>(40).error();
   this->RecordProperty("error_40", sci(e));
   EXPECT_NEAR(e, 0.0, 0.02);  // the target
 }
-#endif
 
 }  // namespace
 }  // namespace demsph::verification

@@ -9,11 +9,7 @@
 #include <string>
 
 #include "kernels/registry.hpp"
-
-// DEMSPH_SPH_SLOW=1 (the `slow` executables): finer resolutions and longer runs.
-#ifndef DEMSPH_SPH_SLOW
-#define DEMSPH_SPH_SLOW 0
-#endif
+#include "slow_mode.hpp"
 
 namespace demsph::verification {
 
@@ -42,32 +38,20 @@ inline std::string sci(double x) {
   return buf;
 }
 
-/// The default executables leave the quintic spline (support 3h: 3.5 × the pairs, 2.7 × the particles of the
-/// smallest periodic box) to the `slow` ones where a test does not need every kernel; KernelScalarCases and
-/// KernelDoubleCases are used where it does.
-#if DEMSPH_SPH_SLOW
-using DefaultKernelScalarCases = KernelScalarCases;
-#else
+/// The default tests leave the quintic spline (support 3h: 3.5 × the pairs, 2.7 × the particles of the
+/// smallest periodic box) to the `slow` ones (suites *Slow, verification/slow_mode.hpp, over KernelScalarCases
+/// or KernelDoubleCases) where a test does not need every kernel.
+/// The cubic spline and Wendland C2 in both scalar types (slow: KernelScalarCases).
 using DefaultKernelScalarCases =
     ::testing::Types<KernelScalar<kernels::CubicSpline, double>, KernelScalar<kernels::CubicSpline, float>,
                      KernelScalar<kernels::WendlandC2, double>, KernelScalar<kernels::WendlandC2, float>>;
-#endif
-/// Every kernel in double and the cubic spline in float (default); the whole product (`slow`).
-#if DEMSPH_SPH_SLOW
-using KernelDoubleCubicFloatCases = KernelScalarCases;
-#else
+/// Every kernel in double and the cubic spline and Wendland C2 in float (slow: KernelScalarCases).
 using KernelDoubleCubicFloatCases =
     ::testing::Types<KernelScalar<kernels::CubicSpline, double>, KernelScalar<kernels::CubicSpline, float>,
                      KernelScalar<kernels::QuinticSpline, double>, KernelScalar<kernels::WendlandC2, double>,
                      KernelScalar<kernels::WendlandC2, float>>;
-#endif
-
-/// The cubic spline in double in the default executables, every kernel in double in the `slow` ones.
-#if DEMSPH_SPH_SLOW
-using DefaultCubicSlowAllCases = KernelDoubleCases;
-#else
+/// The cubic spline in double (slow: KernelDoubleCases, every kernel in double).
 using DefaultCubicSlowAllCases = ::testing::Types<KernelScalar<kernels::CubicSpline, double>>;
-#endif
 
 struct KernelScalarNames {
   template <class T>

@@ -15,7 +15,8 @@
 //    (density leaves [0.5, 2] ρ0, or NaN) within a few tens of steps. This integrator amplifies undamped
 //    sound at every dt (growth ~0.3 (ω dt)² per step); it is the viscosity that damps it, so the acoustic
 //    threshold depends on ν: the fluid here has η = 0.01 Pa s (viscous limit 8 × the acoustic one). The
-//    `slow` executable bisects the thresholds (2000 steps) and records them.
+//    `slow` suites (ViscousLimitRunSlow, AcousticLimitSlow) run 2000 steps, over every kernel, and bisect the
+//    thresholds and record them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -193,10 +194,13 @@ TYPED_TEST(ViscousLimit, ThresholdFromTheLatticeSpectrumIsAboveTheLimit) {
 template <class T>
 class ViscousLimitRun : public ::testing::Test {};
 TYPED_TEST_SUITE(ViscousLimitRun, DefaultCubicSlowAllCases, KernelScalarNames);
+template <class T>
+class ViscousLimitRunSlow : public ::testing::Test {};
+TYPED_TEST_SUITE(ViscousLimitRunSlow, KernelDoubleCases, KernelScalarNames);
 
-TYPED_TEST(ViscousLimitRun, RunBelowTheLimitIsStableAndFarAboveIsNot) {
+DEMSPH_TYPED_TEST_AND_SLOW(ViscousLimitRun, RunBelowTheLimitIsStableAndFarAboveIsNot) {
   using Kernel = typename TypeParam::Kernel;
-  const int steps = DEMSPH_SPH_SLOW ? 2000 : 60;
+  const int steps = slowRun() ? 2000 : 60;
   {
     auto solver = jitteredFluid<Kernel>(1e-6, kStiffEta, 0.1, 0.05);
     EXPECT_EQ(stepsUntilUnstable(solver, 0.9 * solver.limits().viscous, steps), 0);
@@ -204,7 +208,7 @@ TYPED_TEST(ViscousLimitRun, RunBelowTheLimitIsStableAndFarAboveIsNot) {
   {
     auto solver = jitteredFluid<Kernel>(1e-6, kStiffEta, 0.1, 0.05);
     const int unstable = stepsUntilUnstable(solver, 3.0 * solver.limits().viscous, steps);
-    this->RecordProperty("steps_to_instability_at_3x", std::to_string(unstable));
+    RecordProperty("steps_to_instability_at_3x", std::to_string(unstable));
     EXPECT_GT(unstable, 0);
   }
 }
@@ -216,12 +220,15 @@ constexpr double kLightEta = 0.01;  // [Pa s]: the viscous limit is 8 × the aco
 template <class T>
 class AcousticLimit : public ::testing::Test {};
 TYPED_TEST_SUITE(AcousticLimit, DefaultCubicSlowAllCases, KernelScalarNames);
+template <class T>
+class AcousticLimitSlow : public ::testing::Test {};
+TYPED_TEST_SUITE(AcousticLimitSlow, KernelDoubleCases, KernelScalarNames);
 
 // 0.9 × the acoustic limit: stable (200 steps; 2000 in `slow`); 3 ×: unstable within them (measured: 30–60
 // steps).
-TYPED_TEST(AcousticLimit, RunBelowTheLimitIsStableAndFarAboveIsNot) {
+DEMSPH_TYPED_TEST_AND_SLOW(AcousticLimit, RunBelowTheLimitIsStableAndFarAboveIsNot) {
   using Kernel = typename TypeParam::Kernel;
-  const int steps = DEMSPH_SPH_SLOW ? 2000 : 200;
+  const int steps = slowRun() ? 2000 : 200;
   {
     auto solver = jitteredFluid<Kernel>(1e-6, kLightEta, 0.1, 0.05);
     ASSERT_LT(solver.limits().acoustic, solver.limits().viscous / 3.0);  // the viscous limit stays far
@@ -230,12 +237,11 @@ TYPED_TEST(AcousticLimit, RunBelowTheLimitIsStableAndFarAboveIsNot) {
   {
     auto solver = jitteredFluid<Kernel>(1e-6, kLightEta, 0.1, 0.05);
     const int unstable = stepsUntilUnstable(solver, 3.0 * solver.limits().acoustic, steps);
-    this->RecordProperty("steps_to_instability_at_3x", std::to_string(unstable));
+    RecordProperty("steps_to_instability_at_3x", std::to_string(unstable));
     EXPECT_GT(unstable, 0);
   }
 }
 
-#if DEMSPH_SPH_SLOW
 /// The smallest factor f (to 0.02) of the given limit at which the jittered fluid blows up within `steps`.
 template <class Kernel>
 double measuredThreshold(double eta, bool viscous, int steps) {
@@ -252,7 +258,7 @@ double measuredThreshold(double eta, bool viscous, int steps) {
 // The thresholds measured in runs (2000 steps), recorded; asserted above the limit and, for the viscous one,
 // within 0.1 of the lattice-spectrum prediction of the infinite lattice (the run's box holds fewer modes, and
 // disorder shifts the spectrum a little).
-TYPED_TEST(ViscousLimitRun, MeasuredThresholdMatchesTheLatticeSpectrum) {
+TYPED_TEST(ViscousLimitRunSlow, MeasuredThresholdMatchesTheLatticeSpectrum) {
   using Kernel = typename TypeParam::Kernel;
   const double f = measuredThreshold<Kernel>(kStiffEta, true, 2000);
   this->RecordProperty("measured_viscous_threshold", sci(f));
@@ -263,14 +269,13 @@ TYPED_TEST(ViscousLimitRun, MeasuredThresholdMatchesTheLatticeSpectrum) {
   EXPECT_NEAR(f, expected, 0.1);
 }
 
-TYPED_TEST(AcousticLimit, MeasuredThresholdIsAboveTheLimit) {
+TYPED_TEST(AcousticLimitSlow, MeasuredThresholdIsAboveTheLimit) {
   using Kernel = typename TypeParam::Kernel;
   const double f = measuredThreshold<Kernel>(kLightEta, false, 2000);
   this->RecordProperty("measured_acoustic_threshold", sci(f));
   EXPECT_GT(f, 1.0);
   EXPECT_LT(f, 3.0);
 }
-#endif
 
 }  // namespace
 }  // namespace demsph::verification
