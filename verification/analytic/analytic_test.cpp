@@ -1,7 +1,7 @@
 // The analytic references of verification/analytic (couette.hpp, stokes.hpp) against independent values: a
 // Crank–Nicolson finite-difference solution of the start-up Couette problem, Boost.Math quadrature, the two
 // equivalent series forms against each other, the geometry library's icosahedron, and the numbers of
-// /work/shared/method.md §5.
+// docs/method.md §5.
 #include <gtest/gtest.h>
 
 #include <algorithm>

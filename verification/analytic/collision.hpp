@@ -1,5 +1,5 @@
 // Head-on collision of two bodies through a normal contact law: a brute-force oracle (collide) and the closed
-// forms of Hertz, for the verification of the DEM contact laws (paper §2, Eqs. 2–3; /work/shared/method.md
+// forms of Hertz, for the verification of the DEM contact laws (paper §2, Eqs. 2–3; docs/method.md
 // §2). SI units throughout.
 //
 // The relative motion along the line of centres of two bodies of reduced mass m* = m1 m2 / (m1 + m2) that

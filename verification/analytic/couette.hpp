@@ -1,5 +1,5 @@
 // Start-up (impulsively started) plane Couette flow: the analytic reference of the paper's Couette tests
-// (§5.1, Eq. 39, Figs. 10–11; /work/shared/method.md §5).
+// (§5.1, Eq. 39, Figs. 10–11; docs/method.md §5).
 //
 // Fluid at rest between a fixed plate at y = 0 and a plate at y = s that moves along +x at speed V from t =
 // 0. The velocity u(y, t) along x obeys the diffusion equation u_t = ν u_yy with u(0, t) = 0, u(s, t) = V,

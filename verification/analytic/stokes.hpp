@@ -1,4 +1,4 @@
-// Stokes-flow references for the particle tests of the paper (§5.2–5.3; /work/shared/method.md §5): drag and
+// Stokes-flow references for the particle tests of the paper (§5.2–5.3; docs/method.md §5): drag and
 // torque of a sphere (or of a body through its resistance radii), wall and periodic-image corrections, the
 // regular icosahedron's geometry and Stokes resistance, and the terminal settling speed. SI units throughout.
 //
@@ -15,12 +15,15 @@
 //   gradient that balances the array's drag; valid for dilute arrays, R/L ≲ 0.2).
 // - Regular icosahedron of circumradius R_c (edge a = 4R_c / sqrt(10 + 2√5), volume 5(3+√5)a³/12, inradius
 //   (3+√5)a/(4√3), area 5√3 a², inertia (φ²/10) m a² with φ the golden ratio), and its Stokes resistance
-//   radii from a boundary-element computation (method.md §5: R_t = 1.7252 µm, R_r = 1.7298 µm at R_c = 2 µm,
-//   scaling linearly with R_c since Stokes resistance is homogeneous in the body's size).
+//   radii from a boundary-element computation (data/reference/icosahedron_stokes.json, with its source:
+//   R_t = 1.7252 µm, R_r = 1.7298 µm at R_c = 2 µm, scaling linearly with R_c since Stokes resistance is
+//   homogeneous in the body's size).
 #pragma once
 
 #include <cmath>
 #include <numbers>
+
+#include "reference_data.hpp"
 
 namespace demsph::analytic {
 
@@ -126,14 +129,21 @@ inline double volumeEquivalentRadius(double circumradius) {
 /// Isotropic moment of inertia of the solid body over m a²: φ²/10 = 0.261803 [-].
 inline constexpr double kInertiaOverMassEdgeSquared = kPhi * kPhi / 10.0;
 
-/// Stokes translational resistance radius (drag = 6π η R_t U): 1.7252 µm at R_c = 2 µm (boundary-element
-/// computation, method.md §5), proportional to R_c [m].
+/// Stokes translational resistance radius (drag = 6π η R_t U), proportional to R_c [m]: 1.7252 µm at
+/// R_c = 2 µm (data/reference/icosahedron_stokes.json, a boundary-element computation).
 inline double translationalRadius(double circumradius) {
-  return 1.7252e-6 / 2e-6 * circumradius;
+  static const double perCircumradius =
+      verification::referenceValue("icosahedron_stokes", "translational_radius", "m") /
+      verification::referenceValue("icosahedron_stokes", "circumradius", "m");
+  return perCircumradius * circumradius;
 }
-/// Stokes rotational resistance radius (torque = 8π η R_r³ Ω): 1.7298 µm at R_c = 2 µm [m].
+/// Stokes rotational resistance radius (torque = 8π η R_r³ Ω), proportional to R_c [m]: 1.7298 µm at
+/// R_c = 2 µm (data/reference/icosahedron_stokes.json).
 inline double rotationalRadius(double circumradius) {
-  return 1.7298e-6 / 2e-6 * circumradius;
+  static const double perCircumradius =
+      verification::referenceValue("icosahedron_stokes", "rotational_radius", "m") /
+      verification::referenceValue("icosahedron_stokes", "circumradius", "m");
+  return perCircumradius * circumradius;
 }
 
 }  // namespace icosahedron

@@ -5,8 +5,8 @@
 // against the brute-force oracle of verification/analytic/collision.hpp (the same law integrated by an
 // adaptive Dormand–Prince method to 1e-10), across a periodic boundary too.
 //
-// The collision is ../shared/liggghts/collision.in: R = 1 mm, ρ = 2500 kg/m³, E = 1e8 Pa, ν = 0.3, dt = 5e-8 s
-// (t_c/dt ≈ 1200–1800 steps).
+// The collision is data/cases/liggghts/sphere_collision.json (its LIGGGHTS 3.8 deck: `demsph export
+// liggghts`): R = 1 mm, ρ = 2500 kg/m³, E = 1e8 Pa, ν = 0.3, dt = 5e-8 s (t_c/dt ≈ 1200–1800 steps).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -179,7 +179,7 @@ TEST(ClosedForms, MassAndInertiaScaleWithDensity) {
   EXPECT_LE(relErr(one.inertia.trace() / 3.0, cf::dodecahedron(1.0).inertia(1.0)), kRel);
 }
 
-// The icosahedron reference numbers quoted in the project's method page (/work/shared/method.md §5; R = 2 µm:
+// The icosahedron reference numbers quoted in the project's method page (docs/method.md §5; R = 2 µm:
 // edge 2.10292 µm, inradius 1.58931 µm, V = 20.2892 µm³, volume-equivalent radius 1.69197 µm,
 // A = 38.2982 µm², I = 0.261803 m a²) are reproduced to half a unit of their last printed digit.
 TEST(ClosedForms, IcosahedronMatchesMethodPageNumbers) {

@@ -6,7 +6,9 @@
 // Compared over the same window, the last 20 % of the run (the monitors' window; LIGGGHTS' averages of
 // deck.outputEvery steps whose end lies in it): the force on each wall within 2 % (issue 6), every bin of the
 // velocity profile within 1 % of the wall speed (issue 6), the density range within 1 kg/m³. Measured:
-// forces to 8e-5, profile to 2e-4 m/s.
+// forces to 8e-5, profile to 2e-4 m/s. Also LIGGGHTS' own numbers against those recorded in
+// data/reference/liggghts_<case>.json, which the tests that do not run LIGGGHTS compare with: so the record
+// stays what LIGGGHTS gives.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,6 +17,7 @@
 
 #include "cases/case_reader.hpp"
 #include "liggghts/liggghts_process.hpp"
+#include "reference_data.hpp"
 #include "run/run_case.hpp"
 #include "run/run_test_support.hpp"
 
@@ -94,6 +97,24 @@ void expectSameForcesAndProfile(const BothRuns& both, double tolerance, double b
   }
 }
 
+/// LIGGGHTS' wall forces and profile against data/reference/`reference`.json. The record has the 6 significant
+/// digits this test prints (5e-6 relative); another build of LIGGGHTS 3.8 may round differently over thousands
+/// of steps: 1e-3 relative on the forces, 1e-3 m/s on every bin (the comparison with demsph allows 2 % and
+/// 0.025 … 0.05 m/s).
+void expectTheRecordedReference(const BothRuns& both, const std::string& reference) {
+  for (const char* wall : {"lower", "upper"}) {
+    const double theirs = meanAfter(rows(both.liggghtsDir / (std::string("wall_force_") + wall + ".txt")), both.fromStep, 1);
+    const double recorded = verification::referenceValue(reference, std::string(wall) + "_wall_force_x", "N");
+    EXPECT_NEAR(theirs / recorded, 1.0, 1e-3) << wall << ": LIGGGHTS gives " << theirs << " N, " << reference
+                                              << " records " << recorded << " N";
+  }
+  const std::vector<double> theirs =
+      profileAfter(rows(both.liggghtsDir / "velocity_profile_velocity_profile.txt"), both.fromStep);
+  const std::vector<double> recorded = verification::referenceArray(reference, "velocity_profile_x", "m/s");
+  ASSERT_EQ(theirs.size(), recorded.size());
+  for (std::size_t b = 0; b < recorded.size(); ++b) EXPECT_NEAR(theirs[b], recorded[b], 1e-3) << "bin " << b;
+}
+
 TEST(LiggghtsCrossCheck, CouetteBetweenBoundaryParticleWallsGivesLiggghtsNumbers) {
   const fs::path liggghts = findLiggghts();
   if (liggghts.empty()) GTEST_SKIP() << "liggghts is not on PATH: the cross-check was not run";
@@ -114,6 +135,11 @@ TEST(LiggghtsCrossCheck, CouetteBetweenBoundaryParticleWallsGivesLiggghtsNumbers
   ASSERT_EQ(thermo[0], 5000.0);
   EXPECT_NEAR(both.final.at("density").at(0), thermo[4], 1.0);
   EXPECT_NEAR(both.final.at("density").at(1), thermo[5], 1.0);
+  expectTheRecordedReference(both, "liggghts_couette_boundary_particles");
+  // The record's density range has 2 decimals; 0.05 kg/m³ for another LIGGGHTS build (as the forces).
+  const std::string ref = "liggghts_couette_boundary_particles";
+  EXPECT_NEAR(thermo[4], verification::referenceValue(ref, "final_density_min", "kg/m^3"), 0.05);
+  EXPECT_NEAR(thermo[5], verification::referenceValue(ref, "final_density_max", "kg/m^3"), 0.05);
   fs::remove_all(both.liggghtsDir);
 }
 
@@ -131,6 +157,7 @@ TEST(LiggghtsCrossCheck, PoiseuilleBetweenFixedWallsGivesLiggghtsCentreline) {
   EXPECT_NEAR(both.mean.at("velocity_profile").at(4) / theirs[4], 1.0, 0.01);
   const double halfWeight = 0.5 * 1800 * 1130e-18 * 1.59292e7;
   EXPECT_NEAR(both.mean.at("lower_force").at(0) / halfWeight, 1.0, 0.02);
+  expectTheRecordedReference(both, "liggghts_poiseuille_boundary_particles");
   fs::remove_all(both.liggghtsDir);
 }
 

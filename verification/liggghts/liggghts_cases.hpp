@@ -1,6 +1,7 @@
 // Cases for the LIGGGHTS export tests, built as CaseDef aggregates (not JSON), so that the tests do not
-// depend on the case reader: a plane Couette flow between two boundary-particle walls, after the reference
-// deck /work/shared/liggghts/couette.in (PEG300-like fluid, l = 1 µm, h = 1.5 l), with the gap along y.
+// depend on the case reader: a plane Couette flow between two boundary-particle walls, the
+// geometry of data/cases/liggghts/couette_boundary_particles.json (PEG300-like fluid, l = 1 µm, h = 1.5 l),
+// with the gap along y.
 #pragma once
 
 #include <string>

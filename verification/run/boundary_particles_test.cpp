@@ -1,7 +1,8 @@
 // Boundary-particle walls (fluid.walls; the walls of LIGGGHTS and Morris et al. 1997): the case keys and
 // their errors, the scene's particles, the solver's treatment (walls keep their velocity, the fluid's
 // momentum changes by exactly the walls' reactions), and the Couette flow of data/cases/liggghts against
-// the LIGGGHTS 3.8 run of the same deck (/work/shared/liggghts/README.md: 8.492e-6 N on the fixed wall).
+// LIGGGHTS 3.8 on the deck `demsph export liggghts` writes for it (data/reference/
+// liggghts_couette_boundary_particles.json: 8.5505e-6 N on the fixed wall).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 
 #include "cases/case_reader.hpp"
 #include "kernels/registry.hpp"
+#include "reference_data.hpp"
 #include "run/run_case.hpp"
 #include "run/scene.hpp"
 #include "run_test_support.hpp"
@@ -176,34 +178,46 @@ TEST(BoundaryParticleWalls, WallsKeepTheirVelocityAndTakeTheFluidsReactions) {
 
 // ---- the Couette flow against LIGGGHTS ------------------------------------------------------------------------
 
-// The shipped case (the deck's geometry B, 5 µs): the fluid's force on the fixed wall, mean of the last 1 µs,
-// against LIGGGHTS 3.8 on the same deck, 8.492e-6 N (/work/shared/liggghts/README.md): issue 6's tolerance
-// 2 %. The integrators differ in detail (LIGGGHTS: pair forces with v½, density by a full Euler step; here:
-// v_est and two half steps), which the steady state does not see. Velocity profile: within 1 % of the wall
-// speed of LIGGGHTS' profile, which is within 1 % of the linear one in every bin (the README), so 2 % of
-// 5 m/s against v = 5 y/s. Density within the range LIGGGHTS reported widened by 1 kg/m³: 1121.5 … 1137.7.
+// The shipped case (5 µs): the fluid's force on each wall, mean of the last 1 µs, against LIGGGHTS 3.8 on the
+// exported deck (data/reference/liggghts_couette_boundary_particles.json, recorded by the live cross-check
+// verification/liggghts/couette_cross_check_test.cpp): issue 6's tolerance 2 %. The integrators differ in
+// detail (LIGGGHTS: pair forces with v½, density by a full Euler step; here: v_est and two half steps), which
+// the steady state does not see (measured: 1e-4). Velocity profile: every bin within 1 % of the 5 m/s wall
+// speed of LIGGGHTS' (issue 6; measured 3e-4 m/s). Density range at the end within LIGGGHTS' widened by
+// 1 kg/m³ (measured 0.01 kg/m³).
 TEST(BoundaryParticleWallsPaper, CouetteForceAndProfileAgreeWithLiggghts) {
   const CaseDef def = readCase(kCase);
   const fs::path dir = freshDir();
   std::ostringstream log;
   const run::RunResult r = run::runCase(def, run::RunOptions{dir, true, 2.0, &log});
   ASSERT_FALSE(r.unstable) << r.summary.diagnostic;
+  const std::string ref = "liggghts_couette_boundary_particles";
+  const double lower = verification::referenceValue(ref, "lower_wall_force_x", "N");
+  const double upper = verification::referenceValue(ref, "upper_wall_force_x", "N");
+  const std::vector<double> profile = verification::referenceArray(ref, "velocity_profile_x", "m/s");
+  int checked = 0;
   for (const io::MonitorResult& m : r.summary.monitors) {
     if (m.name == "lower_force") {
-      std::cout << "fixed-wall force " << m.mean[0] << " N (LIGGGHTS 8.492e-6 N, analytic 9.0e-6 N)\n";
-      EXPECT_NEAR(m.mean[0] / 8.492e-6, 1.0, 0.02);
+      std::cout << "fixed-wall force " << m.mean[0] << " N (LIGGGHTS " << lower << " N, analytic 9.0e-6 N)\n";
+      EXPECT_NEAR(m.mean[0] / lower, 1.0, 0.02);
+      ++checked;
     }
     if (m.name == "upper_force") {
-      EXPECT_NEAR(m.mean[0] / 8.492e-6, -1.0, 0.02);  // equal and opposite
+      EXPECT_NEAR(m.mean[0] / upper, 1.0, 0.02);
+      ++checked;
     }
     if (m.name == "velocity_profile") {
-      for (int b = 0; b < 9; ++b) EXPECT_NEAR(m.mean[b], 5.0 * (b + 1) / 10.0, 0.1) << "bin " << b;
+      ASSERT_EQ(m.mean.size(), profile.size());
+      for (std::size_t b = 0; b < profile.size(); ++b) EXPECT_NEAR(m.mean[b], profile[b], 0.05) << "bin " << b;
+      ++checked;
     }
     if (m.name == "density") {
-      EXPECT_GT(m.mean[0], 1121.5);
-      EXPECT_LT(m.mean[1], 1137.7);
+      EXPECT_GT(m.final[0], verification::referenceValue(ref, "final_density_min", "kg/m^3") - 1.0);
+      EXPECT_LT(m.final[1], verification::referenceValue(ref, "final_density_max", "kg/m^3") + 1.0);
+      ++checked;
     }
   }
+  EXPECT_EQ(checked, 4) << "the case lost one of the monitors lower_force, upper_force, velocity_profile, density";
   fs::remove_all(dir);
 }
 
