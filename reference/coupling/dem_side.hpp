@@ -1,5 +1,5 @@
 // The DEM as the coupled run sees it: one type-erased interface over DemSolver<Detector, Law, Friction>, so
-// that a coupled run is instantiated per fluid variant × wall coupling (not × the 12 DEM combinations too).
+// that a coupled run is instantiated per fluid variant × wall coupling (not × the 18 DEM combinations too).
 // The virtual calls are per step (kick, drift, force evaluation) and per body, never per particle pair.
 #pragma once
 

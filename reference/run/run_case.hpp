@@ -30,9 +30,10 @@ struct RunResult {
   std::size_t outputs = 0; ///< output times written (rows of series.csv, .vtp files when VTK is on)
 };
 
-/// Run a fluid case or a DEM case. Throws cases::CaseError for what the case asks and run cannot do (a fluid
-/// and bodies, neither, a body without a material, a time step refused as unstable, ...) and io::OutputError
-/// if the output cannot be written. A run the watchdog stops is not an exception: RunResult::unstable.
+/// Run a case: a fluid alone (runModel), bodies alone (runDem) or both (runCoupled). Throws cases::CaseError
+/// for what the case asks and run cannot do (neither a fluid nor bodies, a body without a material, a time
+/// step refused as unstable, ...) and io::OutputError if the output cannot be written. A run the watchdog
+/// stops is not an exception: RunResult::unstable.
 RunResult runCase(const cases::CaseDef& def, const RunOptions& options);
 
 }  // namespace demsph::run

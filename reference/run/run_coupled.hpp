@@ -1,7 +1,7 @@
 // The step loop of a coupled DEM–SPH run (declared here, defined in run_coupled_impl.hpp, instantiated for
 // every smoothing kernel × EOS × wall coupling, per scalar type, in run_coupled_double.cpp and
 // run_coupled_float.cpp; the viscosity is Morris's). The DEM side is type-erased (coupling::DemSide, made by
-// makeDemSide from the case's three DEM axes), so the 12 DEM combinations do not multiply the instantiations.
+// makeDemSide from the case's three DEM axes), so the 18 DEM combinations do not multiply the instantiations.
 #pragma once
 
 #include <memory>

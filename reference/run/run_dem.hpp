@@ -13,7 +13,7 @@ namespace demsph::run {
 template <class Detector, class Law, class Friction>
 RunResult runDem(const DemScene& scene, const RunOptions& options);
 
-/// Refuse (CaseError at /time/dt or /time/safety_factor) a DEM step above kStepMargin (1.25) × the contact
+/// Refuse (CaseError at /time/dt or /time/safety_factor) a DEM step above kStepMargin (1.1) × the contact
 /// limit `limit` [s] (dem::DemSolver::contactTimeStep at the impact speed, t = 0), or, with
 /// allow_unstable_dt, warn on `log`. `law` names the normal law in the message. An infinite limit (no free
 /// body) accepts any step.
