@@ -3,7 +3,7 @@
 // independent reference (hydrostatics, Archimedes, Hasimoto's array drag, Stokes' torque and spin) and the exact
 // balances of momentum. Where the coupling misses the suite's target at this resolution (10 %), the assertion is
 // the measured value within a band, with the miss and its reason said beside it, so that a change of the
-// coupling in either direction shows; the `paper` twin (DEMSPH_PAPER) runs R/l = 4 and checks the convergence.
+// coupling in either direction shows; StokesSuitePaper (label `paper`) runs R/l = 4 and checks the convergence.
 // Every run here takes 10–70 s in Release: label `long`.
 #include <gtest/gtest.h>
 
@@ -32,14 +32,14 @@ constexpr double kEta = 0.09, kRho0 = 1130.0;
 struct StokesRadii {
   double translational, rotational;
 };
-[[maybe_unused]] StokesRadii icosahedronRadii() {
+StokesRadii icosahedronRadii() {
   const json d = json::parse(readText(sourcePath("data/reference/icosahedron_stokes.json")));
   return {d["values"]["translational_radius"]["value"].get<double>(),
           d["values"]["rotational_radius"]["value"].get<double>()};
 }
 
 /// Hasimoto (1959): the drag of a simple cubic array of spheres of radius R and spacing L over Stokes' drag.
-[[maybe_unused]] double hasimotoK(double rOverL) {
+double hasimotoK(double rOverL) {
   return 1.0 / (1.0 - 2.8373 * rOverL + 4.19 * std::pow(rOverL, 3) - 27.4 * std::pow(rOverL, 6));
 }
 
@@ -73,14 +73,12 @@ Outcome runStokes(const std::string& name, double l, const std::function<void(js
 }
 
 /// The mean of a series.csv column over the last `fraction` of its rows.
-[[maybe_unused]] double tailMean(const std::vector<double>& column, double fraction) {
+double tailMean(const std::vector<double>& column, double fraction) {
   const std::size_t first = std::size_t(double(column.size()) * (1.0 - fraction));
   double s = 0.0;
   for (std::size_t i = first; i < column.size(); ++i) s += column[i];
   return s / double(column.size() - first);
 }
-
-#ifndef DEMSPH_PAPER
 
 // A column at rest on a plate under a lid: every layer's pressure is hydrostatic. The suite's target is 2 %.
 // Relative to the column's full pressure ρ g H every layer meets it (measured: 0.51 % at most, the layers next
@@ -211,13 +209,11 @@ TEST(StokesSuite, TheFixedAndTheFreeGrainInShear) {
   EXPECT_NEAR(free.monitor("grain_velocity").mean[0] / 5.0, 1.0, 1e-3);
 }
 
-#else
-
 // R/l = 4 against R/l = 2: the rotating grain's torque converges on Stokes'. Measured 0.737 and 0.893: the error
 // shrinks by 0.41, an observed order of 1.3 (the suite's target is 1.5, and 3 % at R/l = 4: both missed;
 // docs/validation.md). Accepted: an order between 1 and 3 (a ratio of 0.125 … 0.5), and the finer torque within
 // 0.893 ± 0.03. 64 000 particles, 720 steps: about 3 minutes on two threads.
-TEST(StokesSuite, TheRotatingGrainsTorqueConvergesOnStokes) {
+TEST(StokesSuitePaper, TheRotatingGrainsTorqueConvergesOnStokes) {
   const Outcome coarse = runStokes("rotating_grain", 1e-6);
   const Outcome fine = runStokes("rotating_grain", 0.5e-6);
   const double t0 = coarse.monitor("grain_torque").mean[2] / coarse.monitor("grain_torque").reference.at(2);
@@ -228,8 +224,6 @@ TEST(StokesSuite, TheRotatingGrainsTorqueConvergesOnStokes) {
   EXPECT_GT(ratio, 0.125);
   EXPECT_LT(ratio, 0.5);
 }
-
-#endif
 
 }  // namespace
 }  // namespace demsph::verification
