@@ -13,23 +13,8 @@ namespace demsph::cases {
 namespace {
 
 constexpr std::size_t kMaxDescribedChars = 80;
-
-/// Where the parser is while it reads a file, to name the path of a repeated key.
-struct ParseFrame {
-  bool isArray = false;
-  std::string key;  // current member (objects)
-  long index = -1;  // current element (arrays)
-  std::set<std::string> keys;
-};
-
-std::string framePath(const std::vector<ParseFrame>& frames, std::size_t count) {
-  std::string path;
-  for (std::size_t i = 0; i < count; ++i) {
-    path += '/';
-    path += frames[i].isArray ? std::to_string(frames[i].index) : escapePointerToken(frames[i].key);
-  }
-  return path;
-}
+/// Deeper than this, describeJson writes "..." instead of descending (no recursion without bound) [-].
+constexpr int kMaxDescribedDepth = 16;
 
 std::string formatNumber(double x) {
   std::ostringstream out;
@@ -41,25 +26,38 @@ std::string formatNumber(double x) {
   return text;
 }
 
-std::string describeImpl(const nlohmann::json& value, std::size_t budget) {
+/// `s` as a JSON string (an invalid UTF-8 sequence shown as U+FFFD rather than thrown about).
+std::string quoted(const std::string& s) {
+  return nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+/// Append the text of `value` to `text` until it is longer than `budget`.
+void describeImpl(const nlohmann::json& value, std::size_t budget, int depth, std::string& text) {
+  if (text.size() > budget) return;
   if (value.is_number_float()) {
     const double x = value.get<double>();
-    if (std::isnan(x)) return "nan";
-    if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-    return value.dump();
-  }
-  if (value.is_array()) {
-    std::string text = "[";
-    for (std::size_t i = 0; i < value.size(); ++i) {
-      if (i > 0) text += ',';
-      text += describeImpl(value[i], budget);
-      if (text.size() > budget) return text.substr(0, budget) + "...";
+    text += std::isnan(x) ? std::string("nan") : std::isinf(x) ? std::string(x > 0 ? "inf" : "-inf") : value.dump();
+  } else if (value.is_array() || value.is_object()) {
+    if (depth >= kMaxDescribedDepth) {
+      text += "...";
+      return;
     }
-    return text + "]";
+    const bool object = value.is_object();
+    text += object ? '{' : '[';
+    bool first = true;
+    for (const auto& [key, member] : value.items()) {
+      if (text.size() > budget) return;
+      if (!first) text += ',';
+      first = false;
+      if (object) text += quoted(shortenForMessage(key)) + ':';
+      describeImpl(member, budget, depth + 1, text);
+    }
+    text += object ? '}' : ']';
+  } else if (value.is_string()) {
+    text += quoted(shortenForMessage(value.get_ref<const std::string&>()));
+  } else {
+    text += value.dump();
   }
-  std::string text = value.dump();
-  if (text.size() > budget) text = text.substr(0, budget) + "...";
-  return text;
 }
 
 std::string joinQuoted(std::initializer_list<std::string_view> names) {
@@ -73,7 +71,167 @@ std::string joinQuoted(std::initializer_list<std::string_view> names) {
   return text;
 }
 
+/// "line L, column C" of byte `offset` of `text` (counted as nlohmann's parser counts them: lines from 1,
+/// the column the number of bytes read on the line).
+std::string lineAndColumn(const std::string& text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  std::size_t line = 1, lineStart = 0;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      lineStart = i + 1;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(offset - lineStart);
+}
+
+/// What the parser cannot see before it recurses or stops early: a NUL byte (nlohmann's lexer takes it for
+/// the end of the input, so anything after it would be ignored) and brackets nested deeper than
+/// kMaxJsonDepth. One pass over the text, strings skipped.
+void preScan(const std::string& text, const std::string& name) {
+  std::size_t depth = 0;
+  bool inString = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\0') {
+      throw CaseError(name + ": " + lineAndColumn(text, i + 1) +
+                      ": invalid JSON: a NUL byte (JSON text cannot hold one; is this a JSON file?)");
+    }
+    if (inString) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') inString = false;
+      continue;
+    }
+    if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) {
+        throw CaseError(name + ": " + lineAndColumn(text, i + 1) + ": invalid JSON: nested deeper than " +
+                        std::to_string(kMaxJsonDepth) + " levels of arrays and objects (a case needs fewer than 10)");
+      }
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
+/// nlohmann's SAX interface building the document, with the checks its own DOM parser does not make: a
+/// repeated key (nlohmann would keep the last one) and a number that underflows to zero (1e-400 would read
+/// as 0) are errors at their JSON path; a parse error, an overflowing number (1e999) included, names its line
+/// and column. Linear in the text (nlohmann's callback parser rescans an array at every object's end).
+class StrictDomBuilder {
+ public:
+  using Json = nlohmann::json;
+
+  StrictDomBuilder(Json& root, const std::string& text, const std::string& name)
+      : root_(root), text_(text), name_(name) {}
+
+  bool null() { return add(Json(nullptr)); }
+  bool boolean(bool b) { return add(Json(b)); }
+  bool number_integer(Json::number_integer_t x) { return add(Json(x)); }
+  bool number_unsigned(Json::number_unsigned_t x) { return add(Json(x)); }
+  bool number_float(Json::number_float_t x, const Json::string_t& literal) {
+    if (x == 0.0 && literal.substr(0, literal.find_first_of("eE")).find_first_of("123456789") != std::string::npos) {
+      throw CaseError(name_ + ": " + childPath() + ": the number " + shortenForMessage(literal) +
+                      " underflows a double (it would read as 0; the smallest is 4.9e-324)");
+    }
+    return add(Json(x));
+  }
+  bool string(Json::string_t& s) { return add(Json(std::move(s))); }
+  bool binary(Json::binary_t& b) { return add(Json(std::move(b))); }
+  bool start_object(std::size_t) {
+    stack_.push_back(place(Json(Json::value_t::object)));
+    keys_.emplace_back();
+    return true;
+  }
+  bool key(Json::string_t& k) {
+    Json& object = *stack_.back();
+    keys_.back() = k;
+    if (object.contains(k)) {
+      throw CaseError(name_ + ": " + childPath() + ": duplicate key (an object must not repeat a key)");
+    }
+    member_ = &object[k];
+    return true;
+  }
+  bool end_object() {
+    stack_.pop_back();
+    keys_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) {
+    stack_.push_back(place(Json(Json::value_t::array)));
+    keys_.emplace_back();
+    return true;
+  }
+  bool end_array() { return end_object(); }
+  bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& e) {
+    std::string what = e.what();
+    if (const auto close = what.find("] "); what.starts_with("[json.exception") && close != std::string::npos)
+      what = what.substr(close + 2);
+    // nlohmann: "parse error at line 3, column 5: syntax error while ..."; an overflow ("number overflow
+    // parsing '1e999'") comes without a place: `position` counts the bytes read, the number's included.
+    static const std::regex kWhere(R"(at line (\d+), column (\d+): (.*))");
+    std::smatch m;
+    if (std::regex_search(what, m, kWhere)) {
+      throw CaseError(name_ + ": line " + m[1].str() + ", column " + m[2].str() + ": invalid JSON: " +
+                      shortenForMessage(m[3].str(), 300));
+    }
+    const std::size_t first = position >= token.size() ? position - token.size() + 1 : position;  // its first byte
+    throw CaseError(name_ + ": " + lineAndColumn(text_, first) + ": invalid JSON: " + shortenForMessage(what, 300) +
+                    (e.id == 406 ? " (beyond the largest double, 1.8e308)" : ""));
+  }
+
+ private:
+  /// Put `value` where the parser is (the root, the next element of an array, the member of the last key).
+  Json* place(Json&& value) {
+    if (stack_.empty()) {
+      root_ = std::move(value);
+      return &root_;
+    }
+    Json& top = *stack_.back();
+    if (top.is_array()) {
+      top.push_back(std::move(value));
+      return &top.back();
+    }
+    *member_ = std::move(value);
+    return member_;
+  }
+  bool add(Json&& value) {
+    place(std::move(value));
+    return true;
+  }
+  /// The JSON pointer of the value being read (for an array: its next element; for an object: the member of
+  /// the last key).
+  std::string childPath() const {
+    std::string path;
+    for (std::size_t i = 0; i < stack_.size(); ++i) {
+      const bool last = i + 1 == stack_.size();
+      path += '/';
+      if (stack_[i]->is_array())
+        path += std::to_string(stack_[i]->size() - (last ? 0 : 1));
+      else
+        path += escapePointerToken(keys_[i]);
+    }
+    return path.empty() ? std::string("(root)") : path;
+  }
+
+  Json& root_;
+  const std::string& text_;
+  const std::string& name_;
+  std::vector<Json*> stack_;       ///< the open arrays and objects
+  std::vector<std::string> keys_;  ///< the last key of each open object ("" for arrays)
+  Json* member_ = nullptr;         ///< the member of the last key
+};
+
 }  // namespace
+
+std::string shortenForMessage(std::string_view text, std::size_t max) {
+  if (text.size() <= max) return std::string(text);
+  std::size_t cut = max;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+  return std::string(text.substr(0, cut)) + "...(" + std::to_string(text.size()) + " characters)";
+}
 
 std::string escapePointerToken(std::string_view key) {
   std::string out;
@@ -86,11 +244,13 @@ std::string escapePointerToken(std::string_view key) {
       out += c;
     }
   }
-  return out;
+  return shortenForMessage(out);
 }
 
 std::string describeJson(const nlohmann::json& value) {
-  return describeImpl(value, kMaxDescribedChars);
+  std::string text;
+  describeImpl(value, kMaxDescribedChars, 0, text);
+  return text.size() > kMaxDescribedChars ? text.substr(0, kMaxDescribedChars) + "..." : text;
 }
 
 nlohmann::json loadJsonFile(const std::filesystem::path& file) {
@@ -99,66 +259,38 @@ nlohmann::json loadJsonFile(const std::filesystem::path& file) {
   const auto status = std::filesystem::status(file, ec);
   if (!std::filesystem::exists(status)) throw CaseError(name + ": cannot open: no such file");
   if (std::filesystem::is_directory(status)) throw CaseError(name + ": cannot open: is a directory");
+  if (!std::filesystem::is_regular_file(status)) {
+    // A FIFO would block the reader and a device (/dev/zero) never end.
+    throw CaseError(name + ": cannot open: not a regular file (" +
+                    (std::filesystem::is_fifo(status)              ? std::string("a FIFO")
+                     : std::filesystem::is_character_file(status) ? std::string("a character device")
+                     : std::filesystem::is_block_file(status)     ? std::string("a block device")
+                     : std::filesystem::is_socket(status)         ? std::string("a socket")
+                                                                  : std::string("not a file")) +
+                    ")");
+  }
+  const auto size = std::filesystem::file_size(file, ec);
+  if (!ec && size > kMaxJsonFileBytes) {
+    throw CaseError(name + ": cannot open: the file holds " + std::to_string(size) + " bytes, more than the " +
+                    std::to_string(kMaxJsonFileBytes >> 20) + " MiB a case, study or shape file may hold");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw CaseError(name + ": cannot open for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  // At most one byte beyond the limit is read: a file that grew since its size was taken is refused too.
+  std::string text(kMaxJsonFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw CaseError(name + ": read error");
-  const std::string text = buffer.str();
-
-  std::vector<ParseFrame> frames;
-  auto callback = [&](int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
-    using Event = nlohmann::json::parse_event_t;
-    const bool elementStarts =
-        event == Event::object_start || event == Event::array_start || event == Event::value;
-    if (elementStarts && !frames.empty() && frames.back().isArray) ++frames.back().index;
-    switch (event) {
-      case Event::object_start:
-        frames.push_back(ParseFrame{false, {}, -1, {}});
-        break;
-      case Event::array_start:
-        frames.push_back(ParseFrame{true, {}, -1, {}});
-        break;
-      case Event::object_end:
-      case Event::array_end:
-        frames.pop_back();
-        break;
-      case Event::key: {
-        ParseFrame& top = frames.back();
-        top.key = parsed.get<std::string>();
-        if (!top.keys.insert(top.key).second) {
-          throw CaseError(name + ": " + framePath(frames, frames.size()) +
-                          ": duplicate key (an object must not repeat a key)");
-        }
-        break;
-      }
-      case Event::value:
-        break;
-    }
-    return true;
-  };
-
-  try {
-    return nlohmann::json::parse(text, callback);
-  } catch (const nlohmann::json::parse_error& e) {
-    // nlohmann: "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error while ..."
-    static const std::regex kWhere(R"(at line (\d+), column (\d+): (.*))");
-    std::smatch m;
-    const std::string what = e.what();
-    if (std::regex_search(what, m, kWhere)) {
-      throw CaseError(name + ": line " + m[1].str() + ", column " + m[2].str() +
-                      ": invalid JSON: " + m[3].str());
-    }
-    throw CaseError(name + ": invalid JSON: " + what);
-  } catch (const nlohmann::json::exception& e) {
-    // e.g. out_of_range.406 "number overflow parsing '1e999'": no position is given by the parser.
-    std::string what = e.what();
-    if (const auto close = what.find("] ");
-        what.starts_with("[json.exception") && close != std::string::npos) {
-      what = what.substr(close + 2);
-    }
-    throw CaseError(name + ": invalid JSON: " + what);
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxJsonFileBytes) {
+    throw CaseError(name + ": cannot open: the file holds more than the " + std::to_string(kMaxJsonFileBytes >> 20) +
+                    " MiB a case, study or shape file may hold");
   }
+
+  preScan(text, name);
+  nlohmann::json document;
+  StrictDomBuilder builder(document, text, name);
+  nlohmann::json::sax_parse(text, &builder, nlohmann::json::input_format_t::json, true);
+  return document;
 }
 
 JsonView::JsonView(const nlohmann::json& value, std::string file, std::string path)

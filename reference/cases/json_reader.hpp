@@ -35,13 +35,29 @@ class CaseError : public std::runtime_error {
 /// A quaternion is accepted as unit when ||q| − 1| <= this [-].
 inline constexpr double kUnitQuaternionTol = 1e-6;
 
-/// Parse a JSON file. Throws CaseError "<file>: cannot open ..." for a missing or unreadable file,
-/// "<file>: line L, column C: invalid JSON: ..." for a syntax error, and "<file>: <path>: duplicate key ..."
-/// for an object that repeats a key (nlohmann would silently keep the last one).
+/// A case, study or shape file larger than this is refused before it is read [B].
+inline constexpr std::size_t kMaxJsonFileBytes = std::size_t(64) << 20;
+/// A JSON file nested deeper than this (arrays and objects) is refused before it is parsed [-]. A case nests
+/// 6 deep, a study 9; the limit keeps every recursive walk of a document (nlohmann's copy and dump) far from
+/// the end of the stack, which 100 000 levels overflow.
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
+/// Parse a JSON file. Throws CaseError "<file>: cannot open: ..." for a missing or unreadable file, one that
+/// is not a regular file (a FIFO, a device) and one of more than kMaxJsonFileBytes; "<file>: line L,
+/// column C: invalid JSON: ..." for a syntax error, a number beyond a double (1e999), a NUL byte (nlohmann's
+/// parser would take it for the end and ignore what follows) or arrays and objects nested deeper than
+/// kMaxJsonDepth; "<file>: <path>: duplicate key ..." for an object that repeats a key (nlohmann would silently
+/// keep the last one) and "<file>: <path>: the number ... underflows a double" for a non-zero number that
+/// would read as 0 (1e-400).
 nlohmann::json loadJsonFile(const std::filesystem::path& file);
 
-/// `key` escaped for a JSON pointer ('~' → "~0", '/' → "~1").
+/// `key` escaped for a JSON pointer ('~' → "~0", '/' → "~1"), cut to a length fit for a message (the paths
+/// built from it name places in messages only).
 std::string escapePointerToken(std::string_view key);
+
+/// `text` if it has at most `max` characters, else its first `max` followed by "...(N characters)": what a
+/// message echoes of a key, a name or a value.
+std::string shortenForMessage(std::string_view text, std::size_t max = 80);
 
 /// Compact, bounded text of a JSON value for messages (non-finite numbers shown as nan/inf, long values cut).
 std::string describeJson(const nlohmann::json& value);

@@ -28,3 +28,7 @@ demsph_add_cli_test(cli_help ARGS --help EXIT_CODE 0 STDOUT_REGEX "Usage: demsph
 demsph_add_cli_test(cli_version ARGS --version EXIT_CODE 0
                     STDOUT_REGEX "^demsph ${PROJECT_VERSION}\n$")
 demsph_add_cli_test(cli_unknown_command ARGS frobnicate EXIT_CODE 2 STDERR_REGEX "unknown command 'frobnicate'")
+# Hostile input to the JSON reader: nesting, NUL and trailing bytes, overflow and underflow, FIFOs and
+# devices, the size limit, echoed keys cut.
+demsph_add_test(hostile_input_test SOURCES hostile_input_test.cpp)
+target_link_libraries(hostile_input_test PRIVATE demsph_cases)

@@ -206,7 +206,7 @@ TEST(CaseErrors, RepeatedJsonKeyIsAnError) {
 
 TEST(CaseErrors, NumberOverflowIsAnError) {
   EXPECT_TRUE(
-      contains(badCase("number_overflow.json"), "number_overflow.json: invalid JSON: number overflow"));
+      contains(badCase("number_overflow.json"), "number_overflow.json: line 5, column 53: invalid JSON: number overflow"));
 }
 
 TEST(CaseErrors, NegativeSizeIsRejected) {

@@ -1,0 +1,138 @@
+// Hostile input to the JSON reader (issue 16): every file that is not a sane JSON document of a sane size is
+// refused before it is parsed or recursed into, with the file and the place in it (a line and column, or a
+// JSON path), and a message of bounded length. The expected places are counted independently in the text the
+// test writes (the byte of the 65th bracket, the byte after the document).
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "cases/case_reader.hpp"
+#include "cases/json_reader.hpp"
+
+namespace demsph::cases {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A fresh folder for this test's files.
+fs::path scratch() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() / ("demsph_hostile_" + std::to_string(getpid())) / info->name();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path writeText(const fs::path& file, const std::string& text) {
+  std::ofstream(file, std::ios::binary) << text;
+  return file;
+}
+
+/// The CaseError message of reading the case `file` ("" and a failure if there is none).
+std::string errorOf(const fs::path& file) {
+  try {
+    readCase(file);
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << file << ": expected a CaseError";
+  return {};
+}
+
+::testing::AssertionResult contains(const std::string& message, const std::string& fragment) {
+  if (message.find(fragment) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "message\n  " << message.substr(0, 2000) << "\ndoes not contain\n  " << fragment;
+}
+
+const std::string kCube = R"({"name": "t", "bodies": [{"name": "a", "shape": {"type": "cube", "edge": 1e-6}}]})";
+
+TEST(HostileJson, NestingDeeperThanTheLimitIsRefusedAtItsBracketBeforeParsing) {
+  // 100 000 levels overflowed the stack of the recursive walks (exit 139); the reader now stops at the
+  // bracket that opens level kMaxJsonDepth + 1 and names its column.
+  const std::string prefix = R"({"name": "t", "x": )";
+  const std::string text = prefix + std::string(100000, '[') + std::string(100000, ']') + "}";
+  // Level 1 is the root object; the bracket of level 65 is the 64th '[' (1-based byte prefix + 64).
+  const std::size_t column = prefix.size() + kMaxJsonDepth;
+  const std::string message = errorOf(writeText(scratch() / "deep.json", text));
+  EXPECT_TRUE(contains(message, "deep.json: line 1, column " + std::to_string(column) +
+                                    ": invalid JSON: nested deeper than 64 levels"));
+}
+
+TEST(HostileJson, NestingUpToTheLimitAndBracketsInStringsAreRead) {
+  // 64 levels parse (the error is then the case's: an unknown key at its path); brackets inside a string do
+  // not count.
+  const std::string text = R"({"name": "t", "description": ")" + std::string(1000, '[') + R"(", "x": )" +
+                           std::string(kMaxJsonDepth - 1, '[') + std::string(kMaxJsonDepth - 1, ']') + "}";
+  EXPECT_TRUE(contains(errorOf(writeText(scratch() / "deep.json", text)), "deep.json: /x: unknown key"));
+}
+
+TEST(HostileJson, NulByteAfterTheDocumentIsRefusedWithItsPlace) {
+  // nlohmann's lexer takes a NUL for the end of the input: "\0garbage" after a case was silently ignored.
+  const std::string text = kCube + std::string("\0garbage{", 9);
+  EXPECT_TRUE(contains(errorOf(writeText(scratch() / "nul.json", text)),
+                       "nul.json: line 1, column " + std::to_string(kCube.size() + 1) + ": invalid JSON: a NUL byte"));
+}
+
+TEST(HostileJson, TextAfterTheDocumentIsRefused) {
+  EXPECT_TRUE(contains(errorOf(writeText(scratch() / "trailing.json", kCube + " x")),
+                       "trailing.json: line 1, column " + std::to_string(kCube.size() + 2) + ": invalid JSON: "));
+}
+
+TEST(HostileJson, NumberBeyondADoubleNamesItsLineAndColumn) {
+  // "1e999" starts at byte 53 of line 5 of the shipped bad case.
+  const std::string message = errorOf(std::string(DEMSPH_SOURCE_DIR) + "/data/cases/bad/number_overflow.json");
+  EXPECT_TRUE(contains(message, "number_overflow.json: line 5, column 53: invalid JSON: number overflow parsing '1e999'"));
+}
+
+TEST(HostileJson, NumberThatUnderflowsToZeroIsRefusedAtItsPath) {
+  // strtod reads 1e-400 as 0: a silently changed value. 0e5 is zero and is read.
+  const fs::path dir = scratch();
+  EXPECT_TRUE(contains(errorOf(writeText(dir / "tiny.json", R"({"name": "t", "bodies": [{"name": "a", "shape": {"type": "cube", "edge": 1e-400}}]})")),
+                       "tiny.json: /bodies/0/shape/edge: the number 1e-400 underflows a double"));
+  EXPECT_TRUE(contains(errorOf(writeText(dir / "zero.json", R"({"name": "t", "bodies": [{"name": "a", "shape": {"type": "cube", "edge": 0e5}}]})")),
+                       "zero.json: /bodies/0/shape/edge: expected a positive finite number, found 0.0"));
+}
+
+TEST(HostileJson, ShapePathNamingAFifoOrADeviceIsRefusedWithoutReading) {
+  // Reading a FIFO blocked forever, /dev/zero until memory ran out.
+  const fs::path dir = scratch();
+  ASSERT_EQ(mkfifo((dir / "fifo.json").c_str(), 0644), 0);
+  auto shapeCase = [&](const std::string& path) {
+    return writeText(dir / "case.json", R"({"name": "t", "bodies": [{"name": "a", "shape": {"type": "file", "path": ")" + path + R"("}}]})");
+  };
+  EXPECT_TRUE(contains(errorOf(shapeCase((dir / "fifo.json").string())),
+                       "fifo.json: cannot open: not a regular file (a FIFO) (in the shape file named at "));
+  EXPECT_TRUE(contains(errorOf(shapeCase("/dev/zero")),
+                       "/dev/zero: cannot open: not a regular file (a character device) (in the shape file named at"));
+  EXPECT_TRUE(contains(errorOf(shapeCase("/dev/zero")), "case.json: /bodies/0/shape/path)"));
+}
+
+TEST(HostileJson, FileBeyondTheSizeLimitIsRefusedBeforeReading) {
+  const fs::path file = scratch() / "big.json";
+  { std::ofstream touch(file); }
+  fs::resize_file(file, kMaxJsonFileBytes + 1);  // sparse
+  EXPECT_TRUE(contains(errorOf(file), "big.json: cannot open: the file holds " + std::to_string(kMaxJsonFileBytes + 1) +
+                                          " bytes, more than the 64 MiB"));
+}
+
+TEST(HostileJson, EchoedKeysAndValuesAreCut) {
+  // A 1 MB key was echoed in full. The message keeps 80 characters of it and its length.
+  const std::string key(1000000, 'K');
+  const std::string message =
+      errorOf(writeText(scratch() / "key.json", R"({"name": "t", ")" + key + R"(": 1, "bodies": []})"));
+  EXPECT_TRUE(contains(message, "key.json: /" + std::string(80, 'K') + "...(1000000 characters): unknown key"));
+  EXPECT_LT(message.size(), 1000u);
+  const std::string value =
+      errorOf(writeText(scratch() / "value.json", R"({"name": "t", "bodies": [{"name": "a", "shape": {"type": "cube", "edge": ")" +
+                                                      std::string(1000000, 'V') + R"("}}]})"));
+  EXPECT_TRUE(contains(value, "value.json: /bodies/0/shape/edge: expected a positive number, found \"VVV"));
+  EXPECT_LT(value.size(), 1000u);
+}
+
+}  // namespace
+}  // namespace demsph::cases
