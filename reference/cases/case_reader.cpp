@@ -779,7 +779,10 @@ std::vector<MonitorDef> parseMonitors(const JsonView& v, const MonitorContext& c
     const bool valid = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
       return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
     });
-    if (!valid) m.fail("a monitor name (a series.csv column) must be letters, digits and '_', found \"" + name + "\"");
+    if (!valid)
+      m.fail("a monitor name (a series.csv column) must be letters, digits and '_', found \"" + shortenForMessage(name) + "\"");
+    // Its columns would read "time_x" ... beside the time column: a reader of series.csv could not tell them apart.
+    if (name == "time") m.fail("a monitor may not be named \"time\": series.csv's first column is the time");
     MonitorDef monitor = parseMonitor(name, m, context);
     for (const std::string& column : monitorColumns(monitor)) {
       const auto [it, inserted] = columnOwner.emplace(column, m.path());

@@ -134,5 +134,14 @@ TEST(HostileJson, EchoedKeysAndValuesAreCut) {
   EXPECT_LT(value.size(), 1000u);
 }
 
+TEST(HostileCase, AMonitorNamedTimeIsRefusedWhateverItsColumns) {
+  // docs/case-format.md: "a monitor named `time` ... is an error"; a vector monitor named so (columns
+  // time_x, time_y, time_z) was accepted.
+  const std::string text = R"({"name": "t", "bodies": [{"name": "a", "shape": {"type": "cube", "edge": 1e-6}}],
+      "time": {"end": 1e-3}, "monitors": {"time": {"type": "body_velocity", "body": "a"}}})";
+  EXPECT_TRUE(contains(errorOf(writeText(scratch() / "time.json", text)),
+                       "time.json: /monitors/time: a monitor may not be named \"time\""));
+}
+
 }  // namespace
 }  // namespace demsph::cases
