@@ -18,6 +18,7 @@
 #include "cases/liggghts_export.hpp"
 #include "io/number_format.hpp"
 #include "run/run_case.hpp"
+#include "run/run_output.hpp"
 #include "run/study.hpp"
 
 #ifndef DEMSPH_VERSION
@@ -146,6 +147,8 @@ int runVerb(const std::vector<std::string>& args) {
   }
   if (!caseFile) return usageError("run: no case file given");
   if (!outDir) return usageError("run: --out DIR is required (the folder for summary.json, series.csv, VTK)");
+  // A previous run's summary goes first: if this run is refused, no summary says "ok" about it.
+  run::removeStaleSummary(*outDir);
   if (const auto bad = checkCaseFile(*caseFile)) return *bad;
   const cases::CaseDef def = cases::readCase(*caseFile);
   options.outDir = *outDir;

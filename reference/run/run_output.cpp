@@ -9,6 +9,14 @@ namespace demsph::run {
 
 namespace fs = std::filesystem;
 
+void removeStaleSummary(const fs::path& dir) {
+  std::error_code ec;
+  const fs::path summary = dir / "summary.json";
+  if (!fs::is_regular_file(summary, ec)) return;
+  if (!fs::remove(summary, ec) || ec)
+    throw io::OutputError(summary.string() + ": cannot remove the previous run's summary" + (ec ? ": " + ec.message() : std::string()));
+}
+
 fs::path RunOutput::prepare(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);

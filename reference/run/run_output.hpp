@@ -14,6 +14,11 @@
 
 namespace demsph::run {
 
+/// Remove the summary.json a previous run left in `dir`, if there is one (and nothing else): done before a
+/// run's case is read, so that a run refused for its case leaves no summary saying "ok" about a run that did
+/// not happen. Throws io::OutputError if it cannot be removed.
+void removeStaleSummary(const std::filesystem::path& dir);
+
 class RunOutput {
  public:
   /// What the VTK files show: the fluid particles (fluid_NNNNNN.vtp, fluid.pvd), the DEM bodies' surfaces

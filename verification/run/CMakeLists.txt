@@ -181,3 +181,8 @@ demsph_add_cli_test(cli_study_missing_file ARGS study ${PROJECT_SOURCE_DIR}/data
 # (alloc_counter.cpp replaces this executable's operator new; the timing is in benchmarks/scene_bench.cpp).
 demsph_add_test(run_scene_memory_test SOURCES scene_memory_test.cpp alloc_counter.cpp)
 target_link_libraries(run_scene_memory_test PRIVATE demsph_run)
+# Hostile cases through `demsph run`: refused before the first step, no stale summary left.
+demsph_add_test(run_hostile_test SOURCES hostile_run_test.cpp)
+target_link_libraries(run_hostile_test PRIVATE demsph_run)
+target_compile_definitions(run_hostile_test PRIVATE DEMSPH_EXE="$<TARGET_FILE:demsph>")
+add_dependencies(run_hostile_test demsph)
