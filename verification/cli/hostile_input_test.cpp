@@ -7,11 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "cases/case_reader.hpp"
+#include "cases/inspect_report.hpp"
 #include "cases/json_reader.hpp"
 
 namespace demsph::cases {
@@ -141,6 +143,25 @@ TEST(HostileCase, AMonitorNamedTimeIsRefusedWhateverItsColumns) {
       "time": {"end": 1e-3}, "monitors": {"time": {"type": "body_velocity", "body": "a"}}})";
   EXPECT_TRUE(contains(errorOf(writeText(scratch() / "time.json", text)),
                        "time.json: /monitors/time: a monitor may not be named \"time\""));
+}
+
+TEST(HostileCase, TwoImmovableSpheresUnderHertzLiggghtsGetTheElasticHertzForce) {
+  // Two overlapping spheres, one fixed and one prescribed to approach at 0.3 m/s, restitution 0.5: the reduced
+  // mass is infinite and LIGGGHTS' damping γn ∝ sqrt(m*) has no finite value (0 × ∞ gave NaN, "normal force
+  // is not finite"). The force is the elastic term, (4/3) E* sqrt(R* d) d, E* = E/(2(1 − ν²)), R* = R/2,
+  // d = 2R − D (Johnson 1985, §4.2), to round-off.
+  const double R = 1e-3, D = 1.9e-3, E = 1e8, nu = 0.3;
+  const std::string material = R"("material": {"E": 1e8, "nu": 0.3, "restitution": 0.5})";
+  const std::string text = R"({"name": "t", "model": {"normal_law": "hertz_liggghts"}, "bodies": [
+      {"name": "a", "shape": {"type": "sphere", "radius": 1e-3}, "motion": "fixed", )" + material + R"(},
+      {"name": "b", "shape": {"type": "sphere", "radius": 1e-3}, "position": [1.9e-3, 0, 0], )" + material + R"(,
+       "motion": {"type": "prescribed", "velocity": [-0.3, 0, 0]}}]})";
+  const nlohmann::ordered_json report = inspectReport(readCase(writeText(scratch() / "fixed.json", text)));
+  ASSERT_EQ(report["contacts"].size(), 1u);
+  const double Estar = E / (2.0 * (1.0 - nu * nu)), d = 2.0 * R - D;
+  const double expected = 4.0 / 3.0 * Estar * std::sqrt(0.5 * R * d) * d;
+  EXPECT_NEAR(report["contacts"][0]["normal_force"].get<double>(), expected, 1e-12 * expected);
+  EXPECT_NEAR(report["contacts"][0]["approach_rate"].get<double>(), 0.3, 1e-15);
 }
 
 }  // namespace
