@@ -1,5 +1,6 @@
 # Case files: the JSON reader (paths and error messages), the case definition aggregates, the reader that
-# builds them, the inspect report (mass properties and contacts of a case, as JSON), and the LIGGGHTS export
+# builds them, the inspect report (mass properties and contacts of a case, as JSON; its pairs from the DEM's
+# broad phase, hence demsph_dem), and the LIGGGHTS export
 # of a fluid case (liggghts_export: a LIGGGHTS 3.8 input deck, docs/liggghts.md; numbers through
 # io::formatNumber, hence demsph_io). The model section's
 # names are checked against the variant registries of kernels/registry.hpp.
@@ -10,4 +11,4 @@ add_library(demsph_cases STATIC
   liggghts_export.cpp)
 target_include_directories(demsph_cases PUBLIC ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(demsph_cases PUBLIC demsph_geometry demsph_kernels nlohmann_json::nlohmann_json demsph_warnings)
-target_link_libraries(demsph_cases PRIVATE demsph_io)
+target_link_libraries(demsph_cases PRIVATE demsph_io demsph_dem)

@@ -892,6 +892,45 @@ geometry::ConvexPolyhedron buildShape(const ShapeDef& shape, const std::string& 
 
 namespace {
 
+/// The bytes of every number of a shape, after its type: equal keys, equal shapes.
+std::string shapeKey(const ShapeDef& shape) {
+  std::string key = shapeTypeName(shape);
+  auto add = [&](auto x) { key.append(reinterpret_cast<const char*>(&x), sizeof x); };
+  auto addVec = [&](const Vec3& v) { add(v[0]), add(v[1]), add(v[2]); };
+  std::visit(
+      [&]<class Kind>(const Kind& k) {
+        if constexpr (std::is_same_v<Kind, PlanesShape>) {
+          for (const geometry::Plane& p : k.planes) addVec(p.normal), add(p.offset);
+        } else if constexpr (std::is_same_v<Kind, HalfspacesShape>) {
+          for (const Vec3& a : k.vectors) addVec(a);
+        } else if constexpr (std::is_same_v<Kind, BoxShape>) {
+          addVec(k.size);
+        } else if constexpr (std::is_same_v<Kind, CubeShape>) {
+          add(k.edge);
+        } else if constexpr (std::is_same_v<Kind, GeodesicSphereShape>) {
+          add(k.inradius), add(k.level);
+        } else if constexpr (std::is_same_v<Kind, SphereShape>) {
+          add(k.radius);
+        } else if constexpr (std::is_same_v<Kind, RandomShape>) {
+          add(k.planes), add(k.seed), add(k.radius), add(k.minRatio);
+        } else {
+          add(k.circumradius);  // the regular solids
+        }
+      },
+      shape.kind);
+  return key;
+}
+
+}  // namespace
+
+const geometry::ConvexPolyhedron& ShapeCache::build(const ShapeDef& shape, const std::string& bodyName) {
+  const std::string key = shapeKey(shape);
+  if (const auto it = built_.find(key); it != built_.end()) return it->second;
+  return built_.emplace(key, buildShape(shape, bodyName)).first->second;
+}
+
+namespace {
+
 /// The damping of the paper's laws (c) and LIGGGHTS' restitution (e) are different parameters: a material
 /// may not give the one the case's normal law ignores (a value no law reads would be silently dropped).
 void checkMaterialsFitLaw(const CaseDef& def, const std::map<std::string, std::string>& pathOf) {

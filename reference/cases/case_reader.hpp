@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -47,6 +48,17 @@ const char* axisName(Axis axis);
 /// The polyhedron of `shape` in its own frame. A GeometryError (empty, unbounded, flat, ...) becomes a
 /// CaseError "<file>: <path of the shape>: body "<bodyName>": <geometry message>".
 geometry::ConvexPolyhedron buildShape(const ShapeDef& shape, const std::string& bodyName);
+
+/// buildShape once per distinct shape (the same type and numbers, bit for bit): a case of 500 bodies of one
+/// level-3 geodesic sphere (1280 planes clipped, ~0.1 s) built it 500 times. The polyhedra live as long as
+/// the cache.
+class ShapeCache {
+ public:
+  const geometry::ConvexPolyhedron& build(const ShapeDef& shape, const std::string& bodyName);
+
+ private:
+  std::map<std::string, geometry::ConvexPolyhedron> built_;
+};
 
 /// The radius of a "sphere" shape [m]; nullopt for every polyhedral shape.
 std::optional<double> sphereRadius(const ShapeDef& shape);

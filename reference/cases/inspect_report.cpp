@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cases/case_reader.hpp"
+#include "dem/broad_phase.hpp"
 #include "geometry/mass_properties.hpp"
 #include "geometry/overlap.hpp"
 #include "kernels/detectors/sphere_lens.hpp"
@@ -90,10 +91,11 @@ nlohmann::ordered_json inspectReport(const CaseDef& def) {
 
   std::vector<BodyState> states;
   states.reserve(def.bodies.size());
+  ShapeCache shapes;
   Json bodies = Json::array();
   for (const BodyDef& body : def.bodies) {
     const geometry::Pose pose{body.position, body.orientation};
-    const geometry::ConvexPolyhedron shape = buildShape(body.shape, body.name);
+    const geometry::ConvexPolyhedron& shape = shapes.build(body.shape, body.name);
     world.push_back(shape.transformed(pose));
     // Mass properties in the shape's own frame, then placed: keeps full relative precision for bodies far
     // from the world origin (a world-frame integration loses eps·|position|/size).
@@ -132,9 +134,16 @@ nlohmann::ordered_json inspectReport(const CaseDef& def) {
     bodies.push_back(std::move(b));
   }
 
+  // The pairs whose bounding spheres overlap (a polyhedron lies in the sphere of its farthest vertex about its
+  // centroid), from the DEM's broad phase, in case order: every pair of far-apart bodies is not tested (500
+  // far-apart geodesic spheres took 56 s). Every body counts as mobile: a fixed pair is reported too.
+  std::vector<dem::BoundingSphere> spheres;
+  spheres.reserve(states.size());
+  for (const BodyState& s : states) spheres.push_back(dem::BoundingSphere{s.centroid, s.radius, true});
   Json contacts = Json::array();
-  for (std::size_t i = 0; i < world.size(); ++i) {
-    for (std::size_t j = i + 1; j < world.size(); ++j) {
+  for (const dem::CandidatePair& pair : dem::candidatePairs(spheres, dem::PeriodicBox{})) {
+    {
+      const std::size_t i = pair.a, j = pair.b;
       geometry::OverlapResult o;
       if (states[i].sphere && states[j].sphere) {  // two true spheres: their lens
         const kernels::ContactGeometry g =

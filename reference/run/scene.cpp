@@ -194,6 +194,7 @@ DemScene demPart(const cases::CaseDef& def) {
     scene.params.box = dem::PeriodicBox{def.domain->lo, def.domain->hi, def.domain->periodic};
   }
 
+  cases::ShapeCache shapes;
   for (std::size_t i = 0; i < def.bodies.size(); ++i) {
     const cases::BodyDef& d = def.bodies[i];
     const std::string at = def.file + ": /bodies/" + std::to_string(i);
@@ -202,7 +203,7 @@ DemScene demPart(const cases::CaseDef& def) {
           at + "/material: missing (required by `run`: the contact law needs the body's \"E\" [Pa] and " +
           "\"nu\" [-])");
     }
-    const geometry::ConvexPolyhedron shape = cases::buildShape(d.shape, d.name);
+    const geometry::ConvexPolyhedron& shape = shapes.build(d.shape, d.name);
     const std::optional<double> sphereRadius = cases::sphereRadius(d.shape);
     dem::DemBody b;
     b.name = d.name;

@@ -10,11 +10,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <sstream>
 #include <string>
 
 #include "cases/case_reader.hpp"
 #include "cases/inspect_report.hpp"
 #include "cases/json_reader.hpp"
+#include "geometry/overlap.hpp"
 
 namespace demsph::cases {
 namespace {
@@ -162,6 +165,64 @@ TEST(HostileCase, TwoImmovableSpheresUnderHertzLiggghtsGetTheElasticHertzForce) 
   const double expected = 4.0 / 3.0 * Estar * std::sqrt(0.5 * R * d) * d;
   EXPECT_NEAR(report["contacts"][0]["normal_force"].get<double>(), expected, 1e-12 * expected);
   EXPECT_NEAR(report["contacts"][0]["approach_rate"].get<double>(), 0.3, 1e-15);
+}
+
+TEST(HostileCase, InspectFindsTheContactsOfTheAllPairsOracle) {
+  // inspect takes its pairs from the DEM's broad phase (500 far-apart bodies were tested all against all, 56
+  // s). Oracle: every pair i < j through geometry::overlap of the world-placed shapes, as inspect did before.
+  // 80 bodies of five shapes at seeded random places in a 6 µm box, a third of them fixed; the sample is
+  // representative when between 20 and half of the pairs that could touch are contacts.
+  std::mt19937_64 rng(2016);
+  std::uniform_real_distribution<double> at(0.0, 6e-6), unit(-1.0, 1.0);
+  const char* shapes[] = {R"({"type": "cube", "edge": 1e-6})", R"({"type": "icosahedron", "circumradius": 0.8e-6})",
+                          R"({"type": "geodesic_sphere", "inradius": 0.5e-6, "level": 1})",
+                          R"({"type": "box", "size": [2e-6, 0.5e-6, 0.7e-6]})", R"({"type": "tetrahedron", "circumradius": 1e-6})"};
+  std::string bodies;
+  for (int i = 0; i < 80; ++i) {
+    Eigen::Quaterniond q(unit(rng), unit(rng), unit(rng), unit(rng));
+    q.normalize();
+    std::ostringstream b;
+    b.precision(17);
+    b << (i ? ", " : "") << R"({"name": "b)" << i << R"(", "shape": )" << shapes[i % 5] << R"(, "position": [)" << at(rng)
+      << ", " << at(rng) << ", " << at(rng) << R"(], "orientation": [)" << q.w() << ", " << q.x() << ", " << q.y()
+      << ", " << q.z() << "]" << (i % 3 == 0 ? R"(, "motion": "fixed")" : "") << "}";
+    bodies += b.str();
+  }
+  const CaseDef def = readCase(writeText(scratch() / "many.json", R"({"name": "t", "bodies": [)" + bodies + "]}"));
+  const nlohmann::ordered_json report = inspectReport(def);
+  std::vector<geometry::ConvexPolyhedron> world;
+  for (const BodyDef& b : def.bodies) world.push_back(buildShape(b.shape, b.name).transformed(geometry::Pose{b.position, b.orientation}));
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < world.size(); ++i)
+    for (std::size_t j = i + 1; j < world.size(); ++j) {
+      const geometry::OverlapResult o = geometry::overlap(world[i], world[j]);
+      if (!o.overlapping || !(o.volume > 0.0)) continue;
+      ASSERT_LT(k, report["contacts"].size()) << "the oracle's contact b" << i << "-b" << j << " is missing";
+      const auto& c = report["contacts"][k++];
+      EXPECT_EQ(c["bodies"][0].get<std::string>(), def.bodies[i].name);
+      EXPECT_EQ(c["bodies"][1].get<std::string>(), def.bodies[j].name);
+      EXPECT_EQ(c["overlap_volume"].get<double>(), o.volume);  // the same computation
+    }
+  EXPECT_EQ(k, report["contacts"].size());
+  EXPECT_GE(k, 20u);
+  EXPECT_LE(k, 80u * 79u / 4u);
+}
+
+TEST(HostileCase, EqualShapesAreBuiltOnceAndDifferentOnesApart) {
+  // inspect and run build each distinct shape once (500 bodies of one level-3 geodesic sphere took 56 s, the
+  // 1280-plane clip repeated 500 times). Equal definitions give the same polyhedron; a shape 1 % larger gives
+  // its own, of 1.01³ × the volume (to round-off).
+  ShapeCache cache;
+  ShapeDef a;
+  a.kind = GeodesicSphereShape{1e-3, 3};
+  ShapeDef same = a, other = a;
+  other.kind = GeodesicSphereShape{1.01e-3, 3};
+  const geometry::ConvexPolyhedron& pa = cache.build(a, "a");
+  EXPECT_EQ(&pa, &cache.build(same, "b"));
+  const geometry::ConvexPolyhedron& po = cache.build(other, "c");
+  EXPECT_NE(&pa, &po);
+  EXPECT_EQ(pa.faces().size(), 1280u);
+  EXPECT_NEAR(po.volume() / pa.volume(), 1.01 * 1.01 * 1.01, 1e-12);
 }
 
 }  // namespace
