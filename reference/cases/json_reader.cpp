@@ -1,5 +1,6 @@
 #include "cases/json_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -276,11 +277,17 @@ nlohmann::json loadJsonFile(const std::filesystem::path& file) {
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw CaseError(name + ": cannot open for reading");
-  // At most one byte beyond the limit is read: a file that grew since its size was taken is refused too.
-  std::string text(kMaxJsonFileBytes + 1, '\0');
+  // One byte beyond the size is read: a file that grew since its size was taken is refused if it passed the
+  // limit, and read to its end otherwise.
+  std::string text(std::min<std::size_t>(ec ? kMaxJsonFileBytes : size, kMaxJsonFileBytes) + 1, '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw CaseError(name + ": read error");
   text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > size && !ec && size < kMaxJsonFileBytes) {  // it grew: read the rest, up to the limit
+    std::string rest(kMaxJsonFileBytes + 1 - text.size(), '\0');
+    in.read(rest.data(), static_cast<std::streamsize>(rest.size()));
+    text.append(rest, 0, static_cast<std::size_t>(in.gcount()));
+  }
   if (text.size() > kMaxJsonFileBytes) {
     throw CaseError(name + ": cannot open: the file holds more than the " + std::to_string(kMaxJsonFileBytes >> 20) +
                     " MiB a case, study or shape file may hold");

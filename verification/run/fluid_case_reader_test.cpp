@@ -430,7 +430,7 @@ TEST(FluidCaseErrors, MonitorsAreChecked) {
   doc["monitors"] = {{"p", {{"type", "total_momentum"}}}, {"p_x", {{"type", "kinetic_energy"}}}};
   expectError(doc, "/monitors/p_x: its series.csv column \"p_x\" is already /monitors/p");
   doc["monitors"] = {{"time", {{"type", "kinetic_energy"}}}};
-  expectError(doc, "/monitors/time: its series.csv column \"time\" is already the time column");
+  expectError(doc, "/monitors/time: a monitor may not be named \"time\": series.csv's first column is the time");
   doc["monitors"] = {{"e", {{"type", "kinetic_energy"}, {"window", 0}}}};
   expectError(doc, "/monitors/e/window: expected a fraction of the run in (0, 1], found 0");
   doc["monitors"] = {{"e", {{"type", "kinetic_energy"}, {"axis", "x"}}}};
