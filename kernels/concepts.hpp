@@ -31,7 +31,9 @@ concept ContactDetector = requires(const geometry::ConvexPolyhedron& a, const ge
 /// A normal force law (kernels/contact): stateless, Params mixed from the two bodies' materials, and the
 /// normal force Fn [N] (positive: repulsive) from the contact geometry and the approach rate ḋ [m/s] (positive
 /// while closing). The paper's laws clip at Fn ≥ 0; hertz_liggghts, like LIGGGHTS, does not.
-/// contactTime(params, mass, radius, speed) estimates the duration of an impact, for the DEM time step.
+/// contactTime(params, mass, radius, speed) estimates the duration of an impact, for the DEM time step;
+/// faceContactTime(params, mass, area) the duration of a flat face of `area` [m²] landing on a flat face (the
+/// stiffest contact a polyhedron can have; +inf for a law that does not see the overlap's shape).
 template <class L>
 concept NormalLaw = requires(const typename L::Params& p, const Material& m, const PairScale& s,
                              const ContactGeometry& g, double x) {
@@ -39,6 +41,7 @@ concept NormalLaw = requires(const typename L::Params& p, const Material& m, con
   { L::mix(m, m, s) } -> std::same_as<typename L::Params>;
   { L::force(p, g, x) } -> std::same_as<double>;
   { L::contactTime(p, x, x, x) } -> std::same_as<double>;
+  { L::faceContactTime(p, x, x) } -> std::same_as<double>;
 };
 
 /// A friction law (kernels/contact): the tangential force on body A [N] from the normal force Fn [N] and the

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string_view>
 
@@ -43,6 +44,14 @@ struct GeneralizedHertz {
   /// t_c = 2.868 (m² / (R E*² v))^(1/5) (Johnson, Contact Mechanics, 1985, §11.4).
   static double contactTime(const Params& p, double mass, double radius, double speed) {
     return 2.8683 * std::pow(mass * mass / (radius * p.Estar * p.Estar * speed), 0.2);
+  }
+
+  /// Duration [s] of an undamped impact of a flat face of area A [m²] landing on a larger flat face, at any
+  /// speed: the overlap is Vo = A d, so Fn = E* k sqrt(A) d, a linear spring K = E* k sqrt(A), and
+  /// t_c = π sqrt(m/K). Far stiffer than the sphere of contactTime for a cube: its step must resolve this.
+  static double faceContactTime(const Params& p, double mass, double area) {
+    if (!(area > 0.0)) return std::numeric_limits<double>::infinity();
+    return std::numbers::pi * std::sqrt(mass / (p.Estar * k * std::sqrt(area)));
   }
 };
 static_assert(NormalLaw<GeneralizedHertz>);

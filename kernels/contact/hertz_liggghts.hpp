@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string_view>
 
@@ -62,6 +63,10 @@ struct HertzLiggghts {
   static double contactTime(const Params& p, double mass, double radius, double speed) {
     return 2.8683 * std::pow(mass * mass / (radius * p.Estar * p.Estar * speed), 0.2);
   }
+
+  /// The force depends on the depth and the bounding radii only, not on the overlap's shape: a face landing
+  /// on a face is no stiffer than contactTime's sphere. +inf [s].
+  static double faceContactTime(const Params&, double, double) { return std::numeric_limits<double>::infinity(); }
 };
 static_assert(NormalLaw<HertzLiggghts>);
 

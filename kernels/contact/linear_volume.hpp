@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string_view>
 
@@ -39,6 +40,13 @@ struct LinearVolume {
   static double contactTime(const Params& p, double mass, double radius, double speed) {
     const double dMax = std::cbrt(3.0 * mass * speed * speed / (2.0 * std::numbers::pi * p.kV * radius));
     return 2.0 * 1.4021821 * dMax / speed;
+  }
+
+  /// Duration [s] of an undamped impact of a flat face of area A [m²] on a larger flat face: Vo = A d, so
+  /// Fn = k_V A d, a linear spring, and t_c = π sqrt(m/(k_V A)), at any speed.
+  static double faceContactTime(const Params& p, double mass, double area) {
+    if (!(area > 0.0)) return std::numeric_limits<double>::infinity();
+    return std::numbers::pi * std::sqrt(mass / (p.kV * area));
   }
 };
 static_assert(NormalLaw<LinearVolume>);

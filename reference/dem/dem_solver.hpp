@@ -16,6 +16,7 @@
 // (a few flops; no per-pair state: the laws are history-free).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -66,6 +67,19 @@ struct Contact {
   double normalForce = 0.0;        ///< Fn [N] (on b along +normal)
   Vec3 tangentialForce = Vec3::Zero();  ///< friction force on a [N]
 };
+
+/// The area of the largest face of a body's polyhedron [m²]; 0 for a true sphere (it has no face).
+inline double largestFaceArea(const DemBody& b) {
+  if (b.isSphere()) return 0.0;
+  const std::vector<geometry::Vec3>& v = b.local.vertices();
+  double largest = 0.0;
+  for (const geometry::Face& f : b.local.faces()) {
+    Vec3 twice = Vec3::Zero();  // Σ v_k × v_(k+1): twice the area vector of the planar loop
+    for (std::size_t k = 0; k < f.loop.size(); ++k) twice += v[f.loop[k]].cross(v[f.loop[(k + 1) % f.loop.size()]]);
+    largest = std::max(largest, 0.5 * twice.norm());
+  }
+  return largest;
+}
 
 /// Impacts are resolved by this many steps in the automatic DEM step (dt = t_c / kStepsPerContact) [-].
 inline constexpr double kStepsPerContact = 50.0;
@@ -122,18 +136,22 @@ class DemSolver {
     b.torque += (point - b.x).cross(force);
   }
 
-  /// The automatic step: min over the free bodies of t_c / kStepsPerContact, t_c the law's impact duration
-  /// at `speed` [m/s] of the body (mass m/2, radius r/2: two equal bodies' reduced values; a conservative
-  /// bound for a body on a wall) against every material present. Infinite if no body is free.
+  /// The automatic step: min over the free bodies of t_c / kStepsPerContact, with the body's reduced values
+  /// of two equal bodies (mass m/2, radius r/2; a conservative bound for a body on a wall) against every
+  /// material present, and t_c the shorter of the law's impact duration at `speed` [m/s] (contactTime: a
+  /// sphere) and the duration of its largest face landing flat on a face (faceContactTime: the stiffest
+  /// contact a polyhedron can have; a cube's is about 1/4 of its sphere's, which left 12 steps in it).
+  /// Infinite if no body is free.
   double contactTimeStep(double speed) const {
     double dt = std::numeric_limits<double>::infinity();
     for (const DemBody& a : bodies_) {
       if (a.body.motion != Motion::Free) continue;
-      const double r = 0.5 * a.radius(), m = 0.5 * a.body.mass;
+      const double r = 0.5 * a.radius(), m = 0.5 * a.body.mass, area = largestFaceArea(a);
       for (const DemBody& b : bodies_) {
         if (&b != &a && b.material.E == a.material.E && b.material.nu == a.material.nu) continue;
         const typename Law::Params p = Law::mix(a.material, b.material, kernels::PairScale{r, r, m, m});
-        dt = std::min(dt, Law::contactTime(p, m, r, speed) / kStepsPerContact);
+        dt = std::min({dt, Law::contactTime(p, m, r, speed) / kStepsPerContact,
+                       Law::faceContactTime(p, m, area) / kStepsPerContact});
       }
     }
     return dt;

@@ -14,7 +14,8 @@ void checkDemTimeStep(const DemScene& scene, double limit, std::string_view law,
   std::ostringstream detail;
   detail.precision(4);
   detail << "t_c/" << dem::kStepsPerContact << ", t_c the duration of an impact under the " << law
-         << " law at the impact speed " << scene.impactSpeed << " m/s, from " << scene.impactSpeedSource;
+         << " law at the impact speed " << scene.impactSpeed << " m/s, from " << scene.impactSpeedSource
+         << ", or of a body's largest face landing flat, if shorter";
   checkStepMargin(scene.time, scene.caseFile, limit, "DEM contact limit", detail.str(), log);
 }
 

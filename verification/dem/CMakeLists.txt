@@ -38,3 +38,9 @@ target_link_libraries(dem_incline_test PRIVATE demsph_dem)
 demsph_add_test(dem_sphere_test SOURCES sphere_test.cpp)
 target_include_directories(dem_sphere_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(dem_sphere_test PRIVATE demsph_dem Boost::headers)
+
+# The automatic DEM step against the stiffest contact, a face landing on a face (a linear spring under both
+# volume laws): the rebound within the velocity-Verlet bound at the promised steps per contact.
+demsph_add_test(dem_face_contact_test SOURCES face_contact_step_test.cpp)
+target_include_directories(dem_face_contact_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
+target_link_libraries(dem_face_contact_test PRIVATE demsph_dem)

@@ -9,6 +9,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <numbers>
 #include <regex>
 #include <sstream>
 
@@ -400,8 +401,8 @@ TEST(DemRunTimeStep, AStepAboveTheContactLimitIsRefusedAndTheAutomaticStepIsWith
       contains(message,
                "refused_dt.json: /time/dt: dt = 1.624e-05 s is 10 × the DEM contact limit 1.624e-06 s "
                "at t = 0 (t_c/50, t_c the duration of an impact under the generalized_hertz law at the "
-               "impact speed 1 m/s, from body \"ball\": |v| + |ω| r_bounding), above the allowed margin "
-               "of 1.1 ×"))
+               "impact speed 1 m/s, from body \"ball\": |v| + |ω| r_bounding, or of a body's largest face "
+               "landing flat, if shorter), above the allowed margin of 1.1 ×"))
       << message;
   // The automatic step is the limit; the same limit as a fixed step runs, and 1.3 × it only with a warning.
   json doc = twoCubes();
@@ -409,12 +410,15 @@ TEST(DemRunTimeStep, AStepAboveTheContactLimitIsRefusedAndTheAutomaticStepIsWith
   const fs::path dir = freshDir();
   const run::RunResult automatic = runQuiet(parseInline(doc), dir, log);
   EXPECT_EQ(automatic.summary.dt, automatic.summary.dtContact);
-  // The limit by hand: t_c of the law at 10 m/s for half the mass and half the bounding radius, over 50.
-  const double mass = 0.5 * 2500 * 1e-9, r = 0.5 * 0.5e-3 * std::sqrt(3.0);
+  // The limit by hand, over 50, with half the mass: the shorter of t_c of the law at 10 m/s for half the
+  // bounding radius (Hertz, Johnson 1985 §11.4) and of a face of the cube landing flat, a linear spring
+  // Fn = E* k a d (Vo = a² d), t_c = π sqrt(m/(E* k a)). The face's is shorter.
+  const double mass = 0.5 * 2500 * 1e-9, r = 0.5 * 0.5e-3 * std::sqrt(3.0), a = 1e-3;
   const double Estar = 1e8 / (2 * (1 - 0.09));
-  EXPECT_NEAR(automatic.summary.dtContact,
-              2.8683 * std::pow(mass * mass / (r * Estar * Estar * 10.0), 0.2) / 50,
-              1e-12 * automatic.summary.dtContact);
+  const double sphere = 2.8683 * std::pow(mass * mass / (r * Estar * Estar * 10.0), 0.2);
+  const double face = std::numbers::pi * std::sqrt(mass / (Estar * 4.0 / (3.0 * std::sqrt(std::numbers::pi)) * a));
+  EXPECT_LT(face, sphere);
+  EXPECT_NEAR(automatic.summary.dtContact, std::min(sphere, face) / 50, 1e-12 * automatic.summary.dtContact);
   doc["time"]["dt"] = 1.3 * automatic.summary.dtContact;
   EXPECT_TRUE(contains(caseErrorOfRun(parseInline(doc)), "inline.json: /time/dt: dt = "));
   doc["time"]["allow_unstable_dt"] = true;
