@@ -147,8 +147,33 @@ double timeStep(const CaseDef& def, double c0, double alpha) {
   refuse(def, "/time", what.str());
 }
 
-/// round(x / dt), at least 1.
-long long stepsOf(double x, double dt) { return std::max(1LL, std::llround(x / dt)); }
+/// LIGGGHTS' largest step count of `run N` and of an output period (a 32-bit int: its run.cpp refuses more,
+/// "Invalid run command N value") [-].
+constexpr double kMaxLiggghtsSteps = 2147483647.0;
+
+/// round(x / dt), at least 1; refused at `key` (x the value there [s]) beyond kMaxLiggghtsSteps (1e308 / dt
+/// became "run 1").
+long long stepsOf(const CaseDef& def, const std::string& key, double x, double dt) {
+  const double n = std::round(x / dt);
+  if (!(n <= kMaxLiggghtsSteps)) {
+    std::ostringstream what;
+    what.precision(4);
+    what << x << " s / dt " << dt << " s = ";
+    if (std::isfinite(n)) what << n;
+    else what << "more than 1.8e308";
+    what << " steps, more than LIGGGHTS' run and output periods can count (2^31 − 1)";
+    refuse(def, key, what.str());
+  }
+  return std::max(1LL, static_cast<long long>(n));
+}
+
+/// The step counts of the deck: to time.end and between outputs.
+void setSteps(const CaseDef& def, LiggghtsDeck& deck) {
+  deck.steps = stepsOf(def, "/time/end", def.time->end, deck.dt);
+  const bool interval = def.output.interval > 0.0;
+  deck.outputEvery = stepsOf(def, interval ? "/output/interval" : "/time/end",
+                             interval ? def.output.interval : def.time->end / 100.0, deck.dt);
+}
 
 // ---- lattice --------------------------------------------------------------------------------------------
 
@@ -466,8 +491,7 @@ LiggghtsDeck exportSpheres(const CaseDef& def) {
   }
   LiggghtsDeck deck;
   deck.dt = *def.time->dt;
-  deck.steps = stepsOf(def.time->end, deck.dt);
-  deck.outputEvery = stepsOf(def.output.interval > 0.0 ? def.output.interval : def.time->end / 100.0, deck.dt);
+  setSteps(def, deck);
   const SphereTypes types = sphereTypes(def);
   const int nt = int(types.materials.size());
 
@@ -475,12 +499,25 @@ LiggghtsDeck exportSpheres(const CaseDef& def) {
   Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
   double rMax = 0.0;
   const double end = def.time->end;
-  for (const BodyDef& b : def.bodies) {
+  for (std::size_t i = 0; i < def.bodies.size(); ++i) {
+    const BodyDef& b = def.bodies[i];
     const double r = std::get<SphereShape>(b.shape.kind).radius;
     rMax = std::max(rMax, r);
-    const double reach = r + b.velocity.norm() * end + 0.5 * def.gravity.norm() * end * end;
-    lo = lo.cwiseMin(b.position - Vec3::Constant(reach));
-    hi = hi.cwiseMax(b.position + Vec3::Constant(reach));
+    const double travel = b.velocity.norm() * end, fall = 0.5 * def.gravity.norm() * end * end;
+    const double reach = r + travel + fall;
+    const Vec3 bodyLo = b.position - Vec3::Constant(reach), bodyHi = b.position + Vec3::Constant(reach);
+    if (!def.domain && !(bodyLo.allFinite() && bodyHi.allFinite() && (1.2 * (bodyHi - bodyLo)).allFinite())) {
+      // The box LIGGGHTS needs, the bodies' reach over the run, overflows a double: say which term does.
+      const std::string key = !std::isfinite(fall)     ? "/gravity"
+                              : !std::isfinite(travel) ? "/bodies/" + std::to_string(i) + "/velocity"
+                              : std::isfinite(r + travel + fall) && std::abs(r) < 1e300
+                                  ? "/bodies/" + std::to_string(i) + "/position"
+                                  : "/bodies/" + std::to_string(i) + "/shape/radius";
+      refuse(def, key, "the box of the deck, the reach of body \"" + b.name + "\" over the run (radius " + num(r) +
+                           " m, |v| end and |g| end²/2) from its position, overflows a double; give a \"domain\" or smaller values");
+    }
+    lo = lo.cwiseMin(bodyLo);
+    hi = hi.cwiseMax(bodyHi);
   }
   const Vec3 pad = 0.1 * (hi - lo);
   std::array<bool, 3> periodic{false, false, false};
@@ -610,8 +647,22 @@ LiggghtsDeck exportLiggghts(const CaseDef& def) {
   LiggghtsDeck deck;
   deck.soundSpeed = in.c0;
   deck.dt = timeStep(def, in.c0, in.visc.alpha);
-  deck.steps = stepsOf(def.time->end, deck.dt);
-  deck.outputEvery = stepsOf(def.output.interval > 0.0 ? def.output.interval : def.time->end / 100.0, deck.dt);
+  setSteps(def, deck);
+  // LIGGGHTS numbers its atoms with 32-bit IDs (tagint, the default build): at most 2^31 − 1 of them.
+  auto atomsIn = [&](const BoxRegion& r) {
+    double n = 1.0;
+    for (int k = 0; k < 3; ++k) n *= std::floor((r.hi[k] - r.lo[k]) / f.spacing + 1e-6);  // layersOf's count
+    return n;
+  };
+  double atoms = atomsIn(f.region);
+  for (const FluidWallDef& w : f.walls) atoms += atomsIn(w.region);
+  if (!(atoms <= kMaxLiggghtsSteps)) {
+    std::ostringstream what;
+    what.precision(4);
+    what << "at spacing " << f.spacing << " m the deck would create " << atoms
+         << " atoms, more than LIGGGHTS' 32-bit atom IDs can number (2^31 − 1)";
+    refuse(def, "/fluid/spacing", what.str());
+  }
   deck.groups.push_back({"fluid", 1, layersOf(f.region, f.spacing)});
   for (std::size_t w = 0; w < f.walls.size(); ++w) {
     deck.groups.push_back({"wall_" + f.walls[w].name, int(w) + 2, layersOf(f.walls[w].region, f.spacing)});

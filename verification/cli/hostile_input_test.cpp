@@ -17,6 +17,7 @@
 #include "cases/case_reader.hpp"
 #include "cases/inspect_report.hpp"
 #include "cases/json_reader.hpp"
+#include "cases/liggghts_export.hpp"
 #include "geometry/overlap.hpp"
 
 namespace demsph::cases {
@@ -223,6 +224,46 @@ TEST(HostileCase, EqualShapesAreBuiltOnceAndDifferentOnesApart) {
   EXPECT_NE(&pa, &po);
   EXPECT_EQ(pa.faces().size(), 1280u);
   EXPECT_NEAR(po.volume() / pa.volume(), 1.01 * 1.01 * 1.01, 1e-12);
+}
+
+/// The CaseError of exporting the shipped LIGGGHTS case `name` changed by `change` ("" and a failure if none).
+template <class Change>
+std::string exportRefusal(const std::string& name, Change change) {
+  nlohmann::json doc = loadJsonFile(std::string(DEMSPH_SOURCE_DIR) + "/data/cases/liggghts/" + name);
+  change(doc);
+  try {
+    exportLiggghts(parseCase(doc, "hostile.json", "."));
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected a CaseError";
+  return {};
+}
+
+TEST(HostileExport, ARunLiggghtsCannotCountIsRefused) {
+  // LIGGGHTS 3.8's `run N` takes N < 2^31 (run.cpp: "Invalid run command N value", checked with the
+  // installed liggghts at N = 3e9); end = 1e308 wrote "run 1" and exit 0. sphere_collision.json: dt = 5e-8 s.
+  EXPECT_TRUE(contains(exportRefusal("sphere_collision.json", [](auto& d) { d["time"]["end"] = 1e308; }),
+                       "hostile.json: /time/end: 1e+308 s / dt 5e-08 s = more than 1.8e308 steps, more than LIGGGHTS' run"));
+  EXPECT_TRUE(contains(exportRefusal("sphere_collision.json", [](auto& d) { d["time"]["end"] = 108.0; }),
+                       "/time/end: 108 s / dt 5e-08 s = 2.16e+09 steps"));  // just above 2^31 − 1 = 2.147e9
+  nlohmann::json doc = loadJsonFile(std::string(DEMSPH_SOURCE_DIR) + "/data/cases/liggghts/sphere_collision.json");
+  doc["time"]["end"] = 107.0;  // 2.14e9 steps: written
+  EXPECT_EQ(exportLiggghts(parseCase(doc, "ok.json", ".")).steps, 2140000000);
+  EXPECT_TRUE(contains(exportRefusal("couette_boundary_particles.json", [](auto& d) { d["output"]["interval"] = 1e308; }),
+                       "hostile.json: /output/interval: 1e+308 s / dt "));
+}
+
+TEST(HostileExport, ADeckWhoseBoxOrAtomsOverflowIsRefusedAtTheKey) {
+  // Gravity or a radius of 1e308 made the deck's box (the bodies' reach over the run) infinite: "internal:
+  // formatNumber of a non-finite value", no place named.
+  EXPECT_TRUE(contains(exportRefusal("sphere_collision.json", [](auto& d) { d["gravity"] = {0, 0, -1e308}; }),
+                       "hostile.json: /gravity: the box of the deck, the reach of body \"a1\" over the run"));
+  EXPECT_TRUE(contains(exportRefusal("sphere_collision.json", [](auto& d) { d["bodies"][0]["shape"]["radius"] = 1e308; }),
+                       "hostile.json: /bodies/0/shape/radius: the box of the deck"));
+  // LIGGGHTS numbers atoms with 32-bit IDs: at l = 1 nm the Couette case's fluid and walls are ~1e13 atoms.
+  EXPECT_TRUE(contains(exportRefusal("couette_boundary_particles.json", [](auto& d) { d["fluid"]["spacing"] = 1e-9; }),
+                       "hostile.json: /fluid/spacing: at spacing 1e-09 m the deck would create "));
 }
 
 }  // namespace
