@@ -43,21 +43,23 @@ constexpr std::string_view kUsage =
     "  inspect CASE.json   read a case and print, as JSON on stdout, each body's volume, area, mass,\n"
     "                      centroid and inertia (world frame) and every overlapping pair of bodies with its\n"
     "                      normal force when both have a material\n"
-    "  run CASE.json --out DIR [--quiet] [--progress-after SECONDS]\n"
+    "  run CASE.json --out DIR [--quiet] [--progress-after SECONDS] [--max-memory GIB]\n"
     "                      run a fluid case, a DEM case (bodies, no fluid) or a coupled case (both); write\n"
     "                      DIR/summary.json, DIR/series.csv and, unless the case turns VTK off,\n"
     "                      DIR/fluid_NNNNNN.vtp with DIR/fluid.pvd and/or DIR/bodies_NNNNNN.vtp with\n"
     "                      DIR/bodies.pvd (open the .pvd in ParaView).\n"
     "                      Progress goes to stderr once a run has taken SECONDS of wall time (default 2),\n"
     "                      at most once a second; --quiet silences it (warnings still show). Monitors\n"
-    "                      with a \"reference\" value print their mean beside it on stdout at the end\n"
+    "                      with a \"reference\" value print their mean beside it on stdout at the end.\n"
+    "                      A run estimated to hold more than GIB GiB (default: the machine's memory)\n"
+    "                      or to take more than 1e9 steps is refused before it starts\n"
     "  export liggghts CASE.json DIR\n"
     "                      write DIR/in.liggghts, a LIGGGHTS 3.8 deck of a fluid case (no bodies; kernel\n"
     "                      cubic_spline or wendland_c2, viscosity artificial_liggghts, a fixed time.dt;\n"
     "                      each of fluid.walls an atom group at constant velocity, its force averaged into\n"
     "                      wall_force_<wall>.txt); run it in DIR with 'liggghts -in in.liggghts'. A case\n"
     "                      LIGGGHTS cannot represent is an error naming the key (docs/liggghts.md)\n"
-    "  study STUDY.json --out DIR\n"
+    "  study STUDY.json --out DIR [--max-memory GIB]\n"
     "                      run the study's case over the grid of its axes (each a list of settings of\n"
     "                      case keys); write DIR/study.csv and DIR/study.json, one row per run: wall\n"
     "                      time, cost per simulated time, particle-steps/s, the monitor's value, its\n"
@@ -75,6 +77,17 @@ constexpr std::string_view kUsage =
 int usageError(const std::string& message) {
   std::cerr << "demsph: " << message << "\nTry 'demsph --help'.\n";
   return kUsageError;
+}
+
+/// The value of --max-memory, GiB > 0, in bytes; nullopt (after the usage message) if it is not one.
+std::optional<std::size_t> parseMemory(const std::string& verb, const std::string& value) {
+  double gib = -1.0;
+  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), gib);
+  if (ec != std::errc() || end != value.data() + value.size() || !(gib > 0.0) || !(gib < 1e9)) {
+    usageError(verb + ": --max-memory expects a number of GiB > 0, found '" + value + "'");
+    return std::nullopt;
+  }
+  return static_cast<std::size_t>(gib * double(std::size_t(1) << 30));
 }
 
 int inspect(const std::vector<std::string>& args) {
@@ -123,10 +136,14 @@ int runVerb(const std::vector<std::string>& args) {
     }
     if (a == "--quiet") {
       options.quiet = true;
-    } else if (a == "--out" || a == "--progress-after") {
+    } else if (a == "--out" || a == "--progress-after" || a == "--max-memory") {
       if (i + 1 == args.size()) return usageError("run: " + a + " needs a value");
       const std::string& value = args[++i];
-      if (a == "--out") {
+      if (a == "--max-memory") {
+        const auto bytes = parseMemory("run", value);
+        if (!bytes) return kUsageError;
+        options.memoryBudget = *bytes;
+      } else if (a == "--out") {
         if (outDir) return usageError("run: --out given twice");
         if (value.empty()) return usageError("run: --out needs a folder");
         outDir = value;
@@ -227,6 +244,7 @@ int exportVerb(const std::vector<std::string>& args) {
 /// `study STUDY.json --out DIR`.
 int studyVerb(const std::vector<std::string>& args) {
   std::optional<std::string> studyFile, outDir;
+  std::size_t memoryBudget = 0;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-h" || a == "--help") {
@@ -237,6 +255,11 @@ int studyVerb(const std::vector<std::string>& args) {
       if (i + 1 == args.size() || args[i + 1].empty()) return usageError("study: --out needs a folder");
       if (outDir) return usageError("study: --out given twice");
       outDir = args[++i];
+    } else if (a == "--max-memory") {
+      if (i + 1 == args.size()) return usageError("study: --max-memory needs a value");
+      const auto bytes = parseMemory("study", args[++i]);
+      if (!bytes) return kUsageError;
+      memoryBudget = *bytes;
     } else if (a.starts_with("-") && a.size() > 1) {
       return usageError("study: unknown option '" + a + "'");
     } else {
@@ -248,7 +271,7 @@ int studyVerb(const std::vector<std::string>& args) {
   if (!outDir) return usageError("study: --out DIR is required (the folder for study.csv, study.json, runs/)");
   if (const auto bad = checkCaseFile(*studyFile)) return *bad;
   const run::StudyDef study = run::readStudy(*studyFile);
-  const std::vector<run::StudyRun> runs = run::runStudy(study, *outDir, std::cerr);
+  const std::vector<run::StudyRun> runs = run::runStudy(study, *outDir, std::cerr, memoryBudget);
   std::size_t unstable = 0;
   for (const run::StudyRun& r : runs) unstable += r.status != "ok";
   std::cout << "study " << study.name << ": " << runs.size() << " runs (" << unstable << " unstable); "

@@ -20,6 +20,25 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// Refuse the speed `speed` [m/s] of the value at `v` if it is not below the speed of light.
+void checkSpeed(const JsonView& v, double speed, const std::string& what) {
+  if (speed < kSpeedOfLight) return;
+  std::ostringstream out;
+  out.precision(4);
+  out << "expected " << what << " below the speed of light, 2.998e8 m/s (the solvers are Newtonian), found "
+      << describeJson(v.json()) << " (" << speed << " m/s)";
+  v.fail(out.str());
+}
+
+/// The vector at `key` of `v` (a velocity [m/s]), or `fallback`; below the speed of light.
+Vec3 optionalVelocity(const JsonView& v, std::string_view key, const Vec3& fallback) {
+  const auto x = v.find(key);
+  if (!x) return fallback;
+  const Vec3 velocity = x->asVec3();
+  checkSpeed(*x, velocity.norm(), "a velocity");
+  return velocity;
+}
+
 // ---- one reader per shape type (the JSON keys of each are listed in docs/case-format.md) ------------------
 
 PlanesShape parseKind(std::type_identity<PlanesShape>, const JsonView& v) {
@@ -182,7 +201,7 @@ MotionDef parseMotion(const JsonView& v) {
     typeView.expected("\"prescribed\" (a free or fixed body is written \"motion\": \"free\" or \"fixed\")");
   }
   v.checkObject({"type", "velocity", "angular_velocity"});
-  return PrescribedMotion{v.optionalVec3("velocity", Vec3::Zero()),
+  return PrescribedMotion{optionalVelocity(v, "velocity", Vec3::Zero()),
                           v.optionalVec3("angular_velocity", Vec3::Zero())};
 }
 
@@ -238,7 +257,7 @@ BodyDef parseBody(const JsonView& v, const fs::path& baseDir) {
     body.density = d->asPositive();
     body.hasDensity = true;
   }
-  body.velocity = v.optionalVec3("velocity", Vec3::Zero());
+  body.velocity = optionalVelocity(v, "velocity", Vec3::Zero());
   body.angularVelocity = v.optionalVec3("angular_velocity", Vec3::Zero());
   if (const auto m = v.find("material")) body.material = parseMaterial(*m);
   if (const auto m = v.find("motion")) body.motion = parseMotion(*m);
@@ -330,8 +349,18 @@ DemDef parseDem(const JsonView& v) {
   v.checkObject({"friction_regularization", "impact_speed"});
   DemDef dem;
   dem.frictionRegularization = v.optionalPositive("friction_regularization", 1e-3);
-  if (v.has("impact_speed")) dem.impactSpeed = v.requirePositive("impact_speed");
+  if (v.has("impact_speed")) {
+    dem.impactSpeed = v.requirePositive("impact_speed");
+    checkSpeed(v.at("impact_speed"), *dem.impactSpeed, "an impact speed");
+  }
   return dem;
+}
+
+/// A box's extent along an axis, x1 − x0, must be a finite number of metres (±1e308 corners overflow it).
+void checkFiniteExtent(const JsonView& box, double extent, Axis k) {
+  if (std::isfinite(extent)) return;
+  box.fail(std::string("expected a box of finite extent, found ") + describeJson(box.json()) + " (along " +
+           kAxisNames[k] + " x1 − x0 overflows a double)");
 }
 
 DomainDef parseDomain(const JsonView& v) {
@@ -347,6 +376,7 @@ DomainDef parseDomain(const JsonView& v) {
       box.fail(std::string("expected a box [[x0,y0,z0],[x1,y1,z1]] with x1 > x0, y1 > y0, z1 > z0, found ") +
                describeJson(box.json()) + " (empty along " + kAxisNames[k] + ")");
     }
+    checkFiniteExtent(box, domain.hi[k] - domain.lo[k], k);
   }
   if (const auto p = v.find("periodic")) {
     for (const JsonView& a : p->items()) {
@@ -427,6 +457,7 @@ BoxRegion parseRegion(const JsonView& v) {
       box.fail(std::string("expected a box [[x0,y0,z0],[x1,y1,z1]] with x1 > x0, y1 > y0, z1 > z0, found ") +
                describeJson(box.json()) + " (empty along " + kAxisNames[k] + ")");
     }
+    checkFiniteExtent(box, region.hi[k] - region.lo[k], k);
   }
   return region;
 }
@@ -449,12 +480,14 @@ InitialVelocity parseInitialVelocity(const JsonView& v, const DomainDef& domain)
   const std::string type = typeView.asString();
   if (type == UniformVelocity::kType) {
     v.checkObject({"type", "value"});
-    return UniformVelocity{v.requireVec3("value")};
+    v.at("value");  // "missing (required key)"
+    return UniformVelocity{optionalVelocity(v, "value", Vec3::Zero())};
   }
   if (type == ShearWaveVelocity::kType) {
     v.checkObject({"type", "amplitude", "component", "axis", "wavelength"});
     ShearWaveVelocity wave;
     wave.amplitude = v.requireDouble("amplitude");
+    checkSpeed(v.at("amplitude"), std::abs(wave.amplitude), "an amplitude");
     std::tie(wave.component, wave.axis) = parseComponentAndAxis(v);
     wave.wavelength = v.optionalPositive("wavelength", domain.hi[wave.axis] - domain.lo[wave.axis]);
     return wave;
@@ -567,7 +600,7 @@ std::vector<FluidWallDef> parseFluidWalls(const JsonView& v, const FluidDef& flu
     for (const FluidWallDef& other : walls)
       if (other.name == wall.name) w.at("name").fail("\"" + wall.name + "\" names an earlier wall too");
     wall.region = parseRegion(w.at("region"));
-    wall.velocity = w.optionalVec3("velocity", Vec3::Zero());
+    wall.velocity = optionalVelocity(w, "velocity", Vec3::Zero());
     const JsonView box = w.at("region").at("box");
     for (Axis k = 0; k < 3; ++k) {
       const double extent = domain.hi[k] - domain.lo[k];
@@ -622,7 +655,15 @@ FluidDef parseFluid(const JsonView& v, const ModelDef& model, const DomainDef& d
                     "/artificial_viscosity: missing (required key for the model viscosity \"artificial_liggghts\")");
   }
   fluid.region = parseRegion(v.at("region"));
-  if (const auto iv = v.find("initial_velocity")) fluid.initialVelocity = parseInitialVelocity(*iv, domain);
+  if (const auto iv = v.find("initial_velocity")) {
+    fluid.initialVelocity = parseInitialVelocity(*iv, domain);
+    if (const auto* shear = std::get_if<LinearShearVelocity>(&fluid.initialVelocity)) {
+      // The fastest lattice site lies at a face of the region: |γ̇| × its largest distance from the origin.
+      const int a = shear->axis;
+      const double far = std::max(std::abs(fluid.region.lo[a] - shear->origin), std::abs(fluid.region.hi[a] - shear->origin));
+      checkSpeed(iv->at("rate"), std::abs(shear->rate) * far, "a shear rate whose fastest velocity in the region is");
+    }
+  }
   if (const auto id = v.find("initial_density")) fluid.initialDensity = parseInitialDensity(*id, gravity, domain);
   if (const auto w = v.find("walls")) fluid.walls = parseFluidWalls(*w, fluid, domain);
   return fluid;

@@ -15,6 +15,10 @@
 
 namespace demsph::cases {
 
+/// Every speed a case gives or implies is below the speed of light [m/s]: the solvers are Newtonian, and a
+/// speed near 1e308 overflows the kinetic energy (½ m v²) at t = 0.
+inline constexpr double kSpeedOfLight = 299792458.0;
+
 /// Read and check the case file `file`; shape files it names are read relative to its folder.
 CaseDef readCase(const std::filesystem::path& file);
 

@@ -5,6 +5,7 @@
 # (study.cpp: one case over a grid of settings, cost and error per run).
 add_library(demsph_run STATIC
   scene.cpp
+  scene_limits.cpp
   monitors.cpp
   progress.cpp
   run_output.cpp

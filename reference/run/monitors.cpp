@@ -65,6 +65,27 @@ double* MonitorSeries::newRow(double t) {
   return values_.data() + row;
 }
 
+std::optional<MonitorSeries::NonFinite> MonitorSeries::lastNonFinite() const {
+  const std::span<const double> row = last();
+  for (std::size_t mi = 0; mi < monitors_.size(); ++mi) {
+    const std::size_t end = mi + 1 < monitors_.size() ? offsets_[mi + 1] : columns_.size();
+    for (std::size_t c = offsets_[mi]; c < end && c < row.size(); ++c) {
+      if (std::isfinite(row[c])) continue;
+      const double x = row[c];
+      return NonFinite{monitors_[mi].path, "monitor \"" + monitors_[mi].name + "\" (column " + columns_[c] + ") is " +
+                                               (std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf") + " " +
+                                               unitOf(monitors_[mi].kind)};
+    }
+  }
+  return std::nullopt;
+}
+
+void MonitorSeries::dropLast() {
+  if (times_.empty()) return;
+  times_.pop_back();
+  values_.resize(values_.size() - columns_.size());
+}
+
 std::span<const double> MonitorSeries::last() const {
   if (times_.empty()) return {};
   return std::span<const double>(values_).subspan(values_.size() - columns_.size(), columns_.size());

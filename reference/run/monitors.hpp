@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -44,6 +45,18 @@ class MonitorSeries {
 
   /// Final value and window mean of each monitor (at least one sample must have been taken).
   std::vector<io::MonitorResult> results() const;
+
+  /// A value of the last sample that is not finite: the monitor's JSON path and what it is, e.g.
+  /// {"/monitors/energy", "monitor \"energy\" (column energy) is inf J"}.
+  struct NonFinite {
+    std::string path;
+    std::string what;
+  };
+  /// Nothing if every value of the last sample is finite (the state overflowing a double makes one inf: the
+  /// loops then stop the run as unstable, and drop the sample, and refuse the case if it is the first).
+  std::optional<NonFinite> lastNonFinite() const;
+  /// Forget the last sample.
+  void dropLast();
 
  protected:
   /// Start the sample at time t [s]: the row to fill, columns().size() values (monitor i from offsets_[i]).

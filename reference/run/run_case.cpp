@@ -4,10 +4,12 @@
 #include <sstream>
 #include <variant>
 
+#include "cases/case_reader.hpp"
 #include "cases/json_reader.hpp"
 #include "run/run_coupled.hpp"
 #include "run/run_dem.hpp"
 #include "run/run_model.hpp"
+#include "run/scene_limits.hpp"
 
 namespace demsph::run {
 
@@ -46,16 +48,26 @@ void checkStepMargin(const cases::TimeDef& time, const std::string& caseFile, do
   log << "demsph: warning: " << where << what.str() << "; running anyway (allow_unstable_dt)\n" << std::flush;
 }
 
-void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, std::ostream& log) {
+std::size_t monitorColumnCount(const std::vector<cases::MonitorDef>& monitors) {
+  std::size_t columns = 0;
+  for (const cases::MonitorDef& m : monitors) columns += cases::monitorColumns(m).size();
+  return columns;
+}
+
+void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, std::ostream& log,
+                   std::size_t memoryBudget) {
   std::ostringstream detail;
   detail.precision(4);
   detail << "the smallest of: acoustic 0.25 h/(c + max|v|) = " << formatLimit(limits0.acoustic, "no sound speed")
          << ", viscous 0.125 h²/ν = " << formatLimit(limits0.viscous, "no viscosity")
          << ", force 0.25 sqrt(h/max|a|) = " << formatLimit(limits0.force, "no acceleration");
+  const double dt0 = scene.time.dt ? *scene.time.dt : scene.time.safetyFactor * limits0.min();
+  checkRunLength(scene.time, scene.caseFile, dt0, detail.str(), monitorColumnCount(scene.monitors), memoryBudget);
   checkStepMargin(scene.time, scene.caseFile, limits0.min(), "stability limit", detail.str(), log);
 }
 
 RunResult runCase(const cases::CaseDef& def, const RunOptions& options) {
+  checkSceneSize(def, options.memoryBudget);  // before anything is built
   // The one place the model's names become types: each Choice holds an mp_identity tag. A case with bodies
   // and no fluid is a DEM run; with both, a coupled run (its DEM axes become types in makeDemSide).
   if (!def.bodies.empty() && def.fluid) {

@@ -22,6 +22,7 @@ struct RunOptions {
   bool quiet = false;              ///< no progress lines and no closing line (warnings still show)
   double progressAfter = 2.0;      ///< wall time before the first progress line [s]
   std::ostream* log = &std::cerr;  ///< warnings and progress
+  std::size_t memoryBudget = 0;    ///< a run estimated to hold more is refused [B]; 0: the physical memory
 };
 
 struct RunResult {
@@ -31,7 +32,8 @@ struct RunResult {
 };
 
 /// Run a fluid case or a DEM case. Throws cases::CaseError for what the case asks and run cannot do (a fluid
-/// and bodies, neither, a body without a material, a time step refused as unstable, ...) and io::OutputError
+/// and bodies, neither, a body without a material, a time step refused as unstable, a scene too large for
+/// the memory budget or a run of too many steps (scene_limits.hpp), ...) and io::OutputError
 /// if the output cannot be written. A run the watchdog stops is not an exception: RunResult::unstable.
 RunResult runCase(const cases::CaseDef& def, const RunOptions& options);
 

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "coupling/fluid_body_coupling.hpp"
@@ -102,6 +103,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
   std::uint64_t contactsMax = dem->contactCount(), insideMax = coupling.insideCount(),
                 couplingMax = coupling.contactCount();
   monitors.sample(0.0, state, dem->bodies(), dem->contactCount());
+  refuseNonFiniteStart(monitors, fs.caseFile);
   output.writeBoth(0.0, state, mesh, monitors.last());
 
   std::size_t nextOutput = 1;
@@ -110,12 +112,13 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
   progress.begin(t);
   while (t < end) {
     limits = fluid.limits();
-    dtChosen = fs.time.dt ? *fs.time.dt : fs.time.safetyFactor * std::min(limits.min(), demStep());
-    if (!(dtChosen > 0.0) || !std::isfinite(dtChosen)) {
+    const double next = fs.time.dt ? *fs.time.dt : fs.time.safetyFactor * std::min(limits.min(), demStep());
+    if (!(next >= std::numeric_limits<double>::min()) || !std::isfinite(next)) {  // summary.json keeps the last good one
       summary.diagnostic = "step " + std::to_string(steps + 1) + " (t = " + formatSeconds(t) +
-                           " s): the automatic time step is " + formatSeconds(dtChosen) + " s";
+                           " s): the automatic time step is " + formatSeconds(next) + " s";
       break;
     }
+    dtChosen = next;
     double dt = dtChosen;
     const bool lands = tOut - t <= dtChosen * (1.0 + 1e-6);
     if (lands) dt = tOut - t;
@@ -132,6 +135,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
                            formatSeconds(dt) + " s): " + *bad;
       break;
     }
+    const double tBefore = t;
     t = tNew;
     ++steps;
     mach.check(maxSpeed(state), t, steps);
@@ -140,6 +144,13 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
     insideMax = std::max<std::uint64_t>(insideMax, coupling.insideCount());
     couplingMax = std::max<std::uint64_t>(couplingMax, coupling.contactCount());
     monitors.sample(t, state, dem->bodies(), dem->contactCount());
+    if (const auto nonFinite = nonFiniteSample(monitors)) {
+      summary.diagnostic = "step " + std::to_string(steps) + " (t = " + formatSeconds(t) + " s, dt = " +
+                           formatSeconds(dt) + " s): " + *nonFinite;
+      --steps;
+      t = tBefore;
+      break;
+    }
     if (lands) {
       output.writeBoth(t, state, mesh, monitors.last());
       tOut = outputTime(++nextOutput);

@@ -6,16 +6,20 @@
 
 #include "cases/json_reader.hpp"
 #include "run/run_dem_impl.hpp"
+#include "run/scene_limits.hpp"
 
 namespace demsph::run {
 
-void checkDemTimeStep(const DemScene& scene, double limit, std::string_view law, std::ostream& log) {
-  if (!(limit < std::numeric_limits<double>::infinity())) return;  // no free body: nothing to resolve
+void checkDemTimeStep(const DemScene& scene, double limit, std::string_view law, std::ostream& log,
+                      std::size_t memoryBudget) {
   std::ostringstream detail;
   detail.precision(4);
   detail << "t_c/" << dem::kStepsPerContact << ", t_c the duration of an impact under the " << law
          << " law at the impact speed " << scene.impactSpeed << " m/s, from " << scene.impactSpeedSource
          << ", or of a body's largest face landing flat, if shorter";
+  const double dt0 = scene.time.dt ? *scene.time.dt : scene.time.safetyFactor * limit;
+  checkRunLength(scene.time, scene.caseFile, dt0, detail.str(), monitorColumnCount(scene.monitors), memoryBudget);
+  if (!(limit < std::numeric_limits<double>::infinity())) return;  // no free body: nothing to resolve
   checkStepMargin(scene.time, scene.caseFile, limit, "DEM contact limit", detail.str(), log);
 }
 

@@ -17,6 +17,9 @@ RunResult runDem(const DemScene& scene, const RunOptions& options);
 /// limit `limit` [s] (dem::DemSolver::contactTimeStep at the impact speed, t = 0), or, with
 /// allow_unstable_dt, warn on `log`. `law` names the normal law in the message. An infinite limit (no free
 /// body) accepts any step.
-void checkDemTimeStep(const DemScene& scene, double limit, std::string_view law, std::ostream& log);
+/// First the step itself (checkRunLength: a positive normal number, at most kMaxSteps to the end, the
+/// monitors' samples within `memoryBudget` [B], 0: the physical memory), also when there is no limit.
+void checkDemTimeStep(const DemScene& scene, double limit, std::string_view law, std::ostream& log,
+                      std::size_t memoryBudget = 0);
 
 }  // namespace demsph::run

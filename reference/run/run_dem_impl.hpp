@@ -56,7 +56,7 @@ RunResult runDem(const DemScene& scene, const RunOptions& options) {
 
   Solver solver(scene.bodies, scene.params);  // computes the forces at t = 0
   const double limit = solver.contactTimeStep(scene.impactSpeed);
-  checkDemTimeStep(scene, limit, kernels::nameOf<Law>(), log);
+  checkDemTimeStep(scene, limit, kernels::nameOf<Law>(), log, options.memoryBudget);
   const double dtChosen = scene.time.dt ? *scene.time.dt : scene.time.safetyFactor * limit;
 
   DemMonitorSet monitors(scene.monitors, scene.groups);
@@ -82,6 +82,7 @@ RunResult runDem(const DemScene& scene, const RunOptions& options) {
   std::uint64_t steps = 0;
   std::uint64_t contactsMax = solver.contacts().size();
   monitors.sample(0.0, solver.bodies(), solver.contacts().size());
+  refuseNonFiniteStart(monitors, scene.caseFile);
   output.writeBodies(0.0, mesh, monitors.last());
 
   std::size_t nextOutput = 1;
@@ -100,11 +101,19 @@ RunResult runDem(const DemScene& scene, const RunOptions& options) {
                            " s, dt = " + formatSeconds(dt) + " s): " + *bad;
       break;
     }
+    const double tBefore = t;
     t = tNew;
     ++steps;
     overlap.check(solver.contacts(), solver.bodies(), t, steps);
     contactsMax = std::max<std::uint64_t>(contactsMax, solver.contacts().size());
     monitors.sample(t, solver.bodies(), solver.contacts().size());
+    if (const auto bad = nonFiniteSample(monitors)) {
+      summary.diagnostic = "step " + std::to_string(steps) + " (t = " + formatSeconds(t) + " s, dt = " +
+                           formatSeconds(dt) + " s): " + *bad;
+      --steps;
+      t = tBefore;
+      break;
+    }
     if (lands) {
       output.writeBodies(t, mesh, monitors.last());
       tOut = outputTime(++nextOutput);

@@ -20,7 +20,13 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options);
 /// Refuse (CaseError at /time/dt or /time/safety_factor) a step above kStepMargin × the stability limit at t = 0,
 /// or, with allow_unstable_dt, warn on `log`. The message gives the step, the limit, its three parts and
 /// the margin.
-void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, std::ostream& log);
+/// First the step at t = 0 itself (checkRunLength: a positive normal number, at most kMaxSteps to the end,
+/// the monitors' samples within `memoryBudget` [B], 0: the physical memory).
+void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, std::ostream& log,
+                   std::size_t memoryBudget = 0);
+
+/// The series.csv columns of `monitors` (time excluded) [-].
+std::size_t monitorColumnCount(const std::vector<cases::MonitorDef>& monitors);
 
 /// The shared check of both: refuse (CaseError at /time/dt or /time/safety_factor) or, with allow_unstable_dt,
 /// warn on `log` about a step above kStepMargin × `limit` [s]; the message names the limit and its `limitDetail`.

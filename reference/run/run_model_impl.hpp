@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <type_traits>
 
@@ -61,7 +62,7 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
   const double c = solver.soundSpeed();
   const double rho0 = scene.fluid.density;
   sph::TimeStepLimits limits = solver.limits();
-  checkTimeStep(scene, limits, log);
+  checkTimeStep(scene, limits, log, options.memoryBudget);
 
   MonitorSet monitors(scene.monitors, scene.domain, c);
   monitors.setWalls(scene.fluidCount, scene.walls);
@@ -88,6 +89,7 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
   auto checkMach = [&] { mach.check(maxSpeed(state), t, steps); };
   checkMach();
   monitors.sample(0.0, state, wallAccel());
+  refuseNonFiniteStart(monitors, scene.caseFile);
   output.write(0.0, state, monitors.last());
 
   std::size_t nextOutput = 1;
@@ -96,12 +98,13 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
   progress.begin(t);
   while (t < end) {
     limits = solver.limits();
-    dtChosen = scene.time.dt ? *scene.time.dt : scene.time.safetyFactor * limits.min();
-    if (!(dtChosen > 0.0) || !std::isfinite(dtChosen)) {
+    const double next = scene.time.dt ? *scene.time.dt : scene.time.safetyFactor * limits.min();
+    if (!(next >= std::numeric_limits<double>::min()) || !std::isfinite(next)) {  // summary.json keeps the last good one
       summary.diagnostic = "step " + std::to_string(steps + 1) + " (t = " + formatSeconds(t) +
-                           " s): the automatic time step is " + formatSeconds(dtChosen) + " s";
+                           " s): the automatic time step is " + formatSeconds(next) + " s";
       break;
     }
+    dtChosen = next;
     double dt = dtChosen;
     const bool lands = tOut - t <= dtChosen * (1.0 + 1e-6);
     if (lands) dt = tOut - t;
@@ -112,10 +115,18 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
                            formatSeconds(dt) + " s): " + *bad;
       break;
     }
+    const double tBefore = t;
     t = tNew;
     ++steps;
     checkMach();
     monitors.sample(t, state, wallAccel());
+    if (const auto bad = nonFiniteSample(monitors)) {
+      summary.diagnostic = "step " + std::to_string(steps) + " (t = " + formatSeconds(t) + " s, dt = " +
+                           formatSeconds(dt) + " s): " + *bad;
+      --steps;
+      t = tBefore;
+      break;
+    }
     if (lands) {
       output.write(t, state, monitors.last());
       tOut = outputTime(++nextOutput);

@@ -236,6 +236,13 @@ DemScene demPart(const cases::CaseDef& def) {
         d.motion);
     b.body.v = v.velocity;
     b.body.setOmega(v.angularVelocity);
+    if (!(surfaceSpeed(b) < cases::kSpeedOfLight)) {  // the reader checked |v|; |ω| r needs the shape
+      throw CaseError(at + (std::holds_alternative<cases::PrescribedMotion>(d.motion) ? "/motion/angular_velocity"
+                                                                                      : "/angular_velocity") +
+                      ": body \"" + d.name + "\": its surface speed |v| + |ω| r_bounding = " +
+                      (std::isfinite(surfaceSpeed(b)) ? formatNumber(surfaceSpeed(b)) + " m/s" : std::string("(overflows a double)")) +
+                      " is not below the speed of light, 2.998e8 m/s (the solvers are Newtonian)");
+    }
     BodyGroup group{d.name, {}};
     if (!d.tile) {
       group.members.push_back(scene.bodies.size());
@@ -327,6 +334,12 @@ DemScene demPart(const cases::CaseDef& def) {
         hi = std::max(hi, h + r);
       }
       const double v = std::sqrt(2.0 * g * (hi - lo));
+      if (!(v < cases::kSpeedOfLight)) {
+        throw CaseError(def.file + ": /gravity: the fastest fall within the scene, sqrt(2 |g| H) = " +
+                        (std::isfinite(v) ? formatNumber(v) + " m/s" : std::string("(overflows a double)")) + " (H = " +
+                        formatNumber(hi - lo) + " m, the extent of the bodies along g), is not below the speed of "
+                        "light, 2.998e8 m/s (the solvers are Newtonian)");
+      }
       if (v > scene.impactSpeed) {
         scene.impactSpeed = v;
         scene.impactSpeedSource = "gravity: sqrt(2 |g| H), H = " + formatNumber(hi - lo) +

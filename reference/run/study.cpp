@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -29,6 +31,11 @@ std::string parsePointer(const JsonView& where, const std::string& pointer) {
     where.expected("a JSON pointer into the case (\"/model/kernel\", \"/fluid/spacing\", ...)");
   }
   if (pointer.empty()) where.expected("a JSON pointer below the case's root (\"/model/kernel\", ...)");
+  if (std::count(pointer.begin(), pointer.end(), '/') > std::ptrdiff_t(cases::kMaxJsonDepth)) {
+    where.fail("expected a JSON pointer into the case of at most " + std::to_string(cases::kMaxJsonDepth) +
+               " levels (a case nests 6), found one of " +
+               std::to_string(std::count(pointer.begin(), pointer.end(), '/')));
+  }
   return pointer;
 }
 
@@ -146,9 +153,11 @@ void writeTables(const StudyDef& s, const std::vector<StudyRun>& runs, const fs:
     const StudyRun& r = runs[i];
     csv << i;
     for (const std::string& l : r.labels) csv << ',' << csvField(l);
+    // The cost per simulated second; none (null) when it overflows (a simulated time near 5e-324 s).
     const double cost = r.simTime > 0.0 ? r.wallSeconds / r.simTime : 0.0;
+    const bool costFinite = std::isfinite(cost);
     csv << ',' << r.status << ',' << r.steps << ',' << number(r.simTime) << ',' << number(r.wallSeconds) << ','
-        << number(cost) << ',' << number(r.particleStepsPerSecond) << ',' << (std::isfinite(r.value) ? number(r.value) : std::string()) << ','
+        << (costFinite ? number(cost) : std::string()) << ',' << number(r.particleStepsPerSecond) << ',' << (std::isfinite(r.value) ? number(r.value) : std::string()) << ','
         << number(r.reference) << ',' << (r.relError ? number(*r.relError) : std::string()) << '\n';
     json row;
     row["run"] = i;
@@ -160,7 +169,7 @@ void writeTables(const StudyDef& s, const std::vector<StudyRun>& runs, const fs:
     row["steps"] = r.steps;
     row["sim_time_s"] = r.simTime;
     row["wall_s"] = r.wallSeconds;
-    row["cost"] = cost;
+    row["cost"] = costFinite ? json(cost) : json(nullptr);
     row["particle_steps_per_s"] = r.particleStepsPerSecond;
     row["value"] = std::isfinite(r.value) ? json(r.value) : json(nullptr);
     row["reference"] = r.reference;
@@ -251,6 +260,10 @@ StudyDef readStudy(const fs::path& file) {
     s.reference = ref->at("value").asDouble();
     s.referenceSource = ref->optionalString("source", "");
     if (*s.reference == 0.0) ref->at("value").fail("a relative error needs a reference other than 0");
+    if (!(std::abs(*s.reference) >= std::numeric_limits<double>::min())) {
+      ref->at("value").fail("a relative error needs a reference of magnitude at least 2.2e-308 (a normal double), found " +
+                            number(*s.reference));
+    }
   }
   if (const auto set = root.find("set")) {
     if (!set->json().is_object()) set->expected("an object of JSON pointer → value, made in every run");
@@ -278,14 +291,45 @@ std::vector<const StudySetting*> settingsOf(const StudyDef& s, std::size_t i) {
 }
 
 /// doc[pointer] = value, or a CaseError naming the study file, `who` (the setting) and the pointer when the
-/// case has no place for it (the pointer goes through a number, a string or an array index out of range).
+/// case has no place for it. An object may gain a member (a key the case leaves out, "/time/dt"; a missing
+/// object on the way is made); an array only has its elements: an index past its end, or "-", is refused
+/// (nlohmann's json_pointer would resize the array: "/bodies/100000000" allocated 19 GB before it refused).
 void setAt(const StudyDef& s, json& doc, const std::string& pointer, const json& value, const std::string& who) {
-  try {
-    doc[json::json_pointer(pointer)] = value;
-  } catch (const json::exception&) {
-    throw CaseError(s.file + ": " + who + ": cannot set " + pointer + " in the case " + s.caseFile.string() +
-                    ": the pointer goes through a value that is not an object (or past an array's end)");
+  auto refuse = [&](const std::string& why) {
+    throw CaseError(s.file + ": " + who + ": cannot set " + cases::shortenForMessage(pointer) + " in the case " +
+                    s.caseFile.string() + ": " + why);
+  };
+  json* at = &doc;
+  std::string done;  // the pointer up to `at`
+  for (std::size_t from = 1; from <= pointer.size();) {
+    const std::size_t to = std::min(pointer.find('/', from), pointer.size());
+    std::string token;
+    for (std::size_t i = from; i < to; ++i) {  // RFC 6901: ~1 is '/', ~0 is '~'
+      if (pointer[i] == '~' && i + 1 < to && (pointer[i + 1] == '0' || pointer[i + 1] == '1')) {
+        token += pointer[++i] == '1' ? '/' : '~';
+      } else {
+        token += pointer[i];
+      }
+    }
+    if (at->is_null()) *at = json::object();
+    if (at->is_object()) {
+      at = &(*at)[token];
+    } else if (at->is_array()) {
+      const bool digits = !token.empty() && token.size() <= 18 && std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+                          (token.size() == 1 || token[0] != '0');
+      if (!digits || std::stoull(token) >= at->size()) {
+        refuse((done.empty() ? std::string("the case's root") : cases::shortenForMessage(done)) + " is an array of " +
+               std::to_string(at->size()) + " elements, and \"" + cases::shortenForMessage(token) +
+               "\" is not the index of one of them (a study sets values; it does not add elements)");
+      }
+      at = &(*at)[std::stoull(token)];
+    } else {
+      refuse(cases::shortenForMessage(done) + " is " + cases::describeJson(*at) + ", not an object or an array");
+    }
+    done += pointer.substr(from - 1, to - from + 1);
+    from = to + 1;
   }
+  *at = value;
 }
 
 /// The case document of run i: the common settings, then the axes'.
@@ -342,7 +386,7 @@ std::vector<json> studyCases(const StudyDef& s) {
 }
 
 StudyRun runStudyPoint(const StudyDef& s, const json& caseDoc, std::size_t i, const fs::path& runDir,
-                       std::ostream& log) {
+                       std::ostream& log, std::size_t memoryBudget) {
   StudyRun row;
   row.labels = studyRunLabels(s, i);
   const std::string what = runName(s, i, row.labels);
@@ -350,7 +394,7 @@ StudyRun runStudyPoint(const StudyDef& s, const json& caseDoc, std::size_t i, co
   row.reference = referenceOf(s, def, what);
   RunResult r;
   try {
-    r = runCase(def, RunOptions{runDir, true, 2.0, &log});
+    r = runCase(def, RunOptions{runDir, true, 2.0, &log, memoryBudget});
   } catch (const CaseError& e) {
     throw CaseError(s.file + ": " + what + ": " + e.what());
   }
@@ -372,11 +416,19 @@ StudyRun runStudyPoint(const StudyDef& s, const json& caseDoc, std::size_t i, co
       if (std::size_t(s.component) < v.size()) row.value = v[std::size_t(s.component)];
     }
   }
-  if (!r.unstable && std::isfinite(row.value)) row.relError = std::abs(row.value - row.reference) / std::abs(row.reference);
+  if (!r.unstable && std::isfinite(row.value)) {
+    const double rel = std::abs(row.value - row.reference) / std::abs(row.reference);
+    if (std::isfinite(rel)) {
+      row.relError = rel;
+    } else {
+      row.diagnostic = "the relative error of value " + number(row.value) + " against the reference " +
+                       number(row.reference) + " overflows a double";
+    }
+  }
   return row;
 }
 
-std::vector<StudyRun> runStudy(const StudyDef& s, const fs::path& outDir, std::ostream& log) {
+std::vector<StudyRun> runStudy(const StudyDef& s, const fs::path& outDir, std::ostream& log, std::size_t memoryBudget) {
   const std::vector<json> docs = studyCases(s);  // every run's case, checked before the first run
   const std::size_t total = docs.size();
   std::error_code ec;
@@ -387,7 +439,7 @@ std::vector<StudyRun> runStudy(const StudyDef& s, const fs::path& outDir, std::o
   for (std::size_t i = 0; i < total; ++i) {
     std::string name = std::to_string(i);
     if (name.size() < 3) name.insert(0, 3 - name.size(), '0');  // runs/000, runs/001, ...
-    runs.push_back(runStudyPoint(s, docs[i], i, outDir / "runs" / name, log));
+    runs.push_back(runStudyPoint(s, docs[i], i, outDir / "runs" / name, log, memoryBudget));
     writeTables(s, runs, outDir);
     const StudyRun& row = runs.back();
     log << "study " << s.name << ": " << runName(s, i, row.labels) << ": " << row.status;

@@ -78,11 +78,13 @@ std::vector<std::string> studyRunLabels(const StudyDef& study, std::size_t i);
 
 /// Run i of the grid (its case from studyCases) into `runDir`, quietly (warnings to `log`), and measure it.
 StudyRun runStudyPoint(const StudyDef& study, const nlohmann::json& caseDoc, std::size_t i,
-                       const std::filesystem::path& runDir, std::ostream& log);
+                       const std::filesystem::path& runDir, std::ostream& log, std::size_t memoryBudget = 0);
 
 /// Run every combination; write DIR/study.csv, DIR/study.json and DIR/runs/NNN/. One line per run on `log`.
 /// Throws cases::CaseError for a setting the case reader refuses or a monitor the case lacks, and
 /// io::OutputError if DIR cannot be written.
-std::vector<StudyRun> runStudy(const StudyDef& study, const std::filesystem::path& outDir, std::ostream& log);
+/// `memoryBudget` [B] is each run's (RunOptions::memoryBudget; 0: the physical memory).
+std::vector<StudyRun> runStudy(const StudyDef& study, const std::filesystem::path& outDir, std::ostream& log,
+                               std::size_t memoryBudget = 0);
 
 }  // namespace demsph::run

@@ -21,6 +21,8 @@
 #include <sstream>
 #include <string>
 
+#include "cases/json_reader.hpp"
+#include "run/monitors.hpp"
 #include "run/scene.hpp"
 #include "sph/fluid_state.hpp"
 
@@ -159,6 +161,25 @@ std::optional<std::string> checkState(const sph::FluidState<Real>& s, double rho
     }
   }
   return std::nullopt;
+}
+
+/// At t = 0: refuse (cases::CaseError at the monitor's JSON path) a case whose first sample of `monitors` is not
+/// finite: its state overflows a double before the first step (a density of 1e308 kg/m³, ...).
+inline void refuseNonFiniteStart(const MonitorSeries& monitors, const std::string& caseFile) {
+  if (const auto bad = monitors.lastNonFinite()) {
+    throw cases::CaseError(caseFile + ": " + bad->path + ": at t = 0 " + bad->what +
+                           ": the case's state overflows a double (its masses, speeds or sizes)");
+  }
+}
+
+/// After a step: nothing if the last sample of `monitors` is finite; else why not, the sample dropped (the run
+/// stops as unstable with the series and the means of the good samples; a value of a monitor overflowing a
+/// double is what the writers would refuse).
+inline std::optional<std::string> nonFiniteSample(MonitorSeries& monitors) {
+  const auto bad = monitors.lastNonFinite();
+  if (!bad) return std::nullopt;
+  monitors.dropLast();
+  return bad->what + " (the state overflows a double)";
 }
 
 }  // namespace demsph::run
