@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cases/case_reader.hpp"
+#include "cases/json_reader.hpp"
 #include "cases/inspect_report.hpp"
 #include "cases/liggghts_export.hpp"
 #include "io/number_format.hpp"
@@ -171,7 +172,7 @@ int runVerb(const std::vector<std::string>& args) {
   options.outDir = *outDir;
   const run::RunResult result = run::runCase(def, options);
   if (result.unstable) {
-    std::cerr << "demsph: unstable: " << result.summary.diagnostic << "\n"
+    std::cerr << "demsph: unstable: " << cases::shortenForMessage(result.summary.diagnostic, 4000) << "\n"
               << "demsph: stopped at t = " << result.summary.simTime << " s after " << result.summary.steps
               << " steps; the last good output (" << result.outputs << " output time"
               << (result.outputs == 1 ? "" : "s") << ") and summary.json (status \"unstable\") are in "
@@ -274,7 +275,7 @@ int studyVerb(const std::vector<std::string>& args) {
   const std::vector<run::StudyRun> runs = run::runStudy(study, *outDir, std::cerr, memoryBudget);
   std::size_t unstable = 0;
   for (const run::StudyRun& r : runs) unstable += r.status != "ok";
-  std::cout << "study " << study.name << ": " << runs.size() << " runs (" << unstable << " unstable); "
+  std::cout << "study " << cases::shortenForMessage(study.name) << ": " << runs.size() << " runs (" << unstable << " unstable); "
             << *outDir << "/study.csv\n";
   return kOk;
 }
@@ -302,16 +303,19 @@ int run(const std::vector<std::string>& args) {
 }  // namespace demsph::app
 
 int main(int argc, char** argv) {
+  // A message is cut at 4000 characters: the readers cut what they echo (keys, names, values), this is the
+  // net for what a case repeats (a long name in several places).
+  auto cut = [](const char* what) { return demsph::cases::shortenForMessage(what, 4000); };
   try {
     return demsph::app::run(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const demsph::cases::CaseError& e) {
-    std::cerr << "demsph: error: " << e.what() << '\n';
+    std::cerr << "demsph: error: " << cut(e.what()) << '\n';
     return demsph::app::kCaseError;
   } catch (const demsph::io::OutputError& e) {
-    std::cerr << "demsph: error: " << e.what() << '\n';
+    std::cerr << "demsph: error: " << cut(e.what()) << '\n';
     return demsph::app::kCaseError;
   } catch (const std::exception& e) {
-    std::cerr << "demsph: internal error: " << e.what() << '\n';
+    std::cerr << "demsph: internal error: " << cut(e.what()) << '\n';
     return demsph::app::kCaseError;
   } catch (...) {
     std::cerr << "demsph: internal error (unknown exception)\n";

@@ -72,16 +72,19 @@ StudyAxis parseAxis(const JsonView& v) {
   }
   std::set<std::string> labels;
   for (const StudySetting& s : axis.settings)
-    if (!labels.insert(s.label).second) v.at("values").fail("two values of axis \"" + axis.name + "\" have the label \"" + s.label + "\"");
+    if (!labels.insert(s.label).second)
+      v.at("values").fail("two values of axis \"" + cases::shortenForMessage(axis.name) + "\" have the label \"" +
+                          cases::shortenForMessage(s.label) + "\"");
   return axis;
 }
 
 std::string number(double x) { return io::formatNumber(x); }
 
-/// The labels of a run, "axis=label, axis=label".
+/// The labels of a run, "axis=label, axis=label" (each cut for a message).
 std::string describe(const StudyDef& s, const std::vector<std::string>& labels) {
   std::string out;
-  for (std::size_t a = 0; a < labels.size(); ++a) out += (a ? ", " : "") + s.axes[a].name + "=" + labels[a];
+  for (std::size_t a = 0; a < labels.size(); ++a)
+    out += (a ? ", " : "") + cases::shortenForMessage(s.axes[a].name) + "=" + cases::shortenForMessage(labels[a]);
   return out;
 }
 
@@ -442,7 +445,7 @@ std::vector<StudyRun> runStudy(const StudyDef& s, const fs::path& outDir, std::o
     runs.push_back(runStudyPoint(s, docs[i], i, outDir / "runs" / name, log, memoryBudget));
     writeTables(s, runs, outDir);
     const StudyRun& row = runs.back();
-    log << "study " << s.name << ": " << runName(s, i, row.labels) << ": " << row.status;
+    log << "study " << cases::shortenForMessage(s.name) << ": " << runName(s, i, row.labels) << ": " << row.status;
     if (row.relError) log << ", rel_error " << number(*row.relError);
     log << ", " << number(row.wallSeconds) << " s wall (" << i + 1 << "/" << total << ")\n";
   }

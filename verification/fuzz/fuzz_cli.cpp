@@ -15,7 +15,9 @@
 // WORK/failures/m<i>/ (the mutant, the command and its stderr). Exit status 0 when nothing failed.
 //
 //   demsph_fuzz --demsph build/bin/demsph --data data --work /some/dir [--seed 16] [--count 300]
-//               [--first 0] [--only I] [--timeout 10] [--memory-mb 4096] [--verbose]
+//               [--first 0] [--only I] [--timeout 10] [--memory-mb 4096] [--budget-gib 1] [--verbose]
+// --memory-mb limits each child's address space (RLIMIT_AS; 0: none); --budget-gib is passed to run and study as
+// --max-memory, below it, so that demsph refuses what the limit would make a bad_alloc.
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -53,6 +55,7 @@ struct Options {
   std::optional<std::size_t> only;
   double timeout = 10.0;
   std::size_t memoryMb = 4096;
+  double budgetGib = 0.0;  ///< passed as run's and study's --max-memory (0: not passed)
   bool verbose = false;
 };
 
@@ -348,6 +351,15 @@ int fuzz(const Options& o) {
       if (base.kind == DocKind::Case && (rel.find("liggghts") != std::string::npos || rng() % 4 == 0))
         calls.push_back({"export", {"export", "liggghts", caseFile.string(), (out / "export").string()}, out / "export"});
     }
+    if (o.budgetGib > 0.0) {
+      for (Call& c : calls) {
+        if (c.verb != "run" && c.verb != "study") continue;
+        std::ostringstream gib;
+        gib << o.budgetGib;
+        c.args.push_back("--max-memory");
+        c.args.push_back(gib.str());
+      }
+    }
     bool failed = false;
     for (const Call& c : calls) {
       if (c.verb == "run") {  // a stale summary of an earlier run, saying ok
@@ -424,6 +436,7 @@ int main(int argc, char** argv) {
     else if (a == "--only") o.only = std::stoull(value());
     else if (a == "--timeout") o.timeout = std::stod(value());
     else if (a == "--memory-mb") o.memoryMb = std::stoull(value());
+    else if (a == "--budget-gib") o.budgetGib = std::stod(value());
     else if (a == "--verbose") o.verbose = true;
     else {
       std::cerr << "demsph_fuzz: unknown argument '" << a << "'\n";
@@ -432,7 +445,7 @@ int main(int argc, char** argv) {
   }
   if (o.demsph.empty() || o.data.empty() || o.work.empty()) {
     std::cerr << "usage: demsph_fuzz --demsph DEMSPH --data DATA_DIR --work WORK_DIR [--seed S] [--count N] "
-                 "[--first I] [--only I] [--timeout SECONDS] [--memory-mb MB] [--verbose]\n";
+                 "[--first I] [--only I] [--timeout SECONDS] [--memory-mb MB] [--budget-gib GIB] [--verbose]\n";
     return 2;
   }
   o.demsph = std::filesystem::absolute(o.demsph);

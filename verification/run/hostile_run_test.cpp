@@ -198,5 +198,16 @@ TEST(HostileStudy, ASubnormalReferenceIsRefused) {
   EXPECT_TRUE(says(studyRefusal(study), "study.json: /reference/value: a relative error needs a reference of magnitude at least 2.2e-308"));
 }
 
+TEST(HostileStudy, ALongLabelIsCutInTheMessagesThatNameTheRun) {
+  // Every message about a run names its labels: a 1 MB label was echoed in full (318 970 bytes on stderr).
+  json study = {{"name", "s"}, {"monitor", "contacts"}, {"reference", {{"value", 0.3}, {"source", "t"}}},
+                {"axes", {{{"name", "x"}, {"values", {{{"label", std::string(1000000, 'L')},
+                                                       {"set", {{"/model/detector", "nonsense"}}}}}}}}}};
+  const std::string message = studyRefusal(study);
+  EXPECT_TRUE(says(message, "run 0 (x=" + std::string(80, 'L') + "...(1000000 characters)): "));
+  EXPECT_TRUE(says(message, "/model/detector: expected one of"));
+  EXPECT_LT(message.size(), 2000u);
+}
+
 }  // namespace
 }  // namespace demsph::verification
