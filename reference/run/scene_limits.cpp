@@ -149,6 +149,10 @@ void checkSceneSize(const cases::CaseDef& def, std::size_t given) {
                       number(f.particles) + " particles (" + lattice + (fl.walls.empty() ? "" : ", with the walls'") +
                       "), more than the 2^32 − 1 the neighbour search can index");
     }
+    if (!(fl.h() >= std::numeric_limits<double>::min())) {  // the cell list needs a positive cutoff
+      throw CaseError(file + ": /fluid/h_ratio: h = h_ratio × spacing = " + number(fl.hRatio) + " × " + number(fl.spacing) +
+                      " m = " + number(fl.h()) + " m is not a positive normal number (at least 2.2e-308 m)");
+    }
     for (int k = 0; k < 3; ++k) {
       const double length = def.domain->hi[k] - def.domain->lo[k];
       if (!(kListReach * length / f.listCutoff < 2147483647.0)) {

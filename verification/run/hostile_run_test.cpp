@@ -125,6 +125,9 @@ TEST(HostileRun, AFluidThatCannotFitIsRefusedWithItsCounts) {
   doc["fluid"]["h_ratio"] = 1e-6;
   EXPECT_TRUE(says(refusal(doc), "hostile.json: /fluid/h_ratio: the neighbour search would lay 1.07e+09 cells"));
   doc = shippedCase("sph/shear_wave.json");
+  doc["fluid"]["h_ratio"] = 1e-310;  // h = 1e-316 m: subnormal (it underflowed to 0 at 1e-320: "VerletList: cutoff must be positive")
+  EXPECT_TRUE(says(refusal(doc), "hostile.json: /fluid/h_ratio: h = h_ratio × spacing = 1e-310 × 1e-06 m = 1e-316 m is not a positive normal number"));
+  doc = shippedCase("sph/shear_wave.json");
   doc["domain"]["box"][1][0] = 9223372036854775808.0;
   doc["domain"]["periodic"] = {"y", "z"};
   EXPECT_TRUE(says(refusal(doc), "hostile.json: /domain/box: along x the domain is 9.22e+18 m long, 2.67e+24"));
