@@ -62,7 +62,8 @@ void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, 
          << ", viscous 0.125 h²/ν = " << formatLimit(limits0.viscous, "no viscosity")
          << ", force 0.25 sqrt(h/max|a|) = " << formatLimit(limits0.force, "no acceleration");
   const double dt0 = scene.time.dt ? *scene.time.dt : scene.time.safetyFactor * limits0.min();
-  checkRunLength(scene.time, scene.caseFile, dt0, detail.str(), monitorColumnCount(scene.monitors), memoryBudget);
+  checkRunLength(scene.time, scene.output, scene.caseFile, dt0, detail.str(), monitorColumnCount(scene.monitors),
+                 memoryBudget);
   checkStepMargin(scene.time, scene.caseFile, limits0.min(), "stability limit", detail.str(), log);
 }
 

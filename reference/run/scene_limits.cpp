@@ -187,8 +187,8 @@ void checkSceneSize(const cases::CaseDef& def, std::size_t given) {
   }
 }
 
-void checkRunLength(const cases::TimeDef& time, const std::string& caseFile, double dt, const std::string& limitDetail,
-                    std::size_t columns, std::size_t given) {
+void checkRunLength(const cases::TimeDef& time, const cases::OutputDef& output, const std::string& caseFile, double dt,
+                    const std::string& limitDetail, std::size_t columns, std::size_t given) {
   const bool fixed = time.dt.has_value();
   const std::string where = caseFile + (fixed                      ? ": /time/dt: "
                                         : time.safetyFactor != 1.0 ? ": /time/safety_factor: "
@@ -205,8 +205,19 @@ void checkRunLength(const cases::TimeDef& time, const std::string& caseFile, dou
     throw CaseError(where + step.str() + " is not a positive normal number (at least 2.2e-308 s): the run cannot " +
                     "advance" + (fixed ? "" : "; give \"dt\" [s] or change what sets the limit (its terms above)"));
   }
-  const double steps = time.end / dt;
+  const double outputs = std::floor(time.end / output.interval) + 2.0;  // 0, interval, ..., end
+  if (output.vtk && !(outputs <= kMaxVtkOutputs)) {
+    throw CaseError(caseFile + ": /output/interval: " + number(output.interval) + " s to end = " + number(time.end) +
+                    " s is " + number(outputs) + " output times, more than the " + number(kMaxVtkOutputs) +
+                    " VTK files (NNNNNN) a run may write; raise the interval or set \"vtk\": false");
+  }
+  const double steps = time.end / dt + outputs;  // each output time cuts a step to land on it
   if (!(steps <= kMaxSteps)) {
+    if (outputs > 0.5 * steps) {
+      throw CaseError(caseFile + ": /output/interval: " + number(output.interval) + " s to end = " + number(time.end) +
+                      " s is " + number(outputs) + " output times, each cutting a step to land on it: more than the " +
+                      number(kMaxSteps) + " steps a run may take; raise the interval");
+    }
     throw CaseError(where + step.str() + ": reaching end = " + number(time.end) + " s takes " + number(steps) +
                     " steps, more than the " + number(kMaxSteps) + " a run may take" +
                     (fixed ? "; raise dt or lower time.end" : "; check what sets the limit, or lower time.end"));

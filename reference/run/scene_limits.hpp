@@ -48,11 +48,15 @@ SceneSize estimateScene(const cases::CaseDef& def);
 void checkSceneSize(const cases::CaseDef& def, std::size_t budget);
 
 /// Refuse (cases::CaseError) a run whose step at t = 0, `dt` [s] (the fixed time.dt, or the automatic
-/// safety_factor × limit), is not a positive normal number, does not advance the time at `end`, reaches `end`
-/// in more than kMaxSteps steps, or whose monitors' samples (`columns` per step) would not fit `budget` bytes
-/// (0: the physical memory). `limitDetail` says where an automatic step comes from.
-void checkRunLength(const cases::TimeDef& time, const std::string& caseFile, double dt, const std::string& limitDetail,
-                    std::size_t columns, std::size_t budget);
+/// safety_factor × limit), is not a positive normal number, or that reaches `end` in more than kMaxSteps steps
+/// (end / dt, and one more per output time: a step is cut to land on each), writes more than kMaxVtkOutputs
+/// VTK files, or whose monitors' samples (`columns` per step) would not fit `budget` bytes (0: the physical
+/// memory). `limitDetail` says where an automatic step comes from.
+void checkRunLength(const cases::TimeDef& time, const cases::OutputDef& output, const std::string& caseFile, double dt,
+                    const std::string& limitDetail, std::size_t columns, std::size_t budget);
+
+/// The VTK files of a run are numbered NNNNNN: at most this many output times with VTK on [-].
+inline constexpr double kMaxVtkOutputs = 1e6;
 
 /// "1.2 GB", "3.4 TB", ... of a number of bytes (decimal units; "more than 1e30 B" beyond a yottabyte).
 std::string formatBytes(double bytes);

@@ -84,6 +84,15 @@ TEST(HostileRun, ADemStepThatCannotAdvanceIsRefusedBeforeTheFirstStep) {
   doc["time"]["dt"] = 1e-14;
   EXPECT_TRUE(says(refusal(doc), "hostile.json: /time/dt: dt = 1e-14 s: reaching end = 0.0003 s takes 3e+10 steps, "
                                  "more than the 1e+09 a run may take"));
+  // Output times cut the steps to land on them: 4e-7 s / 1e-16 s = 4e9 of them, with VTK beyond the NNNNNN
+  // file names, without it beyond the steps (a study of these ran for hours).
+  doc = shippedCase("sph/shear_wave.json");
+  doc["output"]["interval"] = 1e-16;
+  EXPECT_TRUE(says(refusal(doc), "hostile.json: /output/interval: 1e-16 s to end = 4e-07 s is 4e+09 output times, more "
+                                 "than the 1e+06 VTK files (NNNNNN) a run may write"));
+  doc["output"]["vtk"] = false;
+  EXPECT_TRUE(says(refusal(doc), "hostile.json: /output/interval: 1e-16 s to end = 4e-07 s is 4e+09 output times, each "
+                                 "cutting a step to land on it: more than the 1e+09 steps"));
   // The fluid loop's step too, at t = 0.
   doc = shippedCase("sph/shear_wave.json");
   doc["time"]["dt"] = 4e-20;  // 4e-7 s / 4e-20 s = 1e13 steps
