@@ -255,9 +255,11 @@ std::string describeJson(const nlohmann::json& value) {
 }
 
 nlohmann::json loadJsonFile(const std::filesystem::path& file) {
-  const std::string name = file.string();
+  const std::string name = shortenForMessage(file.string(), 1000);
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+    throw CaseError(name + ": cannot open: " + ec.message());  // a name too long, a folder not allowed, ...
   if (!std::filesystem::exists(status)) throw CaseError(name + ": cannot open: no such file");
   if (std::filesystem::is_directory(status)) throw CaseError(name + ": cannot open: is a directory");
   if (!std::filesystem::is_regular_file(status)) {

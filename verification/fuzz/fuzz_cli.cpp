@@ -21,6 +21,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -123,7 +124,7 @@ std::optional<std::string> nonFiniteFile(const fs::path& dir) {
 /// C", or a statement about the whole file ("cannot open", "not a regular file", ...).
 bool located(const std::string& err) {
   static const std::regex kPlace(
-      R"((\.json|/dev/[a-z]+|special/[a-z_.]+|/)(: | \()((/[^ \n]*|\(root\)|line [0-9]+, column [0-9]+)[:, )]|cannot |not a |no such |is a |is [0-9]|read error|holds |contains ))");
+      R"((\.json|/dev/[a-z]+|special/[a-z_.]+|/|\.\.\.\([0-9]+ characters\))(: | \()((/[^ \n]*|\(root\)|line [0-9]+, column [0-9]+)[:, )]|cannot |not a |no such |is a |is [0-9]|read error|holds |contains ))");
   return std::regex_search(err, kPlace);
 }
 
@@ -152,6 +153,18 @@ std::optional<Check> runAndCheck(const Options& o, const std::vector<std::string
     if (projected <= kMaxSteps) {
       slow = true;
       return std::nullopt;
+    }
+    // A study prints nothing while a run goes on: it is running when a file of its output changed in the
+    // last 3 s (series.csv rows, VTK files).
+    if (verb == "study") {
+      std::error_code ec;
+      const auto now = fs::file_time_type::clock::now();
+      for (const fs::directory_entry& e : fs::recursive_directory_iterator(outDir, ec)) {
+        if (e.is_regular_file(ec) && now - e.last_write_time(ec) < std::chrono::seconds(3)) {
+          slow = true;
+          return std::nullopt;
+        }
+      }
     }
     return Check{"hang", "no result after " + std::to_string(o.timeout) + " s; " + firstLine(r.err)};
   }

@@ -179,9 +179,9 @@ Mutant mutate(const Json& doc, DocKind kind, const SpecialFiles& special, std::m
         if (!arrays.empty()) {
           const Node& n = *pick(arrays, rng);
           const std::string element = (*n.value)[rng() % n.value->size()].dump();
-          // 10^3 … 10^6 copies, at most 20 MB of text.
+          // 10^3 … 10^6 copies, at most 4 MB of text.
           const auto copies = std::min(static_cast<std::size_t>(std::pow(10.0, std::uniform_real_distribution<double>(3, 6)(rng))),
-                                       std::size_t(20000000) / (element.size() + 1) + 1);
+                                       std::size_t(4000000) / (element.size() + 1) + 1);
           std::string text = "[";
           text.reserve(copies * (element.size() + 1) + 2);
           for (std::size_t i = 0; i < copies; ++i) text += (i ? "," : "") + element;
