@@ -60,12 +60,13 @@ constexpr std::string_view kUsage =
     "                      each of fluid.walls an atom group at constant velocity, its force averaged into\n"
     "                      wall_force_<wall>.txt); run it in DIR with 'liggghts -in in.liggghts'. A case\n"
     "                      LIGGGHTS cannot represent is an error naming the key (docs/liggghts.md)\n"
-    "  study STUDY.json --out DIR [--max-memory GIB]\n"
+    "  study STUDY.json --out DIR [--max-memory GIB] [--progress-after SECONDS]\n"
     "                      run the study's case over the grid of its axes (each a list of settings of\n"
     "                      case keys); write DIR/study.csv and DIR/study.json, one row per run: wall\n"
     "                      time, cost per simulated time, particle-steps/s, the monitor's value, its\n"
     "                      reference and the relative error; each run's output in DIR/runs/NNN\n"
-    "                      (docs/study-format.md). An unstable run is a row, not an error\n"
+    "                      (docs/study-format.md). An unstable run is a row, not an error. The runs\n"
+    "                      are quiet unless --progress-after SECONDS (as run's); --max-memory as run's\n"
     "\n"
     "Options:\n"
     "  -h, --help          print this help and exit\n"
@@ -245,7 +246,7 @@ int exportVerb(const std::vector<std::string>& args) {
 /// `study STUDY.json --out DIR`.
 int studyVerb(const std::vector<std::string>& args) {
   std::optional<std::string> studyFile, outDir;
-  std::size_t memoryBudget = 0;
+  run::StudyRunOptions options;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-h" || a == "--help") {
@@ -260,7 +261,15 @@ int studyVerb(const std::vector<std::string>& args) {
       if (i + 1 == args.size()) return usageError("study: --max-memory needs a value");
       const auto bytes = parseMemory("study", args[++i]);
       if (!bytes) return kUsageError;
-      memoryBudget = *bytes;
+      options.memoryBudget = *bytes;
+    } else if (a == "--progress-after") {
+      if (i + 1 == args.size()) return usageError("study: --progress-after needs a value");
+      const std::string& value = args[++i];
+      double seconds = -1.0;
+      const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), seconds);
+      if (ec != std::errc() || end != value.data() + value.size() || !(seconds >= 0.0) || !std::isfinite(seconds))
+        return usageError("study: --progress-after expects a number of seconds >= 0, found '" + value + "'");
+      options.progressAfter = seconds;
     } else if (a.starts_with("-") && a.size() > 1) {
       return usageError("study: unknown option '" + a + "'");
     } else {
@@ -272,7 +281,7 @@ int studyVerb(const std::vector<std::string>& args) {
   if (!outDir) return usageError("study: --out DIR is required (the folder for study.csv, study.json, runs/)");
   if (const auto bad = checkCaseFile(*studyFile)) return *bad;
   const run::StudyDef study = run::readStudy(*studyFile);
-  const std::vector<run::StudyRun> runs = run::runStudy(study, *outDir, std::cerr, memoryBudget);
+  const std::vector<run::StudyRun> runs = run::runStudy(study, *outDir, std::cerr, options);
   std::size_t unstable = 0;
   for (const run::StudyRun& r : runs) unstable += r.status != "ok";
   std::cout << "study " << cases::shortenForMessage(study.name) << ": " << runs.size() << " runs (" << unstable << " unstable); "

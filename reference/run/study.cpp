@@ -389,7 +389,7 @@ std::vector<json> studyCases(const StudyDef& s) {
 }
 
 StudyRun runStudyPoint(const StudyDef& s, const json& caseDoc, std::size_t i, const fs::path& runDir,
-                       std::ostream& log, std::size_t memoryBudget) {
+                       std::ostream& log, const StudyRunOptions& options) {
   StudyRun row;
   row.labels = studyRunLabels(s, i);
   const std::string what = runName(s, i, row.labels);
@@ -397,7 +397,8 @@ StudyRun runStudyPoint(const StudyDef& s, const json& caseDoc, std::size_t i, co
   row.reference = referenceOf(s, def, what);
   RunResult r;
   try {
-    r = runCase(def, RunOptions{runDir, true, 2.0, &log, memoryBudget});
+    r = runCase(def, RunOptions{runDir, !options.progressAfter, options.progressAfter.value_or(2.0), &log,
+                                options.memoryBudget});
   } catch (const CaseError& e) {
     throw CaseError(s.file + ": " + what + ": " + e.what());
   }
@@ -431,7 +432,7 @@ StudyRun runStudyPoint(const StudyDef& s, const json& caseDoc, std::size_t i, co
   return row;
 }
 
-std::vector<StudyRun> runStudy(const StudyDef& s, const fs::path& outDir, std::ostream& log, std::size_t memoryBudget) {
+std::vector<StudyRun> runStudy(const StudyDef& s, const fs::path& outDir, std::ostream& log, const StudyRunOptions& options) {
   const std::vector<json> docs = studyCases(s);  // every run's case, checked before the first run
   const std::size_t total = docs.size();
   std::error_code ec;
@@ -442,7 +443,7 @@ std::vector<StudyRun> runStudy(const StudyDef& s, const fs::path& outDir, std::o
   for (std::size_t i = 0; i < total; ++i) {
     std::string name = std::to_string(i);
     if (name.size() < 3) name.insert(0, 3 - name.size(), '0');  // runs/000, runs/001, ...
-    runs.push_back(runStudyPoint(s, docs[i], i, outDir / "runs" / name, log, memoryBudget));
+    runs.push_back(runStudyPoint(s, docs[i], i, outDir / "runs" / name, log, options));
     writeTables(s, runs, outDir);
     const StudyRun& row = runs.back();
     log << "study " << cases::shortenForMessage(s.name) << ": " << runName(s, i, row.labels) << ": " << row.status;

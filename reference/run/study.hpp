@@ -76,15 +76,21 @@ std::size_t studyRunCount(const StudyDef& study);
 /// The labels of run i, one per axis (the last axis fastest).
 std::vector<std::string> studyRunLabels(const StudyDef& study, std::size_t i);
 
-/// Run i of the grid (its case from studyCases) into `runDir`, quietly (warnings to `log`), and measure it.
+/// How the runs of a study are made.
+struct StudyRunOptions {
+  std::size_t memoryBudget = 0;         ///< each run's RunOptions::memoryBudget [B]; 0: the physical memory
+  std::optional<double> progressAfter;  ///< each run reports its progress after this wall time [s]; absent: quiet
+};
+
+/// Run i of the grid (its case from studyCases) into `runDir`, quietly unless `options` say (warnings to
+/// `log`), and measure it.
 StudyRun runStudyPoint(const StudyDef& study, const nlohmann::json& caseDoc, std::size_t i,
-                       const std::filesystem::path& runDir, std::ostream& log, std::size_t memoryBudget = 0);
+                       const std::filesystem::path& runDir, std::ostream& log, const StudyRunOptions& options = {});
 
 /// Run every combination; write DIR/study.csv, DIR/study.json and DIR/runs/NNN/. One line per run on `log`.
 /// Throws cases::CaseError for a setting the case reader refuses or a monitor the case lacks, and
 /// io::OutputError if DIR cannot be written.
-/// `memoryBudget` [B] is each run's (RunOptions::memoryBudget; 0: the physical memory).
 std::vector<StudyRun> runStudy(const StudyDef& study, const std::filesystem::path& outDir, std::ostream& log,
-                               std::size_t memoryBudget = 0);
+                               const StudyRunOptions& options = {});
 
 }  // namespace demsph::run

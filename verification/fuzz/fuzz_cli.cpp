@@ -21,7 +21,6 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -154,18 +153,7 @@ std::optional<Check> runAndCheck(const Options& o, const std::vector<std::string
       slow = true;
       return std::nullopt;
     }
-    // A study prints nothing while a run goes on: it is running when a file of its output changed in the
-    // last 3 s (series.csv rows, VTK files).
-    if (verb == "study") {
-      std::error_code ec;
-      const auto now = fs::file_time_type::clock::now();
-      for (const fs::directory_entry& e : fs::recursive_directory_iterator(outDir, ec)) {
-        if (e.is_regular_file(ec) && now - e.last_write_time(ec) < std::chrono::seconds(3)) {
-          slow = true;
-          return std::nullopt;
-        }
-      }
-    }
+
     return Check{"hang", "no result after " + std::to_string(o.timeout) + " s; " + firstLine(r.err)};
   }
   if (r.signal != 0) return Check{"crash", "signal " + std::to_string(r.signal) + "; " + firstLine(r.err)};
@@ -356,7 +344,8 @@ int fuzz(const Options& o) {
     };
     std::vector<Call> calls;
     if (base.kind == DocKind::Study) {
-      calls.push_back({"study", {"study", mutantFile.string(), "--out", (out / "study").string()}, out / "study"});
+      calls.push_back({"study", {"study", mutantFile.string(), "--out", (out / "study").string(), "--progress-after", "0"},
+                       out / "study"});
     } else {
       calls.push_back({"inspect", {"inspect", caseFile.string()}, fs::path()});
       calls.push_back({"run", {"run", caseFile.string(), "--out", (out / "run").string(), "--progress-after", "0"}, out / "run"});

@@ -21,11 +21,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// `demsph run <case> --out <dir> --quiet`, its stderr into `err`; its exit status.
-int runCli(const fs::path& caseFile, const fs::path& dir, std::string& err) {
+/// `demsph <verb> <file> --out <dir> <options>`, its stderr into `err`; its exit status.
+int runCli(const fs::path& caseFile, const fs::path& dir, std::string& err, const std::string& options = "--quiet",
+           const std::string& verb = "run") {
   const fs::path errFile = dir.string() + ".err";
-  const std::string command = std::string("\"") + DEMSPH_EXE + "\" run \"" + caseFile.string() + "\" --out \"" +
-                              dir.string() + "\" --quiet 2> \"" + errFile.string() + "\"";
+  const std::string command = std::string("\"") + DEMSPH_EXE + "\" " + verb + " \"" + caseFile.string() + "\" --out \"" +
+                              dir.string() + "\" " + options + " 2> \"" + errFile.string() + "\"";
   const int status = std::system(command.c_str());
   std::ifstream in(errFile);
   std::ostringstream text;
@@ -47,6 +48,27 @@ TEST(HostileRun, ARefusedRunLeavesNoSummarySayingOk) {
 }
 
 using nlohmann::json;
+
+TEST(HostileRun, TheMemoryBudgetAndAStudysProgressAreOptionsOfTheCommandLine) {
+  // --max-memory 1e-6 GiB (1.07 kB) refuses the 3600 particles of shear_wave.json; a study of two 2 µs
+  // hertz_impact runs with --progress-after 0 reports each run's steps.
+  const fs::path dir = freshDir();
+  std::string err;
+  EXPECT_EQ(runCli(sourcePath("data/cases/sph/shear_wave.json"), dir / "run", err, "--quiet --max-memory 1e-6"), 1);
+  EXPECT_TRUE(contains(err, "shear_wave.json: /fluid/spacing: the run would hold about ")) << err;
+  EXPECT_TRUE(contains(err, "more than the --max-memory limit of 1.07 kB")) << err;
+  EXPECT_EQ(runCli(sourcePath("data/cases/sph/shear_wave.json"), dir / "run", err, "--max-memory 0"), 2);
+  EXPECT_TRUE(contains(err, "run: --max-memory expects a number of GiB > 0, found '0'")) << err;
+  const json study = {{"name", "s"}, {"case", sourcePath("data/cases/dem/hertz_impact.json").string()},
+                      {"monitor", "contacts"}, {"reference", {{"value", 1.0}, {"source", "t"}}},
+                      {"set", {{"/time/end", 2e-6}, {"/output/vtk", false}}},
+                      {"axes", {{{"name", "law"}, {"pointer", "/model/normal_law"}, {"values", {"generalized_hertz", "linear_volume"}}}}}};
+  const fs::path file = dir / "study.json";
+  std::ofstream(file) << study.dump();
+  EXPECT_EQ(runCli(file, dir / "study", err, "--progress-after 0", "study"), 0) << err;
+  EXPECT_TRUE(contains(err, "demsph: step 1, t = ")) << err;
+  EXPECT_TRUE(contains(err, "study s: run 1 (law=linear_volume): ok")) << err;
+}
 
 json shippedCase(const std::string& relative) { return cases::loadJsonFile(sourcePath("data/cases/" + relative)); }
 
