@@ -17,7 +17,8 @@
 //   demsph_fuzz --demsph build/bin/demsph --data data --work /some/dir [--seed 16] [--count 300]
 //               [--first 0] [--only I] [--timeout 10] [--memory-mb 4096] [--budget-gib 1] [--verbose]
 // --memory-mb limits each child's address space (RLIMIT_AS; 0: none); --budget-gib is passed to run and study as
-// --max-memory, below it, so that demsph refuses what the limit would make a bad_alloc.
+// --max-memory, below it, so that demsph refuses what the limit would make a bad_alloc. --no-study-progress (and
+// --budget-gib 0) for a demsph without those options (main before issue 16).
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -56,6 +57,7 @@ struct Options {
   double timeout = 10.0;
   std::size_t memoryMb = 4096;
   double budgetGib = 0.0;  ///< passed as run's and study's --max-memory (0: not passed)
+  bool studyProgress = true;  ///< pass study --progress-after 0 (a demsph before it had no such option)
   bool verbose = false;
 };
 
@@ -344,8 +346,8 @@ int fuzz(const Options& o) {
     };
     std::vector<Call> calls;
     if (base.kind == DocKind::Study) {
-      calls.push_back({"study", {"study", mutantFile.string(), "--out", (out / "study").string(), "--progress-after", "0"},
-                       out / "study"});
+      calls.push_back({"study", {"study", mutantFile.string(), "--out", (out / "study").string()}, out / "study"});
+      if (o.studyProgress) calls.back().args.insert(calls.back().args.end(), {"--progress-after", "0"});
     } else {
       calls.push_back({"inspect", {"inspect", caseFile.string()}, fs::path()});
       calls.push_back({"run", {"run", caseFile.string(), "--out", (out / "run").string(), "--progress-after", "0"}, out / "run"});
@@ -439,6 +441,7 @@ int main(int argc, char** argv) {
     else if (a == "--timeout") o.timeout = std::stod(value());
     else if (a == "--memory-mb") o.memoryMb = std::stoull(value());
     else if (a == "--budget-gib") o.budgetGib = std::stod(value());
+    else if (a == "--no-study-progress") o.studyProgress = false;
     else if (a == "--verbose") o.verbose = true;
     else {
       std::cerr << "demsph_fuzz: unknown argument '" << a << "'\n";
@@ -447,7 +450,8 @@ int main(int argc, char** argv) {
   }
   if (o.demsph.empty() || o.data.empty() || o.work.empty()) {
     std::cerr << "usage: demsph_fuzz --demsph DEMSPH --data DATA_DIR --work WORK_DIR [--seed S] [--count N] "
-                 "[--first I] [--only I] [--timeout SECONDS] [--memory-mb MB] [--budget-gib GIB] [--verbose]\n";
+                 "[--first I] [--only I] [--timeout SECONDS] [--memory-mb MB] [--budget-gib GIB] [--no-study-progress] "
+                 "[--verbose]\n";
     return 2;
   }
   o.demsph = std::filesystem::absolute(o.demsph);
