@@ -284,7 +284,8 @@ int studyVerb(const std::vector<std::string>& args) {
   const std::vector<run::StudyRun> runs = run::runStudy(study, *outDir, std::cerr, options);
   std::size_t unstable = 0;
   for (const run::StudyRun& r : runs) unstable += r.status != "ok";
-  std::cout << "study " << cases::shortenForMessage(study.name) << ": " << runs.size() << " runs (" << unstable << " unstable); "
+  std::cout << "study " << cases::shortenForMessage(study.name) << ": " << runs.size() << " runs (" << unstable
+            << " unstable); "
             << *outDir << "/study.csv\n";
   return kOk;
 }

@@ -660,7 +660,8 @@ FluidDef parseFluid(const JsonView& v, const ModelDef& model, const DomainDef& d
     if (const auto* shear = std::get_if<LinearShearVelocity>(&fluid.initialVelocity)) {
       // The fastest lattice site lies at a face of the region: |γ̇| × its largest distance from the origin.
       const int a = shear->axis;
-      const double far = std::max(std::abs(fluid.region.lo[a] - shear->origin), std::abs(fluid.region.hi[a] - shear->origin));
+      const double far =
+          std::max(std::abs(fluid.region.lo[a] - shear->origin), std::abs(fluid.region.hi[a] - shear->origin));
       checkSpeed(iv->at("rate"), std::abs(shear->rate) * far, "a shear rate whose fastest velocity in the region is");
     }
   }
@@ -821,8 +822,10 @@ std::vector<MonitorDef> parseMonitors(const JsonView& v, const MonitorContext& c
       return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
     });
     if (!valid)
-      m.fail("a monitor name (a series.csv column) must be letters, digits and '_', found \"" + shortenForMessage(name) + "\"");
-    // Its columns would read "time_x" ... beside the time column: a reader of series.csv could not tell them apart.
+      m.fail("a monitor name (a series.csv column) must be letters, digits and '_', found \"" +
+             shortenForMessage(name) + "\"");
+    // Its columns would read "time_x" ... beside the time column: a reader of series.csv could not tell them
+    // apart.
     if (name == "time") m.fail("a monitor may not be named \"time\": series.csv's first column is the time");
     MonitorDef monitor = parseMonitor(name, m, context);
     for (const std::string& column : monitorColumns(monitor)) {

@@ -513,8 +513,9 @@ LiggghtsDeck exportSpheres(const CaseDef& def) {
                               : std::isfinite(r + travel + fall) && std::abs(r) < 1e300
                                   ? "/bodies/" + std::to_string(i) + "/position"
                                   : "/bodies/" + std::to_string(i) + "/shape/radius";
-      refuse(def, key, "the box of the deck, the reach of body \"" + b.name + "\" over the run (radius " + num(r) +
-                           " m, |v| end and |g| end²/2) from its position, overflows a double; give a \"domain\" or smaller values");
+      refuse(def, key,
+             "the box of the deck, the reach of body \"" + b.name + "\" over the run (radius " + num(r) +
+                 " m, |v| end and |g| end²/2) from its position, overflows a double; give a \"domain\" or smaller values");
     }
     lo = lo.cwiseMin(bodyLo);
     hi = hi.cwiseMax(bodyHi);

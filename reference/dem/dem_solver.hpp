@@ -75,7 +75,8 @@ inline double largestFaceArea(const DemBody& b) {
   double largest = 0.0;
   for (const geometry::Face& f : b.local.faces()) {
     Vec3 twice = Vec3::Zero();  // Σ v_k × v_(k+1): twice the area vector of the planar loop
-    for (std::size_t k = 0; k < f.loop.size(); ++k) twice += v[f.loop[k]].cross(v[f.loop[(k + 1) % f.loop.size()]]);
+    for (std::size_t k = 0; k < f.loop.size(); ++k)
+      twice += v[f.loop[k]].cross(v[f.loop[(k + 1) % f.loop.size()]]);
     largest = std::max(largest, 0.5 * twice.norm());
   }
   return largest;

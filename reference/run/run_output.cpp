@@ -14,7 +14,8 @@ void removeStaleSummary(const fs::path& dir) {
   const fs::path summary = dir / "summary.json";
   if (!fs::is_regular_file(summary, ec)) return;
   if (!fs::remove(summary, ec) || ec)
-    throw io::OutputError(summary.string() + ": cannot remove the previous run's summary" + (ec ? ": " + ec.message() : std::string()));
+    throw io::OutputError(summary.string() + ": cannot remove the previous run's summary" +
+                          (ec ? ": " + ec.message() : std::string()));
 }
 
 fs::path RunOutput::prepare(const fs::path& dir) {

@@ -240,7 +240,8 @@ DemScene demPart(const cases::CaseDef& def) {
       throw CaseError(at + (std::holds_alternative<cases::PrescribedMotion>(d.motion) ? "/motion/angular_velocity"
                                                                                       : "/angular_velocity") +
                       ": body \"" + d.name + "\": its surface speed |v| + |ω| r_bounding = " +
-                      (std::isfinite(surfaceSpeed(b)) ? formatNumber(surfaceSpeed(b)) + " m/s" : std::string("(overflows a double)")) +
+                      (std::isfinite(surfaceSpeed(b)) ? formatNumber(surfaceSpeed(b)) + " m/s"
+                                                      : std::string("(overflows a double)")) +
                       " is not below the speed of light, 2.998e8 m/s (the solvers are Newtonian)");
     }
     BodyGroup group{d.name, {}};

@@ -54,16 +54,26 @@ double latticeCount(const cases::BoxRegion& region, double l) {
 double faceCount(const cases::ShapeDef& shape) {
   return std::visit(
       []<class Kind>(const Kind& k) -> double {
-        if constexpr (std::is_same_v<Kind, cases::PlanesShape>) return double(k.planes.size());
-        else if constexpr (std::is_same_v<Kind, cases::HalfspacesShape>) return double(k.vectors.size());
-        else if constexpr (std::is_same_v<Kind, cases::GeodesicSphereShape>) return 20.0 * std::pow(4.0, k.level);
-        else if constexpr (std::is_same_v<Kind, cases::SphereShape>) return 320.0;  // its level-2 picture
-        else if constexpr (std::is_same_v<Kind, cases::RandomShape>) return double(k.planes);
-        else if constexpr (std::is_same_v<Kind, cases::TetrahedronShape>) return 4.0;
-        else if constexpr (std::is_same_v<Kind, cases::OctahedronShape>) return 8.0;
-        else if constexpr (std::is_same_v<Kind, cases::IcosahedronShape>) return 20.0;
-        else if constexpr (std::is_same_v<Kind, cases::DodecahedronShape>) return 12.0;
-        else return 6.0;  // box, cube
+        if constexpr (std::is_same_v<Kind, cases::PlanesShape>)
+          return double(k.planes.size());
+        else if constexpr (std::is_same_v<Kind, cases::HalfspacesShape>)
+          return double(k.vectors.size());
+        else if constexpr (std::is_same_v<Kind, cases::GeodesicSphereShape>)
+          return 20.0 * std::pow(4.0, k.level);
+        else if constexpr (std::is_same_v<Kind, cases::SphereShape>)
+          return 320.0;  // its level-2 picture
+        else if constexpr (std::is_same_v<Kind, cases::RandomShape>)
+          return double(k.planes);
+        else if constexpr (std::is_same_v<Kind, cases::TetrahedronShape>)
+          return 4.0;
+        else if constexpr (std::is_same_v<Kind, cases::OctahedronShape>)
+          return 8.0;
+        else if constexpr (std::is_same_v<Kind, cases::IcosahedronShape>)
+          return 20.0;
+        else if constexpr (std::is_same_v<Kind, cases::DodecahedronShape>)
+          return 12.0;
+        else
+          return 6.0;  // box, cube
       },
       shape.kind);
 }
@@ -82,7 +92,8 @@ FluidEstimate estimateFluid(const cases::CaseDef& def) {
   const double support = std::visit([](auto tag) { return decltype(tag)::type::support; }, def.model.kernel);
   e.listCutoff = (support + kSkinOverH) * f.h();
   const double reachInSpacings = e.listCutoff / f.spacing;
-  e.neighbours = std::min(e.particles, 2.0 / 3.0 * std::numbers::pi * reachInSpacings * reachInSpacings * reachInSpacings);
+  e.neighbours = std::min(e.particles,
+                          2.0 / 3.0 * std::numbers::pi * reachInSpacings * reachInSpacings * reachInSpacings);
   e.cells = 1.0;
   for (int k = 0; k < 3; ++k) {
     const double length = def.domain->hi[k] - def.domain->lo[k];
@@ -142,53 +153,60 @@ void checkSceneSize(const cases::CaseDef& def, std::size_t given) {
   if (def.fluid && def.domain) {
     const cases::FluidDef& fl = *def.fluid;
     const FluidEstimate f = estimateFluid(def);
-    const std::string lattice = number(layers(fl.region, fl.spacing, 0)) + " × " + number(layers(fl.region, fl.spacing, 1)) +
-                                " × " + number(layers(fl.region, fl.spacing, 2)) + " layers of the region";
+    const std::string lattice = number(layers(fl.region, fl.spacing, 0)) + " × " +
+                                number(layers(fl.region, fl.spacing, 1)) + " × " +
+                                number(layers(fl.region, fl.spacing, 2)) + " layers of the region";
     if (!(f.particles <= double(std::numeric_limits<std::uint32_t>::max()))) {
-      throw CaseError(file + ": /fluid/spacing: at spacing " + number(fl.spacing) + " m the fluid would have " +
-                      number(f.particles) + " particles (" + lattice + (fl.walls.empty() ? "" : ", with the walls'") +
+      throw CaseError(file + ": /fluid/spacing: at spacing " + number(fl.spacing) +
+                      " m the fluid would have " + number(f.particles) + " particles (" + lattice +
+                      (fl.walls.empty() ? "" : ", with the walls'") +
                       "), more than the 2^32 − 1 the neighbour search can index");
     }
     if (!(fl.h() >= std::numeric_limits<double>::min())) {  // the cell list needs a positive cutoff
-      throw CaseError(file + ": /fluid/h_ratio: h = h_ratio × spacing = " + number(fl.hRatio) + " × " + number(fl.spacing) +
-                      " m = " + number(fl.h()) + " m is not a positive normal number (at least 2.2e-308 m)");
+      throw CaseError(file + ": /fluid/h_ratio: h = h_ratio × spacing = " + number(fl.hRatio) + " × " +
+                      number(fl.spacing) + " m = " + number(fl.h()) +
+                      " m is not a positive normal number (at least 2.2e-308 m)");
     }
     for (int k = 0; k < 3; ++k) {
       const double length = def.domain->hi[k] - def.domain->lo[k];
       if (!(kListReach * length / f.listCutoff < 2147483647.0)) {
-        throw CaseError(file + ": /domain/box: along " + cases::axisName(k) + " the domain is " + number(length) +
-                        " m long, " + number(length / f.listCutoff) + " neighbour-search cutoffs (" +
-                        number(f.listCutoff) + " m): more cells than the neighbour search can count (2^31); make "
+        throw CaseError(file + ": /domain/box: along " + cases::axisName(k) + " the domain is " +
+                        number(length) + " m long, " + number(length / f.listCutoff) +
+                        " neighbour-search cutoffs (" + number(f.listCutoff) +
+                        " m): more cells than the neighbour search can count (2^31); make "
                         "the domain shorter or h larger (/fluid/h_ratio)");
       }
     }
     if (f.cells > kSparseCellsPerParticle * f.particles + kSparseCellsFloor) {
       // Cells finer than the lattice: h is what is small; else the domain is what is large.
       const bool fine = 0.5 * f.listCutoff < fl.spacing;
-      throw CaseError(file + (fine ? ": /fluid/h_ratio: " : ": /domain/box: ") + "the neighbour search would lay " +
-                      number(f.cells) + " cells (" + formatBytes(kBytesPerCell * f.cells) + "; of edge (cutoff + skin)/2 = " +
-                      number(0.5 * f.listCutoff) + " m, at most 1024 per axis) over the domain for " +
-                      number(f.particles) + " particles: more than 1024 cells per particle" +
-                      (fine ? ", with h = " + number(fl.h()) + " m against a spacing of " + number(fl.spacing) +
-                                  " m; raise h_ratio"
-                            : ", a domain empty at the kernel's scale; make the domain smaller along its open axes, "
-                              "or h larger (/fluid/h_ratio)"));
+      throw CaseError(
+          file + (fine ? ": /fluid/h_ratio: " : ": /domain/box: ") + "the neighbour search would lay " +
+          number(f.cells) + " cells (" + formatBytes(kBytesPerCell * f.cells) +
+          "; of edge (cutoff + skin)/2 = " + number(0.5 * f.listCutoff) +
+          " m, at most 1024 per axis) over the domain for " + number(f.particles) +
+          " particles: more than 1024 cells per particle" +
+          (fine ? ", with h = " + number(fl.h()) + " m against a spacing of " + number(fl.spacing) +
+                      " m; raise h_ratio"
+                : ", a domain empty at the kernel's scale; make the domain smaller along its open axes, "
+                  "or h larger (/fluid/h_ratio)"));
     }
   }
   const SceneSize s = estimateScene(def);
   if (!(s.bytes <= budget)) {
     const bool fluid = estimateFluid(def).bytes >= 0.5 * s.bytes;
-    std::string counts = fluid ? number(s.particles) + " particles (" + number(estimateFluid(def).neighbours) +
-                                     " neighbours each in the Verlet list), " + number(s.cells) + " cells"
-                               : "";
+    std::string counts = fluid
+                             ? number(s.particles) + " particles (" + number(estimateFluid(def).neighbours) +
+                                   " neighbours each in the Verlet list), " + number(s.cells) + " cells"
+                             : "";
     if (!def.bodies.empty()) counts += (counts.empty() ? "" : ", ") + number(s.bodies) + " bodies";
     throw CaseError(file + (fluid ? ": /fluid/spacing" : ": /bodies") + ": the run would hold about " +
                     formatBytes(s.bytes) + " (" + counts + "), more than " + budgetText(given));
   }
 }
 
-void checkRunLength(const cases::TimeDef& time, const cases::OutputDef& output, const std::string& caseFile, double dt,
-                    const std::string& limitDetail, std::size_t columns, std::size_t given) {
+void checkRunLength(const cases::TimeDef& time, const cases::OutputDef& output, const std::string& caseFile,
+                    double dt, const std::string& limitDetail, std::size_t columns, std::size_t given) {
   const bool fixed = time.dt.has_value();
   const std::string where = caseFile + (fixed                      ? ": /time/dt: "
                                         : time.safetyFactor != 1.0 ? ": /time/safety_factor: "
@@ -202,32 +220,36 @@ void checkRunLength(const cases::TimeDef& time, const cases::OutputDef& output, 
          << " s (" << limitDetail << ")";
   }
   if (!(std::isfinite(dt) && dt >= std::numeric_limits<double>::min())) {
-    throw CaseError(where + step.str() + " is not a positive normal number (at least 2.2e-308 s): the run cannot " +
-                    "advance" + (fixed ? "" : "; give \"dt\" [s] or change what sets the limit (its terms above)"));
+    throw CaseError(where + step.str() +
+                    " is not a positive normal number (at least 2.2e-308 s): the run cannot " + "advance" +
+                    (fixed ? "" : "; give \"dt\" [s] or change what sets the limit (its terms above)"));
   }
   const double outputs = std::floor(time.end / output.interval) + 2.0;  // 0, interval, ..., end
   if (output.vtk && !(outputs <= kMaxVtkOutputs)) {
-    throw CaseError(caseFile + ": /output/interval: " + number(output.interval) + " s to end = " + number(time.end) +
-                    " s is " + number(outputs) + " output times, more than the " + number(kMaxVtkOutputs) +
+    throw CaseError(caseFile + ": /output/interval: " + number(output.interval) +
+                    " s to end = " + number(time.end) + " s is " + number(outputs) +
+                    " output times, more than the " + number(kMaxVtkOutputs) +
                     " VTK files (NNNNNN) a run may write; raise the interval or set \"vtk\": false");
   }
   const double steps = time.end / dt + outputs;  // each output time cuts a step to land on it
   if (!(steps <= kMaxSteps)) {
     if (outputs > 0.5 * steps) {
-      throw CaseError(caseFile + ": /output/interval: " + number(output.interval) + " s to end = " + number(time.end) +
-                      " s is " + number(outputs) + " output times, each cutting a step to land on it: more than the " +
-                      number(kMaxSteps) + " steps a run may take; raise the interval");
+      throw CaseError(caseFile + ": /output/interval: " + number(output.interval) +
+                      " s to end = " + number(time.end) + " s is " + number(outputs) +
+                      " output times, each cutting a step to land on it: more than the " + number(kMaxSteps) +
+                      " steps a run may take; raise the interval");
     }
-    throw CaseError(where + step.str() + ": reaching end = " + number(time.end) + " s takes " + number(steps) +
-                    " steps, more than the " + number(kMaxSteps) + " a run may take" +
-                    (fixed ? "; raise dt or lower time.end" : "; check what sets the limit, or lower time.end"));
+    throw CaseError(
+        where + step.str() + ": reaching end = " + number(time.end) + " s takes " + number(steps) +
+        " steps, more than the " + number(kMaxSteps) + " a run may take" +
+        (fixed ? "; raise dt or lower time.end" : "; check what sets the limit, or lower time.end"));
   }
   const double sampleBytes = (steps + 2.0) * 8.0 * double(columns + 1);
   if (!(sampleBytes <= double(memoryBudget(given)))) {
     throw CaseError(where + step.str() + ": the monitors keep a sample of their " + std::to_string(columns) +
                     " columns every step for their window means, " + number(steps) + " steps: about " +
-                    formatBytes(sampleBytes) + ", more than " + budgetText(given) + "; raise dt, lower time.end or " +
-                    "drop monitors");
+                    formatBytes(sampleBytes) + ", more than " + budgetText(given) +
+                    "; raise dt, lower time.end or " + "drop monitors");
   }
 }
 

@@ -4,8 +4,9 @@
 //   the fluid   particles of the lattice (region / spacing, walls included), at most 2^32 − 1 (the neighbour
 //               search indexes them in 32 bits); the cells of the Verlet list's cell list (cells of edge
 //               (cutoff + skin)/2 over the domain, at most 1024 per axis), which must be countable (2^31 per
-//               axis) and not vastly more than the particles (more than 1024 per particle + 2^24: a domain empty
-//               at the kernel's scale); the memory, particles × (600 B + 4 B per listed neighbour) + 4 B per cell;
+//               axis) and not vastly more than the particles (more than 1024 per particle + 2^24: a domain
+//               empty at the kernel's scale); the memory, particles × (600 B + 4 B per listed neighbour) + 4
+//               B per cell;
 //   the bodies  the copies of every tile and their polyhedra, 2 × 160 B per face + 400 B per copy;
 //   the run     the time step at t = 0 (fixed, or the automatic one): a positive normal number that advances
 //               the time at `end` (end + dt > end), with at most kMaxSteps steps to `end`; and the monitors'
@@ -48,12 +49,12 @@ SceneSize estimateScene(const cases::CaseDef& def);
 void checkSceneSize(const cases::CaseDef& def, std::size_t budget);
 
 /// Refuse (cases::CaseError) a run whose step at t = 0, `dt` [s] (the fixed time.dt, or the automatic
-/// safety_factor × limit), is not a positive normal number, or that reaches `end` in more than kMaxSteps steps
-/// (end / dt, and one more per output time: a step is cut to land on each), writes more than kMaxVtkOutputs
-/// VTK files, or whose monitors' samples (`columns` per step) would not fit `budget` bytes (0: the physical
-/// memory). `limitDetail` says where an automatic step comes from.
-void checkRunLength(const cases::TimeDef& time, const cases::OutputDef& output, const std::string& caseFile, double dt,
-                    const std::string& limitDetail, std::size_t columns, std::size_t budget);
+/// safety_factor × limit), is not a positive normal number, or that reaches `end` in more than kMaxSteps
+/// steps (end / dt, and one more per output time: a step is cut to land on each), writes more than
+/// kMaxVtkOutputs VTK files, or whose monitors' samples (`columns` per step) would not fit `budget` bytes (0:
+/// the physical memory). `limitDetail` says where an automatic step comes from.
+void checkRunLength(const cases::TimeDef& time, const cases::OutputDef& output, const std::string& caseFile,
+                    double dt, const std::string& limitDetail, std::size_t columns, std::size_t budget);
 
 /// The VTK files of a run are numbered NNNNNN: at most this many output times with VTK on [-].
 inline constexpr double kMaxVtkOutputs = 1e6;

@@ -318,7 +318,8 @@ void setAt(const StudyDef& s, json& doc, const std::string& pointer, const json&
     if (at->is_object()) {
       at = &(*at)[token];
     } else if (at->is_array()) {
-      const bool digits = !token.empty() && token.size() <= 18 && std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+      auto digit = [](char c) { return c >= '0' && c <= '9'; };
+      const bool digits = !token.empty() && token.size() <= 18 && std::all_of(token.begin(), token.end(), digit) &&
                           (token.size() == 1 || token[0] != '0');
       if (!digits || std::stoull(token) >= at->size()) {
         refuse((done.empty() ? std::string("the case's root") : cases::shortenForMessage(done)) + " is an array of " +
@@ -432,7 +433,8 @@ StudyRun runStudyPoint(const StudyDef& s, const json& caseDoc, std::size_t i, co
   return row;
 }
 
-std::vector<StudyRun> runStudy(const StudyDef& s, const fs::path& outDir, std::ostream& log, const StudyRunOptions& options) {
+std::vector<StudyRun> runStudy(const StudyDef& s, const fs::path& outDir, std::ostream& log,
+                               const StudyRunOptions& options) {
   const std::vector<json> docs = studyCases(s);  // every run's case, checked before the first run
   const std::size_t total = docs.size();
   std::error_code ec;

@@ -10,18 +10,18 @@
 namespace demsph::verification::fuzz {
 
 struct ChildLimits {
-  double seconds = 10.0;                     ///< wall time before SIGKILL [s]
-  std::size_t addressSpaceBytes = 0;         ///< RLIMIT_AS [B]; 0: none
-  std::size_t fileSizeBytes = 1ull << 30;    ///< RLIMIT_FSIZE [B]
-  std::vector<std::string> environment;      ///< extra NAME=VALUE entries
+  double seconds = 10.0;                   ///< wall time before SIGKILL [s]
+  std::size_t addressSpaceBytes = 0;       ///< RLIMIT_AS [B]; 0: none
+  std::size_t fileSizeBytes = 1ull << 30;  ///< RLIMIT_FSIZE [B]
+  std::vector<std::string> environment;    ///< extra NAME=VALUE entries
 };
 
 struct ChildResult {
-  int exitCode = -1;     ///< the exit status when it exited, else -1
-  int signal = 0;        ///< the signal that ended it (0: it exited); SIGKILL after a timeout
-  bool timedOut = false; ///< killed at the wall-time limit
-  double seconds = 0.0;  ///< wall time [s]
-  std::string out, err;  ///< stdout and stderr (each read back up to 1 MiB)
+  int exitCode = -1;         ///< the exit status when it exited, else -1
+  int signal = 0;            ///< the signal that ended it (0: it exited); SIGKILL after a timeout
+  bool timedOut = false;     ///< killed at the wall-time limit
+  double seconds = 0.0;      ///< wall time [s]
+  std::string out, err;      ///< stdout and stderr (each read back up to 1 MiB)
   std::size_t errBytes = 0;  ///< the full size of stderr [B]
 };
 

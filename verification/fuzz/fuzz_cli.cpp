@@ -16,8 +16,10 @@
 //
 //   demsph_fuzz --demsph build/bin/demsph --data data --work /some/dir [--seed 16] [--count 300]
 //               [--first 0] [--only I] [--timeout 10] [--memory-mb 4096] [--budget-gib 1] [--verbose]
-// --memory-mb limits each child's address space (RLIMIT_AS; 0: none); --budget-gib is passed to run and study as
-// --max-memory, below it, so that demsph refuses what the limit would make a bad_alloc. --no-study-progress (and
+// --memory-mb limits each child's address space (RLIMIT_AS; 0: none); --budget-gib is passed to run and study
+// as
+// --max-memory, below it, so that demsph refuses what the limit would make a bad_alloc. --no-study-progress
+// (and
 // --budget-gib 0) for a demsph without those options (main before issue 16).
 #include <sys/stat.h>
 
@@ -56,7 +58,7 @@ struct Options {
   std::optional<std::size_t> only;
   double timeout = 10.0;
   std::size_t memoryMb = 4096;
-  double budgetGib = 0.0;  ///< passed as run's and study's --max-memory (0: not passed)
+  double budgetGib = 0.0;     ///< passed as run's and study's --max-memory (0: not passed)
   bool studyProgress = true;  ///< pass study --progress-after 0 (a demsph before it had no such option)
   bool verbose = false;
 };
@@ -64,7 +66,7 @@ struct Options {
 struct Base {
   fs::path file;  ///< in the work tree
   DocKind kind = DocKind::Case;
-  Json doc;       ///< shortened for a run (cases, studies)
+  Json doc;               ///< shortened for a run (cases, studies)
   double shortEnd = 0.0;  ///< the end time mutants of a case or a shape run to [s]
 };
 
@@ -146,7 +148,8 @@ std::optional<Check> runAndCheck(const Options& o, const std::vector<std::string
     // The last progress line: "demsph: step S, t = T s of E s ...": projected steps S E / T.
     static const std::regex kProgress(R"(demsph: step ([0-9]+), t = ([^ ]+) s of ([^ ]+) s)");
     double projected = INFINITY;
-    for (auto it = std::sregex_iterator(r.err.begin(), r.err.end(), kProgress); it != std::sregex_iterator(); ++it) {
+    for (auto it = std::sregex_iterator(r.err.begin(), r.err.end(), kProgress); it != std::sregex_iterator();
+         ++it) {
       const double s = std::atof((*it)[1].str().c_str()), t = std::atof((*it)[2].str().c_str()),
                    e = std::atof((*it)[3].str().c_str());
       projected = t > 0.0 ? s * e / t : INFINITY;
@@ -159,11 +162,16 @@ std::optional<Check> runAndCheck(const Options& o, const std::vector<std::string
     return Check{"hang", "no result after " + std::to_string(o.timeout) + " s; " + firstLine(r.err)};
   }
   if (r.signal != 0) return Check{"crash", "signal " + std::to_string(r.signal) + "; " + firstLine(r.err)};
-  if (r.exitCode < 0 || r.exitCode > 3) return Check{"exit code", "exit " + std::to_string(r.exitCode) + "; " + firstLine(r.err)};
+  if (r.exitCode < 0 || r.exitCode > 3)
+    return Check{"exit code", "exit " + std::to_string(r.exitCode) + "; " + firstLine(r.err)};
   if (r.err.find("internal error") != std::string::npos || r.err.find("internal:") != std::string::npos ||
       r.err.find("terminate called") != std::string::npos)
-    return Check{"internal error", firstLine(r.err.substr(r.err.find("internal") == std::string::npos ? 0 : r.err.rfind('\n', r.err.find("internal")) + 1))};
-  if (r.errBytes > kMaxMessageBytes) return Check{"long message", std::to_string(r.errBytes) + " bytes on stderr"};
+    return Check{"internal error",
+                 firstLine(r.err.substr(r.err.find("internal") == std::string::npos
+                                            ? 0
+                                            : r.err.rfind('\n', r.err.find("internal")) + 1))};
+  if (r.errBytes > kMaxMessageBytes)
+    return Check{"long message", std::to_string(r.errBytes) + " bytes on stderr"};
   const bool refused = r.exitCode == 1 || r.exitCode == 2;
   if (refused && !located(r.err)) return Check{"unlocated", firstLine(r.err)};
   if (const auto f = nonFiniteFile(outDir)) return Check{"non-finite output", *f};
@@ -173,14 +181,18 @@ std::optional<Check> runAndCheck(const Options& o, const std::vector<std::string
     const std::string text = fs::exists(summary) ? readFile(summary) : std::string();
     const bool ok = text.find("\"status\": \"ok\"") != std::string::npos;
     const bool stale = text.find("\"case\": \"stale\"") != std::string::npos;
-    if (refused && ok) return Check{"stale summary", "a refused run (exit " + std::to_string(r.exitCode) + ") left summary.json saying ok; " + firstLine(r.err)};
-    if (r.exitCode == 0 && (!ok || stale)) return Check{"bad summary", "exit 0 without a fresh summary.json saying ok"};
+    if (refused && ok)
+      return Check{"stale summary", "a refused run (exit " + std::to_string(r.exitCode) +
+                                        ") left summary.json saying ok; " + firstLine(r.err)};
+    if (r.exitCode == 0 && (!ok || stale))
+      return Check{"bad summary", "exit 0 without a fresh summary.json saying ok"};
     if (r.exitCode == 3 && text.find("\"status\": \"unstable\"") == std::string::npos)
       return Check{"bad summary", "exit 3 without a summary.json saying unstable"};
   }
   if (verb == "export" && r.exitCode == 0) {
     // "run           N   # round(time.end / dt) = round(E / D)"
-    static const std::regex kRun(R"(\nrun +([0-9]+) +# round\(time\.end / dt\) = round\(([^ ]+) / ([^ )]+)\))");
+    static const std::regex kRun(
+        R"(\nrun +([0-9]+) +# round\(time\.end / dt\) = round\(([^ ]+) / ([^ )]+)\))");
     std::smatch m;
     const std::string deck = readFile(outDir / "in.liggghts");
     if (!std::regex_search(deck, m, kRun)) return Check{"bad deck", "no run line"};
@@ -199,8 +211,9 @@ std::string mutantName(std::size_t i) {
   return name;
 }
 
-std::vector<std::string> kCategories = {"crash", "hang", "internal error", "exit code", "unlocated", "long message",
-                                        "non-finite output", "stale summary", "bad summary", "bad deck"};
+std::vector<std::string> kCategories = {"crash",       "hang",         "internal error",    "exit code",
+                                        "unlocated",   "long message", "non-finite output", "stale summary",
+                                        "bad summary", "bad deck"};
 
 /// The end time a run of `caseFile` reaches in about three steps: the step of a run of 1e-9 of its end time,
 /// as summary.json reports it, × 3 (at most the case's end); 1e-3 of the end if that run fails.
@@ -237,8 +250,11 @@ Json shapeCase(const std::string& path, double end) {
                {"density", 2500},
                {"velocity", {0, 0, -0.1}},
                {"material", {{"E", 1e8}, {"nu", 0.3}}}};
-  return Json{{"name", "shape_fuzz"}, {"bodies", Json::array({body})}, {"model", {{"friction", "none"}}},
-              {"time", {{"end", end}}}, {"output", {{"interval", end / 2}, {"vtk", true}}}};
+  return Json{{"name", "shape_fuzz"},
+              {"bodies", Json::array({body})},
+              {"model", {{"friction", "none"}}},
+              {"time", {{"end", end}}},
+              {"output", {{"interval", end / 2}, {"vtk", true}}}};
 }
 
 std::vector<Base> loadBases(const Options& o) {
@@ -251,7 +267,7 @@ std::vector<Base> loadBases(const Options& o) {
     Base b;
     b.file = f;
     const std::string rel = fs::relative(f, o.work / "tree").string();
-    b.kind = rel.starts_with("studies/") ? DocKind::Study
+    b.kind = rel.starts_with("studies/")              ? DocKind::Study
              : f.parent_path().filename() == "shapes" ? DocKind::Shape
                                                       : DocKind::Case;
     try {
@@ -260,7 +276,8 @@ std::vector<Base> loadBases(const Options& o) {
       continue;  // a deliberately broken file of data/cases/bad
     }
     if (b.kind == DocKind::Case && b.doc.is_object() && b.doc.contains("time") && b.doc["time"].is_object() &&
-        b.doc["time"].contains("end") && b.doc["time"]["end"].is_number() && b.doc["time"]["end"].get<double>() > 0) {
+        b.doc["time"].contains("end") && b.doc["time"]["end"].is_number() &&
+        b.doc["time"]["end"].get<double>() > 0) {
       b.shortEnd = calibrate(o, f, b.doc);
       b.doc["time"]["end"] = b.shortEnd;
       if (!b.doc.contains("output") || !b.doc["output"].is_object()) b.doc["output"] = Json::object();
@@ -271,7 +288,8 @@ std::vector<Base> loadBases(const Options& o) {
       writeFile(probe, c.dump());
       b.shortEnd = calibrate(o, probe, c);
       fs::remove(probe);
-    } else if (b.kind == DocKind::Study && b.doc.is_object() && b.doc.contains("case") && b.doc["case"].is_string()) {
+    } else if (b.kind == DocKind::Study && b.doc.is_object() && b.doc.contains("case") &&
+               b.doc["case"].is_string()) {
       const fs::path caseFile = (f.parent_path() / b.doc["case"].get<std::string>()).lexically_normal();
       try {
         const Json c = Json::parse(readFile(caseFile));
@@ -285,7 +303,8 @@ std::vector<Base> loadBases(const Options& o) {
       if (b.doc.contains("axes") && b.doc["axes"].is_array()) {
         for (std::size_t a = 0; a < b.doc["axes"].size(); ++a) {
           Json& values = b.doc["axes"][a]["values"];
-          if (values.is_array() && values.size() > (a < 2 ? 2u : 1u)) values.erase(values.begin() + (a < 2 ? 2 : 1), values.end());
+          if (values.is_array() && values.size() > (a < 2 ? 2u : 1u))
+            values.erase(values.begin() + (a < 2 ? 2 : 1), values.end());
         }
       }
     }
@@ -304,8 +323,15 @@ SpecialFiles makeSpecialFiles(const Options& o) {
   { std::ofstream big(dir / "big.json"); }
   fs::resize_file(dir / "big.json", 100u << 20);  // sparse: zeros
   SpecialFiles s;
-  s.paths = {(dir / "fifo").string(), "/dev/zero", "/dev/null", (dir / "folder").string(), (dir / "big.json").string(),
-             (dir / "empty.json").string(), (dir / "missing.json").string(), "/", ""};
+  s.paths = {(dir / "fifo").string(),
+             "/dev/zero",
+             "/dev/null",
+             (dir / "folder").string(),
+             (dir / "big.json").string(),
+             (dir / "empty.json").string(),
+             (dir / "missing.json").string(),
+             "/",
+             ""};
   return s;
 }
 
@@ -317,8 +343,9 @@ int fuzz(const Options& o) {
     fs::copy(o.data / sub, o.work / "tree" / sub, fs::copy_options::recursive);
   const SpecialFiles special = makeSpecialFiles(o);
   const std::vector<Base> bases = loadBases(o);
-  std::cout << "demsph_fuzz: " << bases.size() << " base documents from " << o.data.string() << ", seed " << o.seed
-            << '\n' << std::flush;
+  std::cout << "demsph_fuzz: " << bases.size() << " base documents from " << o.data.string() << ", seed "
+            << o.seed << '\n'
+            << std::flush;
 
   std::map<std::string, std::size_t> counts, exits;
   std::vector<Failure> failures;
@@ -346,14 +373,18 @@ int fuzz(const Options& o) {
     };
     std::vector<Call> calls;
     if (base.kind == DocKind::Study) {
-      calls.push_back({"study", {"study", mutantFile.string(), "--out", (out / "study").string()}, out / "study"});
+      calls.push_back(
+          {"study", {"study", mutantFile.string(), "--out", (out / "study").string()}, out / "study"});
       if (o.studyProgress) calls.back().args.insert(calls.back().args.end(), {"--progress-after", "0"});
     } else {
       calls.push_back({"inspect", {"inspect", caseFile.string()}, fs::path()});
-      calls.push_back({"run", {"run", caseFile.string(), "--out", (out / "run").string(), "--progress-after", "0"}, out / "run"});
+      calls.push_back({"run",
+                       {"run", caseFile.string(), "--out", (out / "run").string(), "--progress-after", "0"},
+                       out / "run"});
       const std::string rel = fs::relative(base.file, o.work / "tree").string();
       if (base.kind == DocKind::Case && (rel.find("liggghts") != std::string::npos || rng() % 4 == 0))
-        calls.push_back({"export", {"export", "liggghts", caseFile.string(), (out / "export").string()}, out / "export"});
+        calls.push_back(
+            {"export", {"export", "liggghts", caseFile.string(), (out / "export").string()}, out / "export"});
     }
     if (o.budgetGib > 0.0) {
       for (Call& c : calls) {
@@ -377,7 +408,8 @@ int fuzz(const Options& o) {
       if (!bad) continue;
       failed = true;
       ++counts[bad->category];
-      failures.push_back(Failure{i, fs::relative(base.file, o.work / "tree").string(), c.verb, bad->category, bad->detail, m.what});
+      failures.push_back(Failure{i, fs::relative(base.file, o.work / "tree").string(), c.verb, bad->category,
+                                 bad->detail, m.what});
       const fs::path keep = o.work / "failures" / name;
       fs::create_directories(keep);
       if (m.text.size() < (8u << 20)) writeFile(keep / mutantFile.filename(), m.text);
@@ -395,7 +427,8 @@ int fuzz(const Options& o) {
       std::cout << (failed ? "  FAILED" : "") << '\n';
       if (failed)
         for (std::size_t k = failures.size(); k-- > 0 && failures[k].mutant == i;)
-          std::cout << "    " << failures[k].verb << ": " << failures[k].category << ": " << failures[k].detail << '\n';
+          std::cout << "    " << failures[k].verb << ": " << failures[k].category << ": "
+                    << failures[k].detail << '\n';
       std::cout << std::flush;
     }
     fs::remove(mutantFile, ec);
@@ -403,15 +436,16 @@ int fuzz(const Options& o) {
     fs::remove_all(out, ec);
   }
 
-  std::cout << "demsph_fuzz: " << (to - from) << " mutants, " << invocations << " runs of demsph, " << slowCount
-            << " slow (still stepping at the " << o.timeout << " s limit, within the step limit)\n";
+  std::cout << "demsph_fuzz: " << (to - from) << " mutants, " << invocations << " runs of demsph, "
+            << slowCount << " slow (still stepping at the " << o.timeout
+            << " s limit, within the step limit)\n";
   std::size_t total = 0;
   for (const std::string& c : kCategories) {
     std::cout << "  " << c << ": " << counts[c] << '\n';
     total += counts[c];
   }
-  std::cout << "demsph_fuzz: " << total << " failures" << (total ? " (kept in " + (o.work / "failures").string() + ")" : "")
-            << '\n';
+  std::cout << "demsph_fuzz: " << total << " failures"
+            << (total ? " (kept in " + (o.work / "failures").string() + ")" : "") << '\n';
   return total == 0 ? 0 : 1;
 }
 
@@ -431,18 +465,30 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--demsph") o.demsph = value();
-    else if (a == "--data") o.data = value();
-    else if (a == "--work") o.work = value();
-    else if (a == "--seed") o.seed = std::stoull(value());
-    else if (a == "--count") o.count = std::stoull(value());
-    else if (a == "--first") o.first = std::stoull(value());
-    else if (a == "--only") o.only = std::stoull(value());
-    else if (a == "--timeout") o.timeout = std::stod(value());
-    else if (a == "--memory-mb") o.memoryMb = std::stoull(value());
-    else if (a == "--budget-gib") o.budgetGib = std::stod(value());
-    else if (a == "--no-study-progress") o.studyProgress = false;
-    else if (a == "--verbose") o.verbose = true;
+    if (a == "--demsph")
+      o.demsph = value();
+    else if (a == "--data")
+      o.data = value();
+    else if (a == "--work")
+      o.work = value();
+    else if (a == "--seed")
+      o.seed = std::stoull(value());
+    else if (a == "--count")
+      o.count = std::stoull(value());
+    else if (a == "--first")
+      o.first = std::stoull(value());
+    else if (a == "--only")
+      o.only = std::stoull(value());
+    else if (a == "--timeout")
+      o.timeout = std::stod(value());
+    else if (a == "--memory-mb")
+      o.memoryMb = std::stoull(value());
+    else if (a == "--budget-gib")
+      o.budgetGib = std::stod(value());
+    else if (a == "--no-study-progress")
+      o.studyProgress = false;
+    else if (a == "--verbose")
+      o.verbose = true;
     else {
       std::cerr << "demsph_fuzz: unknown argument '" << a << "'\n";
       return 2;
@@ -450,7 +496,8 @@ int main(int argc, char** argv) {
   }
   if (o.demsph.empty() || o.data.empty() || o.work.empty()) {
     std::cerr << "usage: demsph_fuzz --demsph DEMSPH --data DATA_DIR --work WORK_DIR [--seed S] [--count N] "
-                 "[--first I] [--only I] [--timeout SECONDS] [--memory-mb MB] [--budget-gib GIB] [--no-study-progress] "
+                 "[--first I] [--only I] [--timeout SECONDS] [--memory-mb MB] [--budget-gib GIB] "
+                 "[--no-study-progress] "
                  "[--verbose]\n";
     return 2;
   }

@@ -59,7 +59,8 @@ struct Node {
   bool member = false;  ///< an object member
 };
 
-void collect(const Json& j, const std::string& ptr, const std::string& key, bool member, std::vector<Node>& out) {
+void collect(const Json& j, const std::string& ptr, const std::string& key, bool member,
+             std::vector<Node>& out) {
   out.push_back(Node{ptr, &j, key, member});
   if (j.is_object()) {
     for (const auto& [k, v] : j.items()) collect(v, ptr + "/" + escapeToken(k), k, true, out);
@@ -68,24 +69,67 @@ void collect(const Json& j, const std::string& ptr, const std::string& key, bool
   }
 }
 
-std::string parentOf(const std::string& ptr) { return ptr.substr(0, ptr.rfind('/')); }
+std::string parentOf(const std::string& ptr) {
+  return ptr.substr(0, ptr.rfind('/'));
+}
 
 template <class T>
 const T& pick(const std::vector<T>& v, std::mt19937_64& rng) {
   return v[std::uniform_int_distribution<std::size_t>(0, v.size() - 1)(rng)];
 }
 
-std::string shortText(const std::string& s) { return s.size() > 60 ? s.substr(0, 60) + "..." : s; }
+std::string shortText(const std::string& s) {
+  return s.size() > 60 ? s.substr(0, 60) + "..." : s;
+}
 
-const std::vector<std::string> kExtremes = {
-    "0",      "-1",     "1e308",  "-1e308", "1e-320", "5e-324", "-0.0",  "9223372036854775808",
-    "18446744073709551616", "1e999", "-1e999", "1e-400", "\"NaN\"", "\"inf\"", "\"-Infinity\"",
-    "2147483648", "1e16", "1e-16", "0.5", "3", "1e-9", "1e9", "-1e-300", "4294967296"};
-const std::vector<std::string> kBadNumbers = {"01", ".5", "1.", "+1", "0x10", "NaN", "Infinity", "-", "1e", "1e+"};
-const std::vector<std::string> kWrongTypes = {"\"x\"", "null", "true", "{}", "[]", "[1,2,3]", "{\"type\":\"x\"}",
-                                              "1.5", "-7", "\"\"", "[[0,0,0],[1,1,1]]", "false"};
-const std::vector<std::string> kTrailing = {std::string("\0", 1), std::string("\0garbage{", 9), " x", "}", "{}",
-                                            "\n\n", "[]", std::string("\n\0\0\0", 4), ",", " 1"};
+const std::vector<std::string> kExtremes = {"0",
+                                            "-1",
+                                            "1e308",
+                                            "-1e308",
+                                            "1e-320",
+                                            "5e-324",
+                                            "-0.0",
+                                            "9223372036854775808",
+                                            "18446744073709551616",
+                                            "1e999",
+                                            "-1e999",
+                                            "1e-400",
+                                            "\"NaN\"",
+                                            "\"inf\"",
+                                            "\"-Infinity\"",
+                                            "2147483648",
+                                            "1e16",
+                                            "1e-16",
+                                            "0.5",
+                                            "3",
+                                            "1e-9",
+                                            "1e9",
+                                            "-1e-300",
+                                            "4294967296"};
+const std::vector<std::string> kBadNumbers = {"01",  ".5",       "1.", "+1", "0x10",
+                                              "NaN", "Infinity", "-",  "1e", "1e+"};
+const std::vector<std::string> kWrongTypes = {"\"x\"",
+                                              "null",
+                                              "true",
+                                              "{}",
+                                              "[]",
+                                              "[1,2,3]",
+                                              "{\"type\":\"x\"}",
+                                              "1.5",
+                                              "-7",
+                                              "\"\"",
+                                              "[[0,0,0],[1,1,1]]",
+                                              "false"};
+const std::vector<std::string> kTrailing = {std::string("\0", 1),
+                                            std::string("\0garbage{", 9),
+                                            " x",
+                                            "}",
+                                            "{}",
+                                            "\n\n",
+                                            "[]",
+                                            std::string("\n\0\0\0", 4),
+                                            ",",
+                                            " 1"};
 
 std::string deep(const std::string& inner, std::size_t n, bool objects) {
   std::string out;
@@ -121,7 +165,9 @@ Mutant mutate(const Json& doc, DocKind kind, const SpecialFiles& special, std::m
   }
   Patches p;
   Mutant m;
-  auto any = [&]() -> const Node& { return nodes[std::uniform_int_distribution<std::size_t>(0, nodes.size() - 1)(rng)]; };
+  auto any = [&]() -> const Node& {
+    return nodes[std::uniform_int_distribution<std::size_t>(0, nodes.size() - 1)(rng)];
+  };
   auto replace = [&](const Node& n, const std::string& text, const std::string& op) {
     p.replace[n.pointer] = text;
     m.what.push_back(op + " " + (n.pointer.empty() ? "(root)" : n.pointer) + " = " + shortText(text));
@@ -141,7 +187,8 @@ Mutant mutate(const Json& doc, DocKind kind, const SpecialFiles& special, std::m
           std::ostringstream text;
           text.precision(17);
           text << n.value->get<double>() * std::pow(10.0, e);
-          replace(n, std::isfinite(n.value->get<double>() * std::pow(10.0, e)) ? text.str() : "1e308", "scaled number");
+          replace(n, std::isfinite(n.value->get<double>() * std::pow(10.0, e)) ? text.str() : "1e308",
+                  "scaled number");
         }
         break;
       case 2:  // bad number text
@@ -180,13 +227,15 @@ Mutant mutate(const Json& doc, DocKind kind, const SpecialFiles& special, std::m
           const Node& n = *pick(arrays, rng);
           const std::string element = (*n.value)[rng() % n.value->size()].dump();
           // 10^3 … 10^6 copies, at most 4 MB of text.
-          const auto copies = std::min(static_cast<std::size_t>(std::pow(10.0, std::uniform_real_distribution<double>(3, 6)(rng))),
-                                       std::size_t(4000000) / (element.size() + 1) + 1);
+          const auto copies = std::min(
+              static_cast<std::size_t>(std::pow(10.0, std::uniform_real_distribution<double>(3, 6)(rng))),
+              std::size_t(4000000) / (element.size() + 1) + 1);
           std::string text = "[";
           text.reserve(copies * (element.size() + 1) + 2);
           for (std::size_t i = 0; i < copies; ++i) text += (i ? "," : "") + element;
           p.replace[n.pointer] = text + "]";
-          m.what.push_back("huge array " + n.pointer + " = " + std::to_string(copies) + " copies of " + shortText(element));
+          m.what.push_back("huge array " + n.pointer + " = " + std::to_string(copies) + " copies of " +
+                           shortText(element));
         }
         break;
       case 8: {  // deep nesting
@@ -205,15 +254,27 @@ Mutant mutate(const Json& doc, DocKind kind, const SpecialFiles& special, std::m
         break;
       }
       case 10:  // special path
-        if (!paths.empty() && !special.paths.empty()) replace(*pick(paths, rng), Json(pick(special.paths, rng)).dump(), "special path");
-        else if (!strings.empty()) replace(*pick(strings, rng), pick(kWrongTypes, rng), "wrong type");
+        if (!paths.empty() && !special.paths.empty())
+          replace(*pick(paths, rng), Json(pick(special.paths, rng)).dump(), "special path");
+        else if (!strings.empty())
+          replace(*pick(strings, rng), pick(kWrongTypes, rng), "wrong type");
         break;
       case 11:  // study pointer (or, elsewhere, a string made long)
         if (!pointers.empty()) {
-          const std::vector<std::string> bad = {"/bodies/100000000", "/bodies/-1", "", "/", "/~2", "/time/end/x",
-                                                "/bodies/0/shape/level", "/fluid/spacing", "/model/kernel",
-                                                "/monitors/x/type", "/fluid/region/box/1/0", "/bodies/1",
-                                                "/time/dt", "/dem/impact_speed"};
+          const std::vector<std::string> bad = {"/bodies/100000000",
+                                                "/bodies/-1",
+                                                "",
+                                                "/",
+                                                "/~2",
+                                                "/time/end/x",
+                                                "/bodies/0/shape/level",
+                                                "/fluid/spacing",
+                                                "/model/kernel",
+                                                "/monitors/x/type",
+                                                "/fluid/region/box/1/0",
+                                                "/bodies/1",
+                                                "/time/dt",
+                                                "/dem/impact_speed"};
           const std::size_t which = rng() % (bad.size() + 1);
           std::string ptr;
           if (which == bad.size()) {
@@ -223,8 +284,10 @@ Mutant mutate(const Json& doc, DocKind kind, const SpecialFiles& special, std::m
           }
           replace(*pick(pointers, rng), Json(ptr).dump(), "study pointer");
         } else if (!strings.empty()) {
-          replace(*pick(strings, rng), Json(std::string(std::uniform_int_distribution<std::size_t>(1000, 1000000)(rng), 'S')).dump(),
-                  "long string");
+          replace(
+              *pick(strings, rng),
+              Json(std::string(std::uniform_int_distribution<std::size_t>(1000, 1000000)(rng), 'S')).dump(),
+              "long string");
         }
         break;
       case 12:  // truncate
@@ -235,7 +298,8 @@ Mutant mutate(const Json& doc, DocKind kind, const SpecialFiles& special, std::m
         const std::string& s = pick(kTrailing, rng);
         p.suffix += s;
         std::string shown;
-        for (char c : s) shown += c == '\0' ? std::string("\\0") : c == '\n' ? std::string("\\n") : std::string(1, c);
+        for (char c : s)
+          shown += c == '\0' ? std::string("\\0") : c == '\n' ? std::string("\\n") : std::string(1, c);
         m.what.push_back("trailing bytes \"" + shown + "\"");
         break;
       }

@@ -1,9 +1,9 @@
 // Seeded mutations of a JSON document (a case, a study or a shape file) for the fuzzer (fuzz_cli.cpp).
 //
-// The document is read once (nlohmann::ordered_json, so the mutant keeps the file's order) and never modified:
-// a mutant is a set of patches on its nodes, written out by emit() as text. Text patches can say what no JSON
-// value can hold (a repeated key, 100 000 levels of brackets, a number that overflows a double, a NUL byte
-// after the document), and writing them out never recurses deeper than the original document.
+// The document is read once (nlohmann::ordered_json, so the mutant keeps the file's order) and never
+// modified: a mutant is a set of patches on its nodes, written out by emit() as text. Text patches can say
+// what no JSON value can hold (a repeated key, 100 000 levels of brackets, a number that overflows a double,
+// a NUL byte after the document), and writing them out never recurses deeper than the original document.
 //
 // The operators (mutate() picks one to three):
 //   extreme number   a number → 0, −1, ±1e308, 1e-320, 5e-324, 2^63, 2^64, 1e999, 1e-400, "NaN", ...
@@ -35,8 +35,8 @@ enum class DocKind { Case, Study, Shape };
 
 /// Text patches on the nodes of a document, by JSON pointer.
 struct Patches {
-  std::map<std::string, std::string> replace;  ///< node → raw JSON text in its place
-  std::set<std::string> erase;                 ///< object member left out
+  std::map<std::string, std::string> replace;    ///< node → raw JSON text in its place
+  std::set<std::string> erase;                   ///< object member left out
   std::map<std::string, std::string> renameKey;  ///< object member → raw key text (quoted)
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> extra;  ///< object → raw members
   std::string suffix;                          ///< bytes after the document
@@ -53,7 +53,8 @@ struct SpecialFiles {
 
 struct Mutant {
   std::string text;
-  std::vector<std::string> what;  ///< one line per operator applied, e.g. "extreme number /bodies/0/density = 1e308"
+  std::vector<std::string>
+      what;  ///< one line per operator applied, e.g. "extreme number /bodies/0/density = 1e308"
 };
 
 /// One mutant of `doc` (of `kind`) drawn with `rng`.

@@ -22,11 +22,12 @@ namespace {
 namespace fs = std::filesystem;
 
 /// `demsph <verb> <file> --out <dir> <options>`, its stderr into `err`; its exit status.
-int runCli(const fs::path& caseFile, const fs::path& dir, std::string& err, const std::string& options = "--quiet",
-           const std::string& verb = "run") {
+int runCli(const fs::path& caseFile, const fs::path& dir, std::string& err,
+           const std::string& options = "--quiet", const std::string& verb = "run") {
   const fs::path errFile = dir.string() + ".err";
-  const std::string command = std::string("\"") + DEMSPH_EXE + "\" " + verb + " \"" + caseFile.string() + "\" --out \"" +
-                              dir.string() + "\" " + options + " 2> \"" + errFile.string() + "\"";
+  const std::string command = std::string("\"") + DEMSPH_EXE + "\" " + verb + " \"" + caseFile.string() +
+                              "\" --out \"" + dir.string() + "\" " + options + " 2> \"" + errFile.string() +
+                              "\"";
   const int status = std::system(command.c_str());
   std::ifstream in(errFile);
   std::ostringstream text;
@@ -54,15 +55,21 @@ TEST(HostileRun, TheMemoryBudgetAndAStudysProgressAreOptionsOfTheCommandLine) {
   // hertz_impact runs with --progress-after 0 reports each run's steps.
   const fs::path dir = freshDir();
   std::string err;
-  EXPECT_EQ(runCli(sourcePath("data/cases/sph/shear_wave.json"), dir / "run", err, "--quiet --max-memory 1e-6"), 1);
+  EXPECT_EQ(
+      runCli(sourcePath("data/cases/sph/shear_wave.json"), dir / "run", err, "--quiet --max-memory 1e-6"), 1);
   EXPECT_TRUE(contains(err, "shear_wave.json: /fluid/spacing: the run would hold about ")) << err;
   EXPECT_TRUE(contains(err, "more than the --max-memory limit of 1.07 kB")) << err;
   EXPECT_EQ(runCli(sourcePath("data/cases/sph/shear_wave.json"), dir / "run", err, "--max-memory 0"), 2);
   EXPECT_TRUE(contains(err, "run: --max-memory expects a number of GiB > 0, found '0'")) << err;
-  const json study = {{"name", "s"}, {"case", sourcePath("data/cases/dem/hertz_impact.json").string()},
-                      {"monitor", "contacts"}, {"reference", {{"value", 1.0}, {"source", "t"}}},
+  const json study = {{"name", "s"},
+                      {"case", sourcePath("data/cases/dem/hertz_impact.json").string()},
+                      {"monitor", "contacts"},
+                      {"reference", {{"value", 1.0}, {"source", "t"}}},
                       {"set", {{"/time/end", 2e-6}, {"/output/vtk", false}}},
-                      {"axes", {{{"name", "law"}, {"pointer", "/model/normal_law"}, {"values", {"generalized_hertz", "linear_volume"}}}}}};
+                      {"axes",
+                       {{{"name", "law"},
+                         {"pointer", "/model/normal_law"},
+                         {"values", {"generalized_hertz", "linear_volume"}}}}}};
   const fs::path file = dir / "study.json";
   std::ofstream(file) << study.dump();
   EXPECT_EQ(runCli(file, dir / "study", err, "--progress-after 0", "study"), 0) << err;
@@ -70,7 +77,9 @@ TEST(HostileRun, TheMemoryBudgetAndAStudysProgressAreOptionsOfTheCommandLine) {
   EXPECT_TRUE(contains(err, "study s: run 1 (law=linear_volume): ok")) << err;
 }
 
-json shippedCase(const std::string& relative) { return cases::loadJsonFile(sourcePath("data/cases/" + relative)); }
+json shippedCase(const std::string& relative) {
+  return cases::loadJsonFile(sourcePath("data/cases/" + relative));
+}
 
 /// The CaseError message of reading `doc` (as "hostile.json") and running it ("" and a failure if none).
 std::string refusal(const json& doc, std::size_t memoryBudget = 0) {
@@ -98,27 +107,32 @@ TEST(HostileRun, ADemStepThatCannotAdvanceIsRefusedBeforeTheFirstStep) {
   EXPECT_TRUE(says(refusal(doc), "is not a positive normal number (at least 2.2e-308 s)"));
   doc = shippedCase("dem/hertz_impact.json");
   doc["time"]["safety_factor"] = 1e-320;
-  EXPECT_TRUE(says(refusal(doc), "hostile.json: /time/safety_factor: the automatic step safety_factor × limit = "));
+  EXPECT_TRUE(
+      says(refusal(doc), "hostile.json: /time/safety_factor: the automatic step safety_factor × limit = "));
   doc = shippedCase("dem/hertz_impact.json");
   doc["time"]["dt"] = 1e-320;
   EXPECT_TRUE(says(refusal(doc), "hostile.json: /time/dt: dt = 1e-320 s is not a positive normal number"));
   // A normal step too small to reach the end: 3e-4 s / 1e-14 s = 3e10 steps > 1e9.
   doc["time"]["dt"] = 1e-14;
-  EXPECT_TRUE(says(refusal(doc), "hostile.json: /time/dt: dt = 1e-14 s: reaching end = 0.0003 s takes 3e+10 steps, "
-                                 "more than the 1e+09 a run may take"));
+  EXPECT_TRUE(says(refusal(doc),
+                   "hostile.json: /time/dt: dt = 1e-14 s: reaching end = 0.0003 s takes 3e+10 steps, "
+                   "more than the 1e+09 a run may take"));
   // Output times cut the steps to land on them: 4e-7 s / 1e-16 s = 4e9 of them, with VTK beyond the NNNNNN
   // file names, without it beyond the steps (a study of these ran for hours).
   doc = shippedCase("sph/shear_wave.json");
   doc["output"]["interval"] = 1e-16;
-  EXPECT_TRUE(says(refusal(doc), "hostile.json: /output/interval: 1e-16 s to end = 4e-07 s is 4e+09 output times, more "
-                                 "than the 1e+06 VTK files (NNNNNN) a run may write"));
+  EXPECT_TRUE(says(refusal(doc),
+                   "hostile.json: /output/interval: 1e-16 s to end = 4e-07 s is 4e+09 output times, more "
+                   "than the 1e+06 VTK files (NNNNNN) a run may write"));
   doc["output"]["vtk"] = false;
-  EXPECT_TRUE(says(refusal(doc), "hostile.json: /output/interval: 1e-16 s to end = 4e-07 s is 4e+09 output times, each "
-                                 "cutting a step to land on it: more than the 1e+09 steps"));
+  EXPECT_TRUE(says(refusal(doc),
+                   "hostile.json: /output/interval: 1e-16 s to end = 4e-07 s is 4e+09 output times, each "
+                   "cutting a step to land on it: more than the 1e+09 steps"));
   // The fluid loop's step too, at t = 0.
   doc = shippedCase("sph/shear_wave.json");
   doc["time"]["dt"] = 4e-20;  // 4e-7 s / 4e-20 s = 1e13 steps
-  EXPECT_TRUE(says(refusal(doc), "hostile.json: /time/dt: dt = 4e-20 s: reaching end = 4e-07 s takes 1e+13 steps"));
+  EXPECT_TRUE(
+      says(refusal(doc), "hostile.json: /time/dt: dt = 4e-20 s: reaching end = 4e-07 s takes 1e+13 steps"));
 }
 
 TEST(HostileRun, SpeedsAreBelowTheSpeedOfLight) {
@@ -126,18 +140,21 @@ TEST(HostileRun, SpeedsAreBelowTheSpeedOfLight) {
   // against an output file); an angular velocity of 1e308 or a gravity of 1e308 an impact speed of inf.
   json doc = shippedCase("dem/hertz_impact.json");
   doc["bodies"][0]["velocity"] = {0, 0, -1e308};
-  EXPECT_TRUE(says(refusal(doc), "hostile.json: /bodies/0/velocity: expected a velocity below the speed of light"));
+  EXPECT_TRUE(
+      says(refusal(doc), "hostile.json: /bodies/0/velocity: expected a velocity below the speed of light"));
   doc["bodies"][0]["velocity"] = {0, 0, -2.9e8};  // below it: read
   EXPECT_NO_THROW(cases::parseCase(doc, "fast.json", sourcePath("data/cases/dem")));
   doc = shippedCase("dem/hertz_impact.json");
   doc["bodies"][0]["angular_velocity"] = {0, 0, 1e12};  // |ω| r = 1e12 × 1 mm = 1e9 m/s
-  EXPECT_TRUE(says(refusal(doc), "hostile.json: /bodies/0/angular_velocity: body \"ball\": its surface speed"));
+  EXPECT_TRUE(
+      says(refusal(doc), "hostile.json: /bodies/0/angular_velocity: body \"ball\": its surface speed"));
   doc = shippedCase("dem/hertz_impact.json");
   doc["gravity"] = {0, 0, -1e308};
   EXPECT_TRUE(says(refusal(doc), "hostile.json: /gravity: the fastest fall within the scene"));
   doc = shippedCase("dem/hertz_impact.json");
   doc["dem"] = {{"impact_speed", 1e308}};
-  EXPECT_TRUE(says(refusal(doc), "hostile.json: /dem/impact_speed: expected an impact speed below the speed of light"));
+  EXPECT_TRUE(says(refusal(doc),
+                   "hostile.json: /dem/impact_speed: expected an impact speed below the speed of light"));
   doc = shippedCase("sph/periodic_momentum.json");
   doc["fluid"]["initial_velocity"] = {{"type", "uniform"}, {"value", {1e308, 0, 0}}};
   EXPECT_TRUE(says(refusal(doc), "hostile.json: /fluid/initial_velocity/value: expected a velocity below"));
@@ -150,18 +167,24 @@ TEST(HostileRun, AFluidThatCannotFitIsRefusedWithItsCounts) {
   // (was an internal error of the cell list).
   json doc = shippedCase("sph/shear_wave.json");
   doc["fluid"]["spacing"] = 1e-9;
-  EXPECT_TRUE(says(refusal(doc), "hostile.json: /fluid/spacing: at spacing 1e-09 m the fluid would have 3.6e+12 "
-                                 "particles (1e+04 × 3.6e+04 × 1e+04 layers of the region)"));
+  EXPECT_TRUE(says(refusal(doc),
+                   "hostile.json: /fluid/spacing: at spacing 1e-09 m the fluid would have 3.6e+12 "
+                   "particles (1e+04 × 3.6e+04 × 1e+04 layers of the region)"));
   doc = shippedCase("sph/shear_wave.json");
   doc["fluid"]["h_ratio"] = 1e-6;
-  EXPECT_TRUE(says(refusal(doc), "hostile.json: /fluid/h_ratio: the neighbour search would lay 1.07e+09 cells"));
+  EXPECT_TRUE(
+      says(refusal(doc), "hostile.json: /fluid/h_ratio: the neighbour search would lay 1.07e+09 cells"));
   doc = shippedCase("sph/shear_wave.json");
-  doc["fluid"]["h_ratio"] = 1e-310;  // h = 1e-316 m: subnormal (it underflowed to 0 at 1e-320: "VerletList: cutoff must be positive")
-  EXPECT_TRUE(says(refusal(doc), "hostile.json: /fluid/h_ratio: h = h_ratio × spacing = 1e-310 × 1e-06 m = 1e-316 m is not a positive normal number"));
+  doc["fluid"]["h_ratio"] = 1e-310;  // h = 1e-316 m: subnormal (it underflowed to 0 at 1e-320: "VerletList:
+                                     // cutoff must be positive")
+  EXPECT_TRUE(says(refusal(doc),
+                   "hostile.json: /fluid/h_ratio: h = h_ratio × spacing = 1e-310 × 1e-06 m = 1e-316 m is not "
+                   "a positive normal number"));
   doc = shippedCase("sph/shear_wave.json");
   doc["domain"]["box"][1][0] = 9223372036854775808.0;
   doc["domain"]["periodic"] = {"y", "z"};
-  EXPECT_TRUE(says(refusal(doc), "hostile.json: /domain/box: along x the domain is 9.22e+18 m long, 2.67e+24"));
+  EXPECT_TRUE(
+      says(refusal(doc), "hostile.json: /domain/box: along x the domain is 9.22e+18 m long, 2.67e+24"));
   doc["domain"]["box"] = {{-1e308, 0, 0}, {1e308, 36e-6, 10e-6}};
   EXPECT_TRUE(says(refusal(doc), "hostile.json: /domain/box: expected a box of finite extent"));
   // Within the counts, the memory: the 3600 particles against a budget of 1 kB.
@@ -183,11 +206,16 @@ TEST(HostileRun, AStateThatOverflowsAtTheStartIsRefusedAtItsMonitor) {
   // A 1 m cube of 1e308 kg/m³ at 10 m/s: ½ m v² = 5e309 J overflows; the writers refused series.csv (exit 1
   // against an output file).
   const json doc = {{"name", "heavy"},
-                    {"bodies", {{{"name", "cube"}, {"shape", {{"type", "cube"}, {"edge", 1.0}}}, {"density", 1e308},
-                                 {"velocity", {10, 0, 0}}, {"material", {{"E", 1e8}, {"nu", 0.3}}}}}},
+                    {"bodies",
+                     {{{"name", "cube"},
+                       {"shape", {{"type", "cube"}, {"edge", 1.0}}},
+                       {"density", 1e308},
+                       {"velocity", {10, 0, 0}},
+                       {"material", {{"E", 1e8}, {"nu", 0.3}}}}}},
                     {"time", {{"end", 1e-3}}},
                     {"monitors", {{"energy", {{"type", "kinetic_energy"}}}}}};
-  EXPECT_TRUE(says(refusal(doc), "hostile.json: /monitors/energy: at t = 0 monitor \"energy\" (column energy) is inf J"));
+  EXPECT_TRUE(says(refusal(doc),
+                   "hostile.json: /monitors/energy: at t = 0 monitor \"energy\" (column energy) is inf J"));
 }
 
 /// The CaseError of reading a study of the shipped case data/cases/dem/hertz_impact.json with `study` keys.
@@ -208,14 +236,19 @@ std::string studyRefusal(json study) {
 TEST(HostileStudy, APointerPastAnArraysEndOrTooDeepIsRefusedBeforeAnyAllocation) {
   // "/bodies/100000000" allocated 19 GB (json_pointer resizes the array) before it refused; 100 000 levels of
   // "/a" built a document nested as deep.
-  json study = {{"name", "s"}, {"monitor", "contacts"}, {"reference", {{"value", 0.3}, {"source", "t"}}},
+  json study = {{"name", "s"},
+                {"monitor", "contacts"},
+                {"reference", {{"value", 0.3}, {"source", "t"}}},
                 {"axes", {{{"name", "x"}, {"pointer", "/bodies/100000000"}, {"values", {1}}}}}};
   EXPECT_TRUE(says(studyRefusal(study), ": cannot set /bodies/100000000 in the case "));
-  EXPECT_TRUE(says(studyRefusal(study), "/bodies is an array of 2 elements, and \"100000000\" is not the index of one of them"));
+  EXPECT_TRUE(says(studyRefusal(study),
+                   "/bodies is an array of 2 elements, and \"100000000\" is not the index of one of them"));
   std::string deep;
   for (int i = 0; i < 100000; ++i) deep += "/a";
   study["axes"][0]["pointer"] = deep;
-  EXPECT_TRUE(says(studyRefusal(study), "study.json: /axes/0/pointer: expected a JSON pointer into the case of at most 64 levels"));
+  EXPECT_TRUE(
+      says(studyRefusal(study),
+           "study.json: /axes/0/pointer: expected a JSON pointer into the case of at most 64 levels"));
   // A member the case leaves out may be set (the dem section and its key are made).
   study["axes"][0]["pointer"] = "/dem/impact_speed";
   study["axes"][0]["values"] = {2.0};
@@ -227,16 +260,25 @@ TEST(HostileStudy, APointerPastAnArraysEndOrTooDeepIsRefusedBeforeAnyAllocation)
 
 TEST(HostileStudy, ASubnormalReferenceIsRefused) {
   // 5e-324 gave a relative error of inf after all the runs ("formatNumber of a non-finite value").
-  json study = {{"name", "s"}, {"monitor", "contacts"}, {"reference", {{"value", 5e-324}, {"source", "t"}}},
-                {"axes", {{{"name", "x"}, {"pointer", "/model/detector"}, {"values", {"halfspace_overlap"}}}}}};
-  EXPECT_TRUE(says(studyRefusal(study), "study.json: /reference/value: a relative error needs a reference of magnitude at least 2.2e-308"));
+  json study = {
+      {"name", "s"},
+      {"monitor", "contacts"},
+      {"reference", {{"value", 5e-324}, {"source", "t"}}},
+      {"axes", {{{"name", "x"}, {"pointer", "/model/detector"}, {"values", {"halfspace_overlap"}}}}}};
+  EXPECT_TRUE(says(
+      studyRefusal(study),
+      "study.json: /reference/value: a relative error needs a reference of magnitude at least 2.2e-308"));
 }
 
 TEST(HostileStudy, ALongLabelIsCutInTheMessagesThatNameTheRun) {
   // Every message about a run names its labels: a 1 MB label was echoed in full (318 970 bytes on stderr).
-  json study = {{"name", "s"}, {"monitor", "contacts"}, {"reference", {{"value", 0.3}, {"source", "t"}}},
-                {"axes", {{{"name", "x"}, {"values", {{{"label", std::string(1000000, 'L')},
-                                                       {"set", {{"/model/detector", "nonsense"}}}}}}}}}};
+  json study = {
+      {"name", "s"},
+      {"monitor", "contacts"},
+      {"reference", {{"value", 0.3}, {"source", "t"}}},
+      {"axes",
+       {{{"name", "x"},
+         {"values", {{{"label", std::string(1000000, 'L')}, {"set", {{"/model/detector", "nonsense"}}}}}}}}}};
   const std::string message = studyRefusal(study);
   EXPECT_TRUE(says(message, "run 0 (x=" + std::string(80, 'L') + "...(1000000 characters)): "));
   EXPECT_TRUE(says(message, "/model/detector: expected one of"));
