@@ -14,10 +14,12 @@
 #include <vector>
 
 #include "cases/case_reader.hpp"
+#include "cases/json_reader.hpp"
 #include "cases/inspect_report.hpp"
 #include "cases/liggghts_export.hpp"
 #include "io/number_format.hpp"
 #include "run/run_case.hpp"
+#include "run/run_output.hpp"
 #include "run/study.hpp"
 #include "sph/parallel.hpp"
 
@@ -43,7 +45,8 @@ constexpr std::string_view kUsage =
     "  inspect CASE.json   read a case and print, as JSON on stdout, each body's volume, area, mass,\n"
     "                      centroid and inertia (world frame) and every overlapping pair of bodies with its\n"
     "                      normal force when both have a material\n"
-    "  run CASE.json --out DIR [--quiet] [--progress-after SECONDS] [--threads N]\n"
+    "  run CASE.json --out DIR [--quiet] [--progress-after SECONDS] [--max-memory GIB]\n"
+    "                      [--threads N]\n"
     "                      run a fluid case, a DEM case (bodies, no fluid) or a coupled case (both); write\n"
     "                      DIR/summary.json, DIR/series.csv and, unless the case turns VTK off,\n"
     "                      DIR/fluid_NNNNNN.vtp with DIR/fluid.pvd and/or DIR/bodies_NNNNNN.vtp with\n"
@@ -52,19 +55,23 @@ constexpr std::string_view kUsage =
     "                      at most once a second; --quiet silences it (warnings still show). Monitors\n"
     "                      with a \"reference\" value print their mean beside it on stdout at the end.\n"
     "                      --threads N runs the parallel loops on N threads (default: OMP_NUM_THREADS,\n"
-    "                      else every core); the results are the same bit for bit for every N\n"
+    "                      else every core); the results are the same bit for bit for every N.\n"
+    "                      A run estimated to hold more than GIB GiB (default: the machine's memory)\n"
+    "                      or to take more than 1e9 steps is refused before it starts\n"
     "  export liggghts CASE.json DIR\n"
     "                      write DIR/in.liggghts, a LIGGGHTS 3.8 deck of a fluid case (no bodies; kernel\n"
     "                      cubic_spline or wendland_c2, viscosity artificial_liggghts, a fixed time.dt;\n"
     "                      each of fluid.walls an atom group at constant velocity, its force averaged into\n"
     "                      wall_force_<wall>.txt); run it in DIR with 'liggghts -in in.liggghts'. A case\n"
     "                      LIGGGHTS cannot represent is an error naming the key (docs/liggghts.md)\n"
-    "  study STUDY.json --out DIR [--threads N]\n"
+    "  study STUDY.json --out DIR [--max-memory GIB] [--progress-after SECONDS]\n"
+    "                      [--threads N]\n"
     "                      run the study's case over the grid of its axes (each a list of settings of\n"
     "                      case keys); write DIR/study.csv and DIR/study.json, one row per run: wall\n"
     "                      time, cost per simulated time, particle-steps/s, the monitor's value, its\n"
     "                      reference and the relative error; each run's output in DIR/runs/NNN\n"
-    "                      (docs/study-format.md). An unstable run is a row, not an error\n"
+    "                      (docs/study-format.md). An unstable run is a row, not an error. The runs\n"
+    "                      are quiet unless --progress-after SECONDS (as run's); --max-memory as run's\n"
     "\n"
     "Options:\n"
     "  -h, --help          print this help and exit\n"
@@ -77,6 +84,17 @@ constexpr std::string_view kUsage =
 int usageError(const std::string& message) {
   std::cerr << "demsph: " << message << "\nTry 'demsph --help'.\n";
   return kUsageError;
+}
+
+/// The value of --max-memory, GiB > 0, in bytes; nullopt (after the usage message) if it is not one.
+std::optional<std::size_t> parseMemory(const std::string& verb, const std::string& value) {
+  double gib = -1.0;
+  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), gib);
+  if (ec != std::errc() || end != value.data() + value.size() || !(gib > 0.0) || !(gib < 1e9)) {
+    usageError(verb + ": --max-memory expects a number of GiB > 0, found '" + value + "'");
+    return std::nullopt;
+  }
+  return static_cast<std::size_t>(gib * double(std::size_t(1) << 30));
 }
 
 int inspect(const std::vector<std::string>& args) {
@@ -140,10 +158,14 @@ int runVerb(const std::vector<std::string>& args) {
       if (i + 1 == args.size()) return usageError("run: --threads needs a value");
       if (threads) return usageError("run: --threads given twice");
       if (const auto bad = parseThreads("run", args[++i], threads)) return *bad;
-    } else if (a == "--out" || a == "--progress-after") {
+    } else if (a == "--out" || a == "--progress-after" || a == "--max-memory") {
       if (i + 1 == args.size()) return usageError("run: " + a + " needs a value");
       const std::string& value = args[++i];
-      if (a == "--out") {
+      if (a == "--max-memory") {
+        const auto bytes = parseMemory("run", value);
+        if (!bytes) return kUsageError;
+        options.memoryBudget = *bytes;
+      } else if (a == "--out") {
         if (outDir) return usageError("run: --out given twice");
         if (value.empty()) return usageError("run: --out needs a folder");
         outDir = value;
@@ -164,13 +186,15 @@ int runVerb(const std::vector<std::string>& args) {
   }
   if (!caseFile) return usageError("run: no case file given");
   if (!outDir) return usageError("run: --out DIR is required (the folder for summary.json, series.csv, VTK)");
+  // A previous run's summary goes first: if this run is refused, no summary says "ok" about it.
+  run::removeStaleSummary(*outDir);
   if (const auto bad = checkCaseFile(*caseFile)) return *bad;
   const cases::CaseDef def = cases::readCase(*caseFile);
   options.outDir = *outDir;
   sph::setThreads(threads);
   const run::RunResult result = run::runCase(def, options);
   if (result.unstable) {
-    std::cerr << "demsph: unstable: " << result.summary.diagnostic << "\n"
+    std::cerr << "demsph: unstable: " << cases::shortenForMessage(result.summary.diagnostic, 4000) << "\n"
               << "demsph: stopped at t = " << result.summary.simTime << " s after " << result.summary.steps
               << " steps; the last good output (" << result.outputs << " output time"
               << (result.outputs == 1 ? "" : "s") << ") and summary.json (status \"unstable\") are in "
@@ -244,6 +268,7 @@ int exportVerb(const std::vector<std::string>& args) {
 int studyVerb(const std::vector<std::string>& args) {
   std::optional<std::string> studyFile, outDir;
   int threads = 0;
+  run::StudyRunOptions options;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-h" || a == "--help") {
@@ -258,6 +283,19 @@ int studyVerb(const std::vector<std::string>& args) {
       if (i + 1 == args.size()) return usageError("study: --threads needs a value");
       if (threads) return usageError("study: --threads given twice");
       if (const auto bad = parseThreads("study", args[++i], threads)) return *bad;
+    } else if (a == "--max-memory") {
+      if (i + 1 == args.size()) return usageError("study: --max-memory needs a value");
+      const auto bytes = parseMemory("study", args[++i]);
+      if (!bytes) return kUsageError;
+      options.memoryBudget = *bytes;
+    } else if (a == "--progress-after") {
+      if (i + 1 == args.size()) return usageError("study: --progress-after needs a value");
+      const std::string& value = args[++i];
+      double seconds = -1.0;
+      const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), seconds);
+      if (ec != std::errc() || end != value.data() + value.size() || !(seconds >= 0.0) || !std::isfinite(seconds))
+        return usageError("study: --progress-after expects a number of seconds >= 0, found '" + value + "'");
+      options.progressAfter = seconds;
     } else if (a.starts_with("-") && a.size() > 1) {
       return usageError("study: unknown option '" + a + "'");
     } else {
@@ -270,10 +308,11 @@ int studyVerb(const std::vector<std::string>& args) {
   if (const auto bad = checkCaseFile(*studyFile)) return *bad;
   const run::StudyDef study = run::readStudy(*studyFile);
   sph::setThreads(threads);
-  const std::vector<run::StudyRun> runs = run::runStudy(study, *outDir, std::cerr);
+  const std::vector<run::StudyRun> runs = run::runStudy(study, *outDir, std::cerr, options);
   std::size_t unstable = 0;
   for (const run::StudyRun& r : runs) unstable += r.status != "ok";
-  std::cout << "study " << study.name << ": " << runs.size() << " runs (" << unstable << " unstable); "
+  std::cout << "study " << cases::shortenForMessage(study.name) << ": " << runs.size() << " runs (" << unstable
+            << " unstable); "
             << *outDir << "/study.csv\n";
   return kOk;
 }
@@ -301,16 +340,19 @@ int run(const std::vector<std::string>& args) {
 }  // namespace demsph::app
 
 int main(int argc, char** argv) {
+  // A message is cut at 4000 characters: the readers cut what they echo (keys, names, values), this is the
+  // net for what a case repeats (a long name in several places).
+  auto cut = [](const char* what) { return demsph::cases::shortenForMessage(what, 4000); };
   try {
     return demsph::app::run(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const demsph::cases::CaseError& e) {
-    std::cerr << "demsph: error: " << e.what() << '\n';
+    std::cerr << "demsph: error: " << cut(e.what()) << '\n';
     return demsph::app::kCaseError;
   } catch (const demsph::io::OutputError& e) {
-    std::cerr << "demsph: error: " << e.what() << '\n';
+    std::cerr << "demsph: error: " << cut(e.what()) << '\n';
     return demsph::app::kCaseError;
   } catch (const std::exception& e) {
-    std::cerr << "demsph: internal error: " << e.what() << '\n';
+    std::cerr << "demsph: internal error: " << cut(e.what()) << '\n';
     return demsph::app::kCaseError;
   } catch (...) {
     std::cerr << "demsph: internal error (unknown exception)\n";

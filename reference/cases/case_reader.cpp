@@ -20,6 +20,25 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// Refuse the speed `speed` [m/s] of the value at `v` if it is not below the speed of light.
+void checkSpeed(const JsonView& v, double speed, const std::string& what) {
+  if (speed < kSpeedOfLight) return;
+  std::ostringstream out;
+  out.precision(4);
+  out << "expected " << what << " below the speed of light, 2.998e8 m/s (the solvers are Newtonian), found "
+      << describeJson(v.json()) << " (" << speed << " m/s)";
+  v.fail(out.str());
+}
+
+/// The vector at `key` of `v` (a velocity [m/s]), or `fallback`; below the speed of light.
+Vec3 optionalVelocity(const JsonView& v, std::string_view key, const Vec3& fallback) {
+  const auto x = v.find(key);
+  if (!x) return fallback;
+  const Vec3 velocity = x->asVec3();
+  checkSpeed(*x, velocity.norm(), "a velocity");
+  return velocity;
+}
+
 // ---- one reader per shape type (the JSON keys of each are listed in docs/case-format.md) ------------------
 
 PlanesShape parseKind(std::type_identity<PlanesShape>, const JsonView& v) {
@@ -182,7 +201,7 @@ MotionDef parseMotion(const JsonView& v) {
     typeView.expected("\"prescribed\" (a free or fixed body is written \"motion\": \"free\" or \"fixed\")");
   }
   v.checkObject({"type", "velocity", "angular_velocity"});
-  return PrescribedMotion{v.optionalVec3("velocity", Vec3::Zero()),
+  return PrescribedMotion{optionalVelocity(v, "velocity", Vec3::Zero()),
                           v.optionalVec3("angular_velocity", Vec3::Zero())};
 }
 
@@ -238,7 +257,7 @@ BodyDef parseBody(const JsonView& v, const fs::path& baseDir) {
     body.density = d->asPositive();
     body.hasDensity = true;
   }
-  body.velocity = v.optionalVec3("velocity", Vec3::Zero());
+  body.velocity = optionalVelocity(v, "velocity", Vec3::Zero());
   body.angularVelocity = v.optionalVec3("angular_velocity", Vec3::Zero());
   if (const auto m = v.find("material")) body.material = parseMaterial(*m);
   if (const auto m = v.find("motion")) body.motion = parseMotion(*m);
@@ -330,8 +349,18 @@ DemDef parseDem(const JsonView& v) {
   v.checkObject({"friction_regularization", "impact_speed"});
   DemDef dem;
   dem.frictionRegularization = v.optionalPositive("friction_regularization", 1e-3);
-  if (v.has("impact_speed")) dem.impactSpeed = v.requirePositive("impact_speed");
+  if (v.has("impact_speed")) {
+    dem.impactSpeed = v.requirePositive("impact_speed");
+    checkSpeed(v.at("impact_speed"), *dem.impactSpeed, "an impact speed");
+  }
   return dem;
+}
+
+/// A box's extent along an axis, x1 − x0, must be a finite number of metres (±1e308 corners overflow it).
+void checkFiniteExtent(const JsonView& box, double extent, Axis k) {
+  if (std::isfinite(extent)) return;
+  box.fail(std::string("expected a box of finite extent, found ") + describeJson(box.json()) + " (along " +
+           kAxisNames[k] + " x1 − x0 overflows a double)");
 }
 
 DomainDef parseDomain(const JsonView& v) {
@@ -347,6 +376,7 @@ DomainDef parseDomain(const JsonView& v) {
       box.fail(std::string("expected a box [[x0,y0,z0],[x1,y1,z1]] with x1 > x0, y1 > y0, z1 > z0, found ") +
                describeJson(box.json()) + " (empty along " + kAxisNames[k] + ")");
     }
+    checkFiniteExtent(box, domain.hi[k] - domain.lo[k], k);
   }
   if (const auto p = v.find("periodic")) {
     for (const JsonView& a : p->items()) {
@@ -453,6 +483,7 @@ BoxRegion parseRegion(const JsonView& v) {
       box.fail(std::string("expected a box [[x0,y0,z0],[x1,y1,z1]] with x1 > x0, y1 > y0, z1 > z0, found ") +
                describeJson(box.json()) + " (empty along " + kAxisNames[k] + ")");
     }
+    checkFiniteExtent(box, region.hi[k] - region.lo[k], k);
   }
   return region;
 }
@@ -475,12 +506,14 @@ InitialVelocity parseInitialVelocity(const JsonView& v, const DomainDef& domain)
   const std::string type = typeView.asString();
   if (type == UniformVelocity::kType) {
     v.checkObject({"type", "value"});
-    return UniformVelocity{v.requireVec3("value")};
+    v.at("value");  // "missing (required key)"
+    return UniformVelocity{optionalVelocity(v, "value", Vec3::Zero())};
   }
   if (type == ShearWaveVelocity::kType) {
     v.checkObject({"type", "amplitude", "component", "axis", "wavelength"});
     ShearWaveVelocity wave;
     wave.amplitude = v.requireDouble("amplitude");
+    checkSpeed(v.at("amplitude"), std::abs(wave.amplitude), "an amplitude");
     std::tie(wave.component, wave.axis) = parseComponentAndAxis(v);
     wave.wavelength = v.optionalPositive("wavelength", domain.hi[wave.axis] - domain.lo[wave.axis]);
     return wave;
@@ -593,7 +626,7 @@ std::vector<FluidWallDef> parseFluidWalls(const JsonView& v, const FluidDef& flu
     for (const FluidWallDef& other : walls)
       if (other.name == wall.name) w.at("name").fail("\"" + wall.name + "\" names an earlier wall too");
     wall.region = parseRegion(w.at("region"));
-    wall.velocity = w.optionalVec3("velocity", Vec3::Zero());
+    wall.velocity = optionalVelocity(w, "velocity", Vec3::Zero());
     const JsonView box = w.at("region").at("box");
     for (Axis k = 0; k < 3; ++k) {
       const double extent = domain.hi[k] - domain.lo[k];
@@ -648,7 +681,16 @@ FluidDef parseFluid(const JsonView& v, const ModelDef& model, const DomainDef& d
                     "/artificial_viscosity: missing (required key for the model viscosity \"artificial_liggghts\")");
   }
   fluid.region = parseRegion(v.at("region"));
-  if (const auto iv = v.find("initial_velocity")) fluid.initialVelocity = parseInitialVelocity(*iv, domain);
+  if (const auto iv = v.find("initial_velocity")) {
+    fluid.initialVelocity = parseInitialVelocity(*iv, domain);
+    if (const auto* shear = std::get_if<LinearShearVelocity>(&fluid.initialVelocity)) {
+      // The fastest lattice site lies at a face of the region: |γ̇| × its largest distance from the origin.
+      const int a = shear->axis;
+      const double far =
+          std::max(std::abs(fluid.region.lo[a] - shear->origin), std::abs(fluid.region.hi[a] - shear->origin));
+      checkSpeed(iv->at("rate"), std::abs(shear->rate) * far, "a shear rate whose fastest velocity in the region is");
+    }
+  }
   if (const auto id = v.find("initial_density")) fluid.initialDensity = parseInitialDensity(*id, gravity, domain);
   if (const auto w = v.find("walls")) fluid.walls = parseFluidWalls(*w, fluid, domain);
   return fluid;
@@ -812,7 +854,12 @@ std::vector<MonitorDef> parseMonitors(const JsonView& v, const MonitorContext& c
     const bool valid = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
       return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
     });
-    if (!valid) m.fail("a monitor name (a series.csv column) must be letters, digits and '_', found \"" + name + "\"");
+    if (!valid)
+      m.fail("a monitor name (a series.csv column) must be letters, digits and '_', found \"" +
+             shortenForMessage(name) + "\"");
+    // Its columns would read "time_x" ... beside the time column: a reader of series.csv could not tell them
+    // apart.
+    if (name == "time") m.fail("a monitor may not be named \"time\": series.csv's first column is the time");
     MonitorDef monitor = parseMonitor(name, m, context);
     for (const std::string& column : monitorColumns(monitor)) {
       const auto [it, inserted] = columnOwner.emplace(column, m.path());
@@ -918,6 +965,45 @@ geometry::ConvexPolyhedron buildShape(const ShapeDef& shape, const std::string& 
   } catch (const std::logic_error& e) {  // invalid_argument, domain_error, out_of_range from a generator
     throw CaseError(context + e.what() + shapeSuffix(shape));
   }
+}
+
+namespace {
+
+/// The bytes of every number of a shape, after its type: equal keys, equal shapes.
+std::string shapeKey(const ShapeDef& shape) {
+  std::string key = shapeTypeName(shape);
+  auto add = [&](auto x) { key.append(reinterpret_cast<const char*>(&x), sizeof x); };
+  auto addVec = [&](const Vec3& v) { add(v[0]), add(v[1]), add(v[2]); };
+  std::visit(
+      [&]<class Kind>(const Kind& k) {
+        if constexpr (std::is_same_v<Kind, PlanesShape>) {
+          for (const geometry::Plane& p : k.planes) addVec(p.normal), add(p.offset);
+        } else if constexpr (std::is_same_v<Kind, HalfspacesShape>) {
+          for (const Vec3& a : k.vectors) addVec(a);
+        } else if constexpr (std::is_same_v<Kind, BoxShape>) {
+          addVec(k.size);
+        } else if constexpr (std::is_same_v<Kind, CubeShape>) {
+          add(k.edge);
+        } else if constexpr (std::is_same_v<Kind, GeodesicSphereShape>) {
+          add(k.inradius), add(k.level);
+        } else if constexpr (std::is_same_v<Kind, SphereShape>) {
+          add(k.radius);
+        } else if constexpr (std::is_same_v<Kind, RandomShape>) {
+          add(k.planes), add(k.seed), add(k.radius), add(k.minRatio);
+        } else {
+          add(k.circumradius);  // the regular solids
+        }
+      },
+      shape.kind);
+  return key;
+}
+
+}  // namespace
+
+const geometry::ConvexPolyhedron& ShapeCache::build(const ShapeDef& shape, const std::string& bodyName) {
+  const std::string key = shapeKey(shape);
+  if (const auto it = built_.find(key); it != built_.end()) return it->second;
+  return built_.emplace(key, buildShape(shape, bodyName)).first->second;
 }
 
 namespace {

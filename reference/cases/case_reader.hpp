@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -13,6 +14,10 @@
 #include "geometry/convex_polyhedron.hpp"
 
 namespace demsph::cases {
+
+/// Every speed a case gives or implies is below the speed of light [m/s]: the solvers are Newtonian, and a
+/// speed near 1e308 overflows the kinetic energy (½ m v²) at t = 0.
+inline constexpr double kSpeedOfLight = 299792458.0;
 
 /// Read and check the case file `file`; shape files it names are read relative to its folder.
 CaseDef readCase(const std::filesystem::path& file);
@@ -47,6 +52,17 @@ const char* axisName(Axis axis);
 /// The polyhedron of `shape` in its own frame. A GeometryError (empty, unbounded, flat, ...) becomes a
 /// CaseError "<file>: <path of the shape>: body "<bodyName>": <geometry message>".
 geometry::ConvexPolyhedron buildShape(const ShapeDef& shape, const std::string& bodyName);
+
+/// buildShape once per distinct shape (the same type and numbers, bit for bit): a case of 500 bodies of one
+/// level-3 geodesic sphere (1280 planes clipped, ~0.1 s) built it 500 times. The polyhedra live as long as
+/// the cache.
+class ShapeCache {
+ public:
+  const geometry::ConvexPolyhedron& build(const ShapeDef& shape, const std::string& bodyName);
+
+ private:
+  std::map<std::string, geometry::ConvexPolyhedron> built_;
+};
 
 /// The radius of a "sphere" shape [m]; nullopt for every polyhedral shape.
 std::optional<double> sphereRadius(const ShapeDef& shape);

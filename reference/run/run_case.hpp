@@ -22,6 +22,7 @@ struct RunOptions {
   bool quiet = false;              ///< no progress lines and no closing line (warnings still show)
   double progressAfter = 2.0;      ///< wall time before the first progress line [s]
   std::ostream* log = &std::cerr;  ///< warnings and progress
+  std::size_t memoryBudget = 0;    ///< a run estimated to hold more is refused [B]; 0: the physical memory
 };
 
 struct RunResult {
@@ -32,7 +33,8 @@ struct RunResult {
 
 /// Run a case: a fluid alone (runModel), bodies alone (runDem) or both (runCoupled). Throws cases::CaseError
 /// for what the case asks and run cannot do (neither a fluid nor bodies, a body without a material, a time
-/// step refused as unstable, ...) and io::OutputError if the output cannot be written. A run the watchdog
+/// step refused as unstable, a scene too large for the memory budget or a run of too many steps
+/// (scene_limits.hpp), ...) and io::OutputError if the output cannot be written. A run the watchdog
 /// stops is not an exception: RunResult::unstable.
 RunResult runCase(const cases::CaseDef& def, const RunOptions& options);
 

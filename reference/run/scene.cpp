@@ -211,6 +211,7 @@ DemScene demPart(const cases::CaseDef& def) {
     scene.params.box = dem::PeriodicBox{def.domain->lo, def.domain->hi, def.domain->periodic};
   }
 
+  cases::ShapeCache shapes;
   for (std::size_t i = 0; i < def.bodies.size(); ++i) {
     const cases::BodyDef& d = def.bodies[i];
     const std::string at = def.file + ": /bodies/" + std::to_string(i);
@@ -219,7 +220,7 @@ DemScene demPart(const cases::CaseDef& def) {
           at + "/material: missing (required by `run`: the contact law needs the body's \"E\" [Pa] and " +
           "\"nu\" [-])");
     }
-    const geometry::ConvexPolyhedron shape = cases::buildShape(d.shape, d.name);
+    const geometry::ConvexPolyhedron& shape = shapes.build(d.shape, d.name);
     const std::optional<double> sphereRadius = cases::sphereRadius(d.shape);
     dem::DemBody b;
     b.name = d.name;
@@ -252,6 +253,14 @@ DemScene demPart(const cases::CaseDef& def) {
         d.motion);
     b.body.v = v.velocity;
     b.body.setOmega(v.angularVelocity);
+    if (!(surfaceSpeed(b) < cases::kSpeedOfLight)) {  // the reader checked |v|; |ω| r needs the shape
+      throw CaseError(at + (std::holds_alternative<cases::PrescribedMotion>(d.motion) ? "/motion/angular_velocity"
+                                                                                      : "/angular_velocity") +
+                      ": body \"" + d.name + "\": its surface speed |v| + |ω| r_bounding = " +
+                      (std::isfinite(surfaceSpeed(b)) ? formatNumber(surfaceSpeed(b)) + " m/s"
+                                                      : std::string("(overflows a double)")) +
+                      " is not below the speed of light, 2.998e8 m/s (the solvers are Newtonian)");
+    }
     BodyGroup group{d.name, {}};
     if (!d.tile) {
       group.members.push_back(scene.bodies.size());
@@ -343,6 +352,12 @@ DemScene demPart(const cases::CaseDef& def) {
         hi = std::max(hi, h + r);
       }
       const double v = std::sqrt(2.0 * g * (hi - lo));
+      if (!(v < cases::kSpeedOfLight)) {
+        throw CaseError(def.file + ": /gravity: the fastest fall within the scene, sqrt(2 |g| H) = " +
+                        (std::isfinite(v) ? formatNumber(v) + " m/s" : std::string("(overflows a double)")) + " (H = " +
+                        formatNumber(hi - lo) + " m, the extent of the bodies along g), is not below the speed of "
+                        "light, 2.998e8 m/s (the solvers are Newtonian)");
+      }
       if (v > scene.impactSpeed) {
         scene.impactSpeed = v;
         scene.impactSpeedSource = "gravity: sqrt(2 |g| H), H = " + formatNumber(hi - lo) +
