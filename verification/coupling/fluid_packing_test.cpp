@@ -50,7 +50,7 @@ run::CoupledScene sceneOf(const json& doc) {
 TEST(FluidPacking, TheFluidFillsTheBoxLessTheBodyAtAnyPlacement) {
   const double box = std::pow(12e-6, 3);
   for (const bool ico : {false, true})
-    for (const Vec3 centre : {Vec3(6e-6, 6e-6, 6e-6), Vec3(6.5e-6, 6.5e-6, 6.5e-6), Vec3(6.25e-6, 6.4e-6, 5.9e-6)})
+    for (const Vec3& centre : {Vec3(6e-6, 6e-6, 6e-6), Vec3(6.5e-6, 6.5e-6, 6.5e-6), Vec3(6.25e-6, 6.4e-6, 5.9e-6)})
       for (const double angle : {0.0, 1.3}) {
         const run::CoupledScene s = sceneOf(cubeInBox(centre, angle, ico));
         const double volume = s.dem.bodies[0].local.volume();

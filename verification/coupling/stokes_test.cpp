@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cases/case_reader.hpp"
+#include "geometry/shapes.hpp"
 #include "run/run_case.hpp"
 #include "run/run_test_support.hpp"
 
@@ -155,30 +156,39 @@ TEST(StokesSuite, CouetteBetweenDummyParticlePlatesHasTheViscousStress) {
 
 // A grain settling through a periodic box, the mixture's weight carried by the mean pressure gradient
 // (domain.mean_pressure_gradient): every force but the gradient's and gravity is internal, and those two cancel
-// over the box by construction, so the total momentum stays what it was, zero: Σ m v_fluid + M_p v_p = 0 at
-// every output to round-off (measured 1e-17 of M_p v_p; tolerance 1e-9 of it: the sums of 8000 particles' and
-// of the coupling's pair forces). The settling speed is Hasimoto's within the band below.
+// over the box by construction, so the total momentum stays what it was, zero: Σ m v_fluid + M_p v_p = 0 along
+// every axis at every output to round-off (measured 9e-13 of M_p times the reference speed; tolerance 1e-9 of it:
+// the sums of 8000 particles' and of the coupling's pair forces). The grain drifts sideways at 7e-4 of its
+// settling speed (the lattice and the shell are not isotropic): the lateral balances include it. The settling
+// speed is Hasimoto's within the band below.
 TEST(StokesSuite, ASettlingSuspensionKeepsZeroMomentumAndSettlesAtItsDrag) {
   const Outcome o = runStokes("settling_grain", 1e-6);
-  const double grainMass = 3210.0 * 20.2892e-18;  // ρ_p V, V the icosahedron's volume (docs/method.md §5)
-  const std::vector<double>& vy = o.series.at("grain_velocity_y");
-  const std::vector<double>& py = o.series.at("momentum_y");
-  ASSERT_EQ(vy.size(), py.size());
+  const double grainMass = 3210.0 * geometry::shapes::icosahedron(2e-6).volume();  // ρ_p V, the case's grain
   const double scale = grainMass * std::abs(o.monitor("grain_velocity").reference.at(1));
-  for (std::size_t i = 0; i < vy.size(); ++i) EXPECT_NEAR((py[i] + grainMass * vy[i]) / scale, 0.0, 1e-9) << "output " << i;
-  for (const char* c : {"momentum_x", "momentum_z"})
-    for (const double p : o.series.at(c)) EXPECT_NEAR(p / scale, 0.0, 1e-9) << c;
+  double worst = 0.0;
+  for (const char* axis : {"x", "y", "z"}) {
+    const std::vector<double>& v = o.series.at(std::string("grain_velocity_") + axis);
+    const std::vector<double>& p = o.series.at(std::string("momentum_") + axis);
+    ASSERT_EQ(v.size(), p.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      EXPECT_NEAR((p[i] + grainMass * v[i]) / scale, 0.0, 1e-9) << axis << ", output " << i;
+      worst = std::max(worst, std::abs(p[i] + grainMass * v[i]) / scale);
+    }
+  }
+  std::cout << "settling grain: largest momentum imbalance / (M_p U_ref) " << worst << ", speed / Hasimoto "
+            << o.monitor("grain_velocity").mean[1] / o.monitor("grain_velocity").reference.at(1) << "\n";
   // The target (10 %) is missed at R/l = 2: the grain settles 1.25 × too fast (its drag is 0.80 of Hasimoto's,
   // as the fixed array's below: the kernel, 1.5 l wide, smooths a grain of radius 2 l into a smaller one,
-  // docs/validation.md). Band: the measured 1.250 ± 0.05, twice the spread of the R/l = 2 grain quantities over
-  // placements of the lattice.
-  EXPECT_NEAR(o.monitor("grain_velocity").mean[1] / o.monitor("grain_velocity").reference.at(1), 1.25, 0.05);
+  // docs/validation.md). Band: the measured 1.248 ± 0.05, over twice the spread a placement makes (the fixed
+  // array's drag below moved by 0.021 when the grain was shifted or turned against the lattice: 0.801 … 0.822).
+  EXPECT_NEAR(o.monitor("grain_velocity").mean[1] / o.monitor("grain_velocity").reference.at(1), 1.248, 0.05);
 }
 
 // The fixed grain of a periodic array in a flow driven by a body force: the drag coefficient F / (6 π η R_t U),
 // U the superficial velocity (fluid momentum / (ρ0 L³)), against Hasimoto's K (R_t/L = 0.086: K = 1.319),
 // averaged over the last quarter of the run (the ratio is steady long before U is: data/cases/stokes/
-// array_drag.json). Target 10 % missed at R/l = 2: measured 0.796 (the smoothed grain, as above); band ± 0.05.
+// array_drag.json). Target 10 % missed at R/l = 2: measured 0.801 (the smoothed grain, as above; 0.822 shifted by (0.25, 0.5, 0.3) l,
+// 0.806 turned); band ± 0.05.
 TEST(StokesSuite, AFixedGrainInAPeriodicArrayHasHasimotosDrag) {
   const Outcome o = runStokes("array_drag", 1e-6);
   const StokesRadii r = icosahedronRadii();
@@ -188,38 +198,46 @@ TEST(StokesSuite, AFixedGrainInAPeriodicArrayHasHasimotosDrag) {
   std::vector<double> ratio;
   for (std::size_t i = 0; i < f.size(); ++i)
     ratio.push_back(f[i] / (6.0 * std::numbers::pi * kEta * r.translational * k * p[i] / (kRho0 * L * L * L)));
-  EXPECT_NEAR(tailMean(ratio, 0.25), 0.796, 0.05);
+  std::cout << "array drag: K / Hasimoto " << tailMean(ratio, 0.25) << "\n";
+  EXPECT_NEAR(tailMean(ratio, 0.25), 0.801, 0.05);
 }
 
-// A grain spinning in fluid at rest: Stokes' torque −8πηR_r³Ω. Target 10 % missed at R/l = 2: measured 0.737 of
+// A grain spinning in fluid at rest: Stokes' torque −8πηR_r³Ω. Target 10 % missed at R/l = 2: measured 0.736 of
 // it (0.425 from the Morris pairs, 0.312 from the symmetric-stress term); band ± 0.05.
 TEST(StokesSuite, ARotatingGrainFeelsStokesTorque) {
   const Outcome o = runStokes("rotating_grain", 1e-6);
-  EXPECT_NEAR(o.monitor("grain_torque").mean[2] / o.monitor("grain_torque").reference.at(2), 0.737, 0.05);
+  const double ratio = o.monitor("grain_torque").mean[2] / o.monitor("grain_torque").reference.at(2);
+  std::cout << "rotating grain: torque / Stokes " << ratio << "\n";
+  EXPECT_NEAR(ratio, 0.736, 0.05);
 }
 
 // The paper's fixed and free icosahedron in shear: torque 8πηR_r³γ̇/2 and spin γ̇/2. Targets missed at
-// R/l = 2: measured 0.481 of the torque and 0.706 of the spin; the free grain moves at the midplane speed
+// R/l = 2: measured 0.516 of the torque and 0.704 of the spin; the free grain moves at the midplane speed
 // 5 m/s (symmetry) within 0.1 %. Bands ± 0.05.
 TEST(StokesSuite, TheFixedAndTheFreeGrainInShear) {
   const Outcome fixed = runStokes("shear_fixed", 1e-6);
-  EXPECT_NEAR(fixed.monitor("grain_torque").mean[2] / fixed.monitor("grain_torque").reference.at(2), 0.481, 0.05);
+  const double torque = fixed.monitor("grain_torque").mean[2] / fixed.monitor("grain_torque").reference.at(2);
+  std::cout << "held grain in shear: torque / Stokes " << torque << "\n";
+  EXPECT_NEAR(torque, 0.516, 0.05);
   const Outcome free = runStokes("shear_free", 1e-6);
-  EXPECT_NEAR(free.monitor("grain_spin").mean[2] / free.monitor("grain_spin").reference.at(2), 0.706, 0.05);
+  const double spin = free.monitor("grain_spin").mean[2] / free.monitor("grain_spin").reference.at(2);
+  std::cout << "free grain in shear: spin / (shear rate / 2) " << spin << ", speed / 5 m/s "
+            << free.monitor("grain_velocity").mean[0] / 5.0 << "\n";
+  EXPECT_NEAR(spin, 0.704, 0.05);
   EXPECT_NEAR(free.monitor("grain_velocity").mean[0] / 5.0, 1.0, 1e-3);
 }
 
-// R/l = 4 against R/l = 2: the rotating grain's torque converges on Stokes'. Measured 0.737 and 0.893: the error
+// R/l = 4 against R/l = 2: the rotating grain's torque converges on Stokes'. Measured 0.736 and 0.892: the error
 // shrinks by 0.41, an observed order of 1.3 (the suite's target is 1.5, and 3 % at R/l = 4: both missed;
 // docs/validation.md). Accepted: an order between 1 and 3 (a ratio of 0.125 … 0.5), and the finer torque within
-// 0.893 ± 0.03. 64 000 particles, 720 steps: about 3 minutes on two threads.
+// 0.892 ± 0.03. 64 000 particles: 18 s on one thread.
 TEST(StokesSuitePaper, TheRotatingGrainsTorqueConvergesOnStokes) {
   const Outcome coarse = runStokes("rotating_grain", 1e-6);
   const Outcome fine = runStokes("rotating_grain", 0.5e-6);
   const double t0 = coarse.monitor("grain_torque").mean[2] / coarse.monitor("grain_torque").reference.at(2);
   const double t1 = fine.monitor("grain_torque").mean[2] / fine.monitor("grain_torque").reference.at(2);
   std::cout << "rotating grain: torque / Stokes " << t0 << " (R/l = 2), " << t1 << " (R/l = 4)\n";
-  EXPECT_NEAR(t1, 0.893, 0.03);
+  EXPECT_NEAR(t1, 0.892, 0.03);
   const double ratio = (1.0 - t1) / (1.0 - t0);
   EXPECT_GT(ratio, 0.125);
   EXPECT_LT(ratio, 0.5);

@@ -3,7 +3,9 @@
 # mutants (about 40 s in Release on 2 cores); under the sanitizers 40, with a longer time limit and no
 # address-space limit (AddressSanitizer reserves terabytes of shadow). demsph's own memory budget for run and
 # study is 1 GiB (--max-memory), below the 4 GiB address space the children get. The longer variant, 3000
-# other mutants (about 8 minutes), is labelled `fuzz` and `slow` (ctest -L fuzz; the sanitizer run skips it).
+# other mutants (about 8 minutes), is labelled `fuzz` and `slow` (ctest -L fuzz; the sanitizer run skips it);
+# it is registered only with -DDEMSPH_FUZZ_LONG=ON (README's command 2 stays within CI's time).
+option(DEMSPH_FUZZ_LONG "register fuzz_cli_long, 3000 mutants of the CLI (about 8 minutes)" OFF)
 add_executable(demsph_fuzz fuzz_cli.cpp json_mutator.cpp child_process.cpp)
 target_link_libraries(demsph_fuzz PRIVATE nlohmann_json::nlohmann_json demsph_warnings)
 target_include_directories(demsph_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/verification)
@@ -19,7 +21,7 @@ add_test(NAME fuzz_cli
          COMMAND demsph_fuzz --demsph $<TARGET_FILE:demsph> --data ${PROJECT_SOURCE_DIR}/data
                  --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_cli --seed 16 --count ${fuzz_count} ${fuzz_limits})
 set_tests_properties(fuzz_cli PROPERTIES LABELS default TIMEOUT 1200)
-if(DEMSPH_BUILD_SLOW_TESTS)
+if(DEMSPH_FUZZ_LONG)
   add_test(NAME fuzz_cli_long
            COMMAND demsph_fuzz --demsph $<TARGET_FILE:demsph> --data ${PROJECT_SOURCE_DIR}/data
                    --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_cli_long --seed 1616 --count 3000 ${fuzz_limits})
