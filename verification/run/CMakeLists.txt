@@ -7,6 +7,10 @@ demsph_add_test(run_output_test SOURCES vtk_output_test.cpp)
 target_link_libraries(run_output_test PRIVATE demsph_io demsph_cases)
 demsph_add_test(run_dispatch_test SOURCES run_dispatch_test.cpp)
 target_link_libraries(run_dispatch_test PRIVATE demsph_run)
+# Every coupled instantiation (kernel × EOS × wall coupling × scalar, from the registry lists) runs a short
+# Couette flow between two plates: momentum balance to round-off, the plate force against η A V / s.
+demsph_add_test(run_coupled_variants_test SOURCES coupled_variants_test.cpp)
+target_link_libraries(run_coupled_variants_test PRIVATE demsph_run)
 demsph_add_test(run_loop_test SOURCES run_loop_test.cpp)
 target_link_libraries(run_loop_test PRIVATE demsph_run)
 # Threads do not change a run: a fluid, a coupled and a DEM case on 1 and 2 threads, outputs hashed (~5 s).
