@@ -20,7 +20,9 @@ endif()
 add_test(NAME fuzz_cli
          COMMAND demsph_fuzz --demsph $<TARGET_FILE:demsph> --data ${PROJECT_SOURCE_DIR}/data
                  --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_cli --seed 16 --count ${fuzz_count} ${fuzz_limits})
-set_tests_properties(fuzz_cli PROPERTIES LABELS default TIMEOUT 1200)
+# COST: ctest -j starts it first (a fresh build has no timings yet), so that its minutes under the sanitizers
+# overlap the other tests instead of running alone at the end (380 s of the sanitizer run's 518 s).
+set_tests_properties(fuzz_cli PROPERTIES LABELS default TIMEOUT 1200 COST 10000)
 if(DEMSPH_FUZZ_LONG)
   add_test(NAME fuzz_cli_long
            COMMAND demsph_fuzz --demsph $<TARGET_FILE:demsph> --data ${PROJECT_SOURCE_DIR}/data
