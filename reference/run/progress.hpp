@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <ostream>
 #include <sstream>
@@ -17,6 +18,12 @@ inline std::string formatSeconds(double t) {
   out.precision(6);
   out << t;
   return out.str();
+}
+
+/// The watchdog's diagnostic of step `step` ending at `t` [s] with step `dt` [s]: "step N (t = T s, dt = D s): what",
+/// the one form the fluid, DEM and coupled loops report a stopped run in.
+inline std::string stepDiagnostic(std::size_t step, double t, double dt, const std::string& what) {
+  return "step " + std::to_string(step) + " (t = " + formatSeconds(t) + " s, dt = " + formatSeconds(dt) + " s): " + what;
 }
 
 class Progress {

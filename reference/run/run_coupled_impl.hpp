@@ -166,8 +166,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
     std::optional<std::string> bad = checkState(state, rho0);
     if (!bad) bad = checkBodies(dem->bodies(), ds.impactSpeed, dt);
     if (bad) {
-      summary.diagnostic = "step " + std::to_string(steps + 1) + " (t = " + formatSeconds(tNew) + " s, dt = " +
-                           formatSeconds(dt) + " s): " + *bad;
+      summary.diagnostic = stepDiagnostic(steps + 1, tNew, dt, *bad);
       break;
     }
     const double tBefore = t;
@@ -180,8 +179,7 @@ RunResult runCoupled(const CoupledScene& scene, const RunOptions& options) {
     couplingMax = std::max<std::uint64_t>(couplingMax, coupling.contactCount());
     monitors.sample(t, state, dem->bodies(), dem->contactCount());
     if (const auto nonFinite = nonFiniteSample(monitors)) {
-      summary.diagnostic = "step " + std::to_string(steps) + " (t = " + formatSeconds(t) + " s, dt = " +
-                           formatSeconds(dt) + " s): " + *nonFinite;
+      summary.diagnostic = stepDiagnostic(steps, t, dt, *nonFinite);
       --steps;
       t = tBefore;
       break;

@@ -99,8 +99,7 @@ RunResult runDem(const DemScene& scene, const RunOptions& options) {
     solver.step(dt);
     const double tNew = lands ? tOut : t + dt;
     if (const auto bad = checkBodies(solver.bodies(), scene.impactSpeed, dt)) {
-      summary.diagnostic = "step " + std::to_string(steps + 1) + " (t = " + formatSeconds(tNew) +
-                           " s, dt = " + formatSeconds(dt) + " s): " + *bad;
+      summary.diagnostic = stepDiagnostic(steps + 1, tNew, dt, *bad);
       break;
     }
     const double tBefore = t;
@@ -110,8 +109,7 @@ RunResult runDem(const DemScene& scene, const RunOptions& options) {
     contactsMax = std::max<std::uint64_t>(contactsMax, solver.contacts().size());
     monitors.sample(t, solver.bodies(), solver.contacts().size());
     if (const auto bad = nonFiniteSample(monitors)) {
-      summary.diagnostic = "step " + std::to_string(steps) + " (t = " + formatSeconds(t) + " s, dt = " +
-                           formatSeconds(dt) + " s): " + *bad;
+      summary.diagnostic = stepDiagnostic(steps, t, dt, *bad);
       --steps;
       t = tBefore;
       break;

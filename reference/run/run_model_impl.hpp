@@ -113,8 +113,7 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
     solver.step(dt);
     const double tNew = lands ? tOut : t + dt;
     if (const auto bad = checkState(state, rho0)) {
-      summary.diagnostic = "step " + std::to_string(steps + 1) + " (t = " + formatSeconds(tNew) + " s, dt = " +
-                           formatSeconds(dt) + " s): " + *bad;
+      summary.diagnostic = stepDiagnostic(steps + 1, tNew, dt, *bad);
       break;
     }
     const double tBefore = t;
@@ -123,8 +122,7 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options) {
     checkMach();
     monitors.sample(t, state, wallAccel());
     if (const auto bad = nonFiniteSample(monitors)) {
-      summary.diagnostic = "step " + std::to_string(steps) + " (t = " + formatSeconds(t) + " s, dt = " +
-                           formatSeconds(dt) + " s): " + *bad;
+      summary.diagnostic = stepDiagnostic(steps, t, dt, *bad);
       --steps;
       t = tBefore;
       break;
