@@ -39,8 +39,36 @@ if(DEMSPH_SANITIZE)
   target_link_options(demsph_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(reference)
 add_subdirectory(kernels)
+
+# `cmake --install build [--prefix P]`: the CLI (bin/demsph), the static libraries, every header under
+# include/demsph (the layout of reference/ and kernels/, so `#include "geometry/overlap.hpp"` and
+# `#include "kernels/registry.hpp"` read as in the tree), the shipped cases and shapes under share/demsph/data, and
+# a CMake package: `find_package(demsph)` gives demsph::geometry, demsph::dem, demsph::io, demsph::cases,
+# demsph::run and demsph::kernels (header-only), with their Debian dependencies found again by the package
+# (Eigen3, Boost, nlohmann_json, OpenMP). Compiler warnings and the sanitizer flags stay with this build.
+set(DEMSPH_LIBRARIES demsph_geometry demsph_dem demsph_io demsph_cases demsph_run demsph_kernels)
+foreach(lib IN LISTS DEMSPH_LIBRARIES)
+  string(REPLACE "demsph_" "" short ${lib})
+  set_target_properties(${lib} PROPERTIES EXPORT_NAME ${short})
+  add_library(demsph::${short} ALIAS ${lib})
+endforeach()
+install(TARGETS demsph ${DEMSPH_LIBRARIES} EXPORT demsphTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY reference/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/demsph FILES_MATCHING PATTERN "*.hpp"
+        PATTERN "app" EXCLUDE)
+install(DIRECTORY kernels DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/demsph FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/demsph/data PATTERN "_*.json" EXCLUDE)
+install(EXPORT demsphTargets NAMESPACE demsph:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/demsph)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(reference/demsph-config.cmake.in ${PROJECT_BINARY_DIR}/demsph-config.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/demsph)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/demsph-config-version.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/demsph-config.cmake ${PROJECT_BINARY_DIR}/demsph-config-version.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/demsph)
 
 # Every test runs on one OpenMP thread (its results do not depend on the count: the tests that check that set
 # their own), and a thread that waits sleeps instead of spinning: `ctest -j2` on two cores is not slowed by

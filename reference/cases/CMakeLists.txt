@@ -9,6 +9,7 @@ add_library(demsph_cases STATIC
   case_reader.cpp
   inspect_report.cpp
   liggghts_export.cpp)
-target_include_directories(demsph_cases PUBLIC ${PROJECT_SOURCE_DIR}/reference)
-target_link_libraries(demsph_cases PUBLIC demsph_geometry demsph_kernels nlohmann_json::nlohmann_json demsph_warnings)
+target_include_directories(demsph_cases PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/reference>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/demsph>)
+target_link_libraries(demsph_cases PUBLIC demsph_geometry demsph_kernels nlohmann_json::nlohmann_json $<BUILD_INTERFACE:demsph_warnings>)
 target_link_libraries(demsph_cases PRIVATE demsph_io demsph_dem)

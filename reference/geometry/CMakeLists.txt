@@ -5,5 +5,6 @@ add_library(demsph_geometry STATIC
   closest_point.cpp
   shapes.cpp
   shell_particles.cpp)
-target_include_directories(demsph_geometry PUBLIC ${PROJECT_SOURCE_DIR}/reference)
-target_link_libraries(demsph_geometry PUBLIC Eigen3::Eigen demsph_warnings)
+target_include_directories(demsph_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/reference>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/demsph>)
+target_link_libraries(demsph_geometry PUBLIC Eigen3::Eigen $<BUILD_INTERFACE:demsph_warnings>)

@@ -5,5 +5,6 @@ add_library(demsph_io STATIC
   summary.cpp
   series_csv.cpp
   vtk.cpp)
-target_include_directories(demsph_io PUBLIC ${PROJECT_SOURCE_DIR}/reference)
-target_link_libraries(demsph_io PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json demsph_warnings)
+target_include_directories(demsph_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/reference>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/demsph>)
+target_link_libraries(demsph_io PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json $<BUILD_INTERFACE:demsph_warnings>)

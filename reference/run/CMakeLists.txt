@@ -17,5 +17,6 @@ add_library(demsph_run STATIC
   run_coupled_float.cpp
   run_coupled_dem.cpp
   study.cpp)
-target_include_directories(demsph_run PUBLIC ${PROJECT_SOURCE_DIR}/reference)
-target_link_libraries(demsph_run PUBLIC demsph_cases demsph_dem demsph_io demsph_kernels demsph_warnings)
+target_include_directories(demsph_run PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/reference>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/demsph>)
+target_link_libraries(demsph_run PUBLIC demsph_cases demsph_dem demsph_io demsph_kernels $<BUILD_INTERFACE:demsph_warnings>)

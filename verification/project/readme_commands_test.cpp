@@ -61,9 +61,10 @@ TEST(ReadmeCommands, CommandOneInstallsBuildsAndRunsTheHeadline) {
   const std::string command1 = commandAfter(readme, "<!-- command-1 -->");
   ASSERT_FALSE(command1.empty()) << "README.md has no code block after <!-- command-1 -->";
   // Every Debian package the build's find_package calls need (CMakeLists.txt) is installed by command 1, and
-  // LIGGGHTS, which the `liggghts` cross-check tests run (docs/liggghts.md).
+  // LIGGGHTS, which the `liggghts` cross-check tests run (docs/liggghts.md), and clang-format, which
+  // format_check runs.
   for (const char* pkg : {"g++", "cmake", "libeigen3-dev", "libboost-dev", "nlohmann-json3-dev", "libgtest-dev",
-                          "libbenchmark-dev", "liggghts"})
+                          "libbenchmark-dev", "liggghts", "clang-format"})
     EXPECT_NE(command1.find(std::string(" ") + pkg), std::string::npos) << "command 1 does not install " << pkg;
   // It builds the CLI only (the tests are command 2's), then runs the headline: the paper's Couette flow, whose
   // plate force the run prints beside η A V / s.
