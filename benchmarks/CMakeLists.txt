@@ -63,3 +63,13 @@ set_target_properties(demsph_bench_scene PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${P
 add_test(NAME bench_scene_smoke COMMAND demsph_bench_scene --benchmark_min_time=0.001)
 set_tests_properties(bench_scene_smoke PROPERTIES LABELS bench ENVIRONMENT "${DEMSPH_TEST_ENVIRONMENT}" TIMEOUT 300
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")
+
+# demsph's side of the YADE comparison (benchmarks/yade_vs_demsph.sh, docs/benchmarks.md "YADE"): the exact
+# overlap + linear_volume on a fixed set of 200 overlapping 18-plane grain pairs (BM_YadePairs), and the
+# exports YADE's scripts read (--export-pairs FILE, --export-case CASE FILE). Smoke run: the benchmark once.
+add_executable(demsph_bench_yade_pairs yade_pairs_bench.cpp)
+target_link_libraries(demsph_bench_yade_pairs PRIVATE demsph_cases demsph_warnings benchmark::benchmark)
+set_target_properties(demsph_bench_yade_pairs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_test(NAME bench_yade_pairs_smoke COMMAND demsph_bench_yade_pairs --benchmark_min_time=0.01)
+set_tests_properties(bench_yade_pairs_smoke PROPERTIES LABELS bench ENVIRONMENT "${DEMSPH_TEST_ENVIRONMENT}" TIMEOUT 120
+                     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")
