@@ -90,12 +90,19 @@ def main(argv):
     ]
     O.dt = dt
     contacts_max = [0]
+    window = []  # the floor's force [N] sampled over the last 30 % of the steps (demsph's body_force monitor)
 
     def count():
         n = sum(1 for i in O.interactions if i.isReal and i.geom.equivalentPenetrationDepth > 0)
         contacts_max[0] = max(contacts_max[0], n)
+        if O.iter >= 0.7 * steps:
+            total = Vector3(0, 0, 0)
+            for i in floor_ids:
+                total += O.forces.f(i)
+            window.append(total)
 
-    O.engines = O.engines + [PyRunner(command="count()", iterPeriod=max(1, steps // 100))]
+    # 200 samples: their Python costs well under 1 % of the run.
+    O.engines = O.engines + [PyRunner(command="count()", iterPeriod=max(1, steps // 200))]
     globals()["count"] = count
     cpu0, wall0 = time.process_time(), time.perf_counter()
     O.run(steps, True)
@@ -118,6 +125,9 @@ def main(argv):
         "free_body_steps_per_s_cpu": len(free_ids) * steps / cpu,
         "contacts_max": contacts_max[0],
         "floor_force_final": [floor_force[0], floor_force[1], floor_force[2]],
+        "floor_force_mean_last_30_percent": [sum(f[k] for f in window) / max(1, len(window)) for k in range(3)],
+        "floor_force_samples": len(window),
+        "weight": sum(b["mass"] for b in free) * gravity.norm(),
         "kinetic_energy_final": ke,
         "young_grain": young_g,
         "young_floor": young_f,
