@@ -16,6 +16,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -27,7 +28,6 @@
 #include <numbers>
 #include <random>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "cases/case_reader.hpp"
