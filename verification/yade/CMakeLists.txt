@@ -1,5 +1,6 @@
 # YADE's Polyhedra as a second peer for the exact overlap and the linear_volume force (yade_pairs_test.sh;
-# docs/benchmarks.md, "YADE"). Label `yade`: 15-30 s on a loaded 2-core machine; skipped (exit 77) when yade is not installed.
+# docs/benchmarks.md, "YADE"). Label `yade`: 15-30 s on a loaded 2-core machine; skipped (exit 77) when yade
+# is not installed.
 # It needs demsph_bench_yade_pairs (benchmarks/), so it exists only where the benchmarks are built.
 if(DEMSPH_BUILD_BENCHMARKS)
   add_test(NAME yade_pairs_cross_check
