@@ -1,4 +1,4 @@
-// demsph: the command-line tool. Verbs: inspect, run, export liggghts, study. Exit status: 0 success, 1 an error in
+// demsph: the command-line tool. Verbs: inspect, run, export liggghts, study, generate slurry. Exit status: 0 success, 1 an error in
 // the case or in writing the output (message on stderr), 2 a usage error or a case file that does not exist,
 // 3 a run the watchdog stopped as unstable (its last good output is kept). No exception leaves main.
 #include <algorithm>
@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -17,6 +18,7 @@
 #include "cases/json_reader.hpp"
 #include "cases/inspect_report.hpp"
 #include "cases/liggghts_export.hpp"
+#include "cases/slurry_generator.hpp"
 #include "io/number_format.hpp"
 #include "run/run_case.hpp"
 #include "run/run_output.hpp"
@@ -72,6 +74,12 @@ constexpr std::string_view kUsage =
     "                      reference and the relative error; each run's output in DIR/runs/NNN\n"
     "                      (docs/study-format.md). An unstable run is a row, not an error. The runs\n"
     "                      are quiet unless --progress-after SECONDS (as run's); --max-memory as run's\n"
+    "  generate slurry SPEC.json --out CASE.json\n"
+    "                      write a coupled case of random grains in a sheared lapping gap (a fixed\n"
+    "                      workpiece plate, a lapping plate at speed V, periodic x and z; the fluid,\n"
+    "                      the grains' size spread and volume fraction, the seed: docs/slurry.md).\n"
+    "                      The same spec gives the same case, byte for byte; a request the placement\n"
+    "                      cannot honour is an error saying what to change\n"
     "\n"
     "Options:\n"
     "  -h, --help          print this help and exit\n"
@@ -317,6 +325,38 @@ int studyVerb(const std::vector<std::string>& args) {
   return kOk;
 }
 
+int generateVerb(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] != "slurry")
+    return usageError("generate: expected 'generate slurry SPEC.json --out CASE.json'");
+  std::optional<std::string> specFile, outFile;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--out") {
+      if (i + 1 == args.size()) return usageError("generate slurry: --out needs a file name");
+      if (outFile) return usageError("generate slurry: --out given twice");
+      outFile = args[++i];
+      if (outFile->empty()) return usageError("generate slurry: --out needs a file name");
+    } else if (a.starts_with("-")) {
+      return usageError("generate slurry: unknown option '" + a + "'");
+    } else {
+      if (specFile) return usageError("generate slurry takes one spec file, found '" + *specFile + "' and '" + a + "'");
+      specFile = a;
+    }
+  }
+  if (!specFile) return usageError("generate slurry: no spec file given");
+  if (!outFile) return usageError("generate slurry: --out CASE.json is required");
+  if (const auto bad = checkCaseFile(*specFile)) return *bad;
+  const cases::SlurrySpec spec = cases::readSlurrySpec(*specFile);
+  const nlohmann::json doc = cases::generateSlurryCase(spec, std::filesystem::path(*specFile).filename().string());
+  const std::string text = cases::slurryCaseText(doc);
+  std::ofstream out(*outFile, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw io::OutputError(*outFile + ": cannot write the case");
+  std::cout << "generate slurry: " << doc.at("bodies").size() - 2 << " grains; " << *outFile << '\n';
+  return kOk;
+}
+
 int run(const std::vector<std::string>& args) {
   if (args.empty()) return usageError("no command given");
   const std::string& verb = args[0];
@@ -331,6 +371,7 @@ int run(const std::vector<std::string>& args) {
   if (verb == "inspect") return inspect(std::vector<std::string>(args.begin() + 1, args.end()));
   if (verb == "run") return runVerb(std::vector<std::string>(args.begin() + 1, args.end()));
   if (verb == "export") return exportVerb(std::vector<std::string>(args.begin() + 1, args.end()));
+  if (verb == "generate") return generateVerb(std::vector<std::string>(args.begin() + 1, args.end()));
   if (verb == "study") return studyVerb(std::vector<std::string>(args.begin() + 1, args.end()));
   return usageError("unknown command '" + verb + "'");
 }

@@ -8,7 +8,8 @@ add_library(demsph_cases STATIC
   json_reader.cpp
   case_reader.cpp
   inspect_report.cpp
-  liggghts_export.cpp)
+  liggghts_export.cpp
+  slurry_generator.cpp)
 target_include_directories(demsph_cases PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/reference>
                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/demsph>)
 target_link_libraries(demsph_cases PUBLIC demsph_geometry demsph_kernels nlohmann_json::nlohmann_json $<BUILD_INTERFACE:demsph_warnings>)

@@ -295,7 +295,9 @@ DemScene demPart(const cases::CaseDef& def) {
   }
 
   // Minimum image: a body meets one image of each other body when every periodic length is at least the sum
-  // of the two bounding diameters (broad_phase.hpp); twice that is required, for a margin.
+  // of the two bounding diameters (broad_phase.hpp: two images of b, L apart, cannot both lie within r_a + r_b
+  // of a). The broad phase is rebuilt every step, so no margin is needed (a factor 2 was asked until 2026-12-22;
+  // it kept a slurry of 20 spiky grains out of a box of a few thousand fluid particles).
   if (def.domain) {
     double largest = 0.0;
     std::size_t ia = 0, ib = 0;
@@ -317,15 +319,14 @@ DemScene demPart(const cases::CaseDef& def) {
     for (std::size_t i = 0; i < scene.bodies.size(); ++i) consider(i, i);
     for (int k = 0; k < 3; ++k) {
       const double length = def.domain->hi[k] - def.domain->lo[k];
-      if (!def.domain->periodic[k] || length >= 2.0 * largest) continue;
+      if (!def.domain->periodic[k] || length >= largest) continue;
       const std::string pair =
           ia == ib ? "body \"" + scene.bodies[ia].name + "\" and its own image"
                    : "bodies \"" + scene.bodies[ia].name + "\" and \"" + scene.bodies[ib].name + "\"";
       throw CaseError(def.file + ": /domain/box: along the periodic axis " + cases::axisName(k) +
                       " the domain is " + formatNumber(length) +
-                      " m long, shorter than 2 × the largest sum of two bounding diameters (" + pair +
-                      ": 2 × " + formatNumber(largest) + " m = " + formatNumber(2.0 * largest) +
-                      " m) that the minimum-image contact search needs; make the box longer");
+                      " m long, shorter than the largest sum of two bounding diameters (" + pair + ": " +
+                      formatNumber(largest) + " m) that the minimum-image contact search needs; make the box longer");
     }
   }
 

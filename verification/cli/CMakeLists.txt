@@ -32,3 +32,13 @@ demsph_add_cli_test(cli_unknown_command ARGS frobnicate EXIT_CODE 2 STDERR_REGEX
 # devices, the size limit, echoed keys cut.
 demsph_add_test(hostile_input_test SOURCES hostile_input_test.cpp)
 target_link_libraries(hostile_input_test PRIVATE demsph_cases)
+
+# demsph generate slurry: the generated grains rebuilt and checked by exact overlap, the volume fraction, the
+# same bytes for the same spec, the refusals; and the verb end to end.
+demsph_add_test(slurry_generator_test SOURCES slurry_generator_test.cpp)
+target_link_libraries(slurry_generator_test PRIVATE demsph_cases)
+demsph_add_cli_test(cli_generate_slurry ARGS generate slurry ${PROJECT_SOURCE_DIR}/data/slurry/lapping_phi10.json
+                    --out ${CMAKE_CURRENT_BINARY_DIR}/lapping_phi10_case.json EXIT_CODE 0
+                    STDOUT_REGEX "^generate slurry: 20 grains; ")
+demsph_add_cli_test(cli_generate_slurry_usage ARGS generate slurry EXIT_CODE 2
+                    STDERR_REGEX "generate slurry: no spec file given")

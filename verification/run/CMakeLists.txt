@@ -150,7 +150,7 @@ demsph_add_dem_bad_case(unknown_monitor_body "/monitors/v/body: expected the nam
 demsph_add_dem_bad_case(fluid_monitor "/monitors/rho/type: expected a DEM monitor type \\(this case has bodies and no \"fluid\"\\)")
 demsph_add_dem_bad_case(unknown_motion "/bodies/1/motion: expected \"free\", \"fixed\" or")
 demsph_add_dem_bad_case(velocity_of_fixed_body "/bodies/1/velocity: a fixed body takes no initial \"velocity\"")
-demsph_add_dem_bad_case(short_periodic_axis "/domain/box: along the periodic axis x the domain is 0\\.006 m long, shorter than 2 × the largest sum of two bounding diameters")
+demsph_add_dem_bad_case(short_periodic_axis "/domain/box: along the periodic axis x the domain is 0\\.004 m long, shorter than the largest sum of two bounding diameters")
 demsph_add_dem_bad_case(refused_dt "/time/dt: dt = 1\\.624e-05 s is 10 × the DEM contact limit 1\\.624e-06 s at t = 0")
 demsph_add_dem_bad_case(at_rest_without_dt "/time/dt: missing \\(the automatic DEM step resolves an impact at the impact speed, and it is 0 here")
 demsph_add_dem_bad_case(no_free_body "/time/dt: missing \\(the automatic DEM step resolves the impacts of the free bodies, and this case has none")

@@ -471,8 +471,8 @@ TEST(DemRunRefuses, CasesTheDemCannotRun) {
   const std::string periodic = caseErrorOfRun(bad("short_periodic_axis.json"));
   EXPECT_TRUE(
       contains(periodic,
-               "short_periodic_axis.json: /domain/box: along the periodic axis x the domain is 0.006 m "
-               "long, shorter than 2 × the largest sum of two bounding diameters (bodies \"a\" and \"b\": "))
+               "short_periodic_axis.json: /domain/box: along the periodic axis x the domain is 0.004 m "
+               "long, shorter than the largest sum of two bounding diameters (bodies \"a\" and \"b\": "))
       << periodic;
   // Both a fluid and bodies: a coupled run, whose DEM needs the materials; neither: nothing to run.
   EXPECT_TRUE(contains(caseErrorOfRun(cases::readCase(sourcePath("data/cases/sph/fluid_with_body.json"))),

@@ -1,0 +1,126 @@
+// `demsph generate slurry` (reference/cases/slurry_generator.cpp), against values it does not compute itself:
+// the grains it writes are rebuilt by the case reader and checked with the exact overlap (geometry::overlap,
+// the brute-force level: every pair at every periodic image), their volumes summed against φ V, and the
+// same spec read twice must give the same bytes. Impossible requests are refused at their JSON path with
+// what to change.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "cases/case_reader.hpp"
+#include "cases/json_reader.hpp"
+#include "cases/slurry_generator.hpp"
+#include "geometry/closest_point.hpp"
+#include "geometry/overlap.hpp"
+
+namespace {
+
+using namespace demsph;
+using nlohmann::json;
+
+const std::string kSpecFile = std::string(DEMSPH_SOURCE_DIR) + "/data/slurry/lapping_phi10.json";
+
+json shippedSpec() { return cases::loadJsonFile(kSpecFile); }
+
+json generate(const json& spec) {
+  return cases::generateSlurryCase(cases::parseSlurrySpec(spec, "spec.json"), "spec.json");
+}
+
+std::string refusal(const json& spec) {
+  try {
+    generate(spec);
+  } catch (const cases::CaseError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(SlurryGenerator, SameSpecSameBytesAnotherSeedAnotherCase) {
+  const std::string a = cases::slurryCaseText(generate(shippedSpec()));
+  const std::string b = cases::slurryCaseText(
+      cases::generateSlurryCase(cases::readSlurrySpec(kSpecFile), "spec.json"));
+  EXPECT_EQ(a, b);
+  json other = shippedSpec();
+  other["grains"]["seed"] = 20;
+  EXPECT_NE(a, cases::slurryCaseText(generate(other)));
+}
+
+TEST(SlurryGenerator, GrainsFillTheAskedFractionApartAndClearOfThePlates) {
+  const json spec = shippedSpec();
+  const json doc = generate(spec);
+  const cases::CaseDef def = cases::parseCase(doc, "slurry.json", ".");
+  const double s = spec["gap"]["height"], lx = spec["gap"]["length"][0], lz = spec["gap"]["length"][1];
+  const double l = spec["fluid"]["spacing"];
+  const double clearance = 0.25 * l;  // the documented default
+  std::vector<geometry::ConvexPolyhedron> grains;
+  double volume = 0.0, largest = 0.0;
+  for (const cases::BodyDef& b : def.bodies) {
+    if (b.name.rfind("grain_", 0) != 0) continue;
+    EXPECT_TRUE(std::holds_alternative<cases::FreeMotion>(b.motion)) << b.name;
+    grains.push_back(cases::buildShape(b.shape, b.name).transformed(geometry::Pose{b.position}));
+    volume += grains.back().volume();
+    largest = std::max(largest, grains.back().volume());
+    // Clear of both plates by the clearance (every vertex; the plates' faces are y = 0 and y = s).
+    for (const auto& v : grains.back().vertices()) {
+      EXPECT_GE(v.y(), clearance * (1 - 1e-9)) << b.name;
+      EXPECT_LE(v.y(), s - clearance * (1 - 1e-9)) << b.name;
+    }
+  }
+  // The cost case: about 20 grains.
+  EXPECT_GE(grains.size(), 15u);
+  EXPECT_LE(grains.size(), 25u);
+  // The generator stops at the count nearest φ V: within half the largest grain of it.
+  const double target = double(spec["grains"]["volume_fraction"]) * lx * s * lz;
+  EXPECT_LE(std::abs(volume - target), 0.5 * largest) << "grain volume " << volume << " m^3, phi V " << target;
+  // No two grains overlap at any periodic image (exact overlap), and no vertex of one lies within the clearance
+  // of another (the distance from a vertex to the other's surface; a necessary part of the clearance).
+  int pairs = 0;
+  for (std::size_t i = 0; i < grains.size(); ++i)
+    for (std::size_t j = i + 1; j < grains.size(); ++j)
+      for (int ix = -1; ix <= 1; ++ix)
+        for (int iz = -1; iz <= 1; ++iz) {
+          const geometry::Vec3 shift(ix * lx, 0.0, iz * lz);
+          const auto other = grains[j].transformed(geometry::Pose{shift});
+          EXPECT_FALSE(geometry::overlap(grains[i], other).overlapping) << i << " " << j;
+          if ((grains[i].centroid() - other.centroid()).norm() >
+              grains[i].boundingRadius() + other.boundingRadius() + clearance)
+            continue;
+          ++pairs;
+          for (const auto& v : grains[i].vertices())
+            EXPECT_GE(geometry::closestPoint(other, v).distance, clearance * (1 - 1e-9)) << i << " " << j;
+        }
+  EXPECT_GT(pairs, 0) << "no pair close enough to test the clearance: the check would be empty";
+}
+
+TEST(SlurryGenerator, RefusesWhatItCannotHonourSayingWhatToChange) {
+  auto with = [](const char* pointer, json value) {
+    json spec = shippedSpec();
+    spec[json::json_pointer(pointer)] = std::move(value);
+    return spec;
+  };
+  std::string e = refusal(with("/grains/volume_fraction", 0.5));
+  EXPECT_NE(e.find("spec.json: /grains/volume_fraction: expected a volume fraction in (0, 0.3]"), std::string::npos) << e;
+  EXPECT_NE(e.find("lower volume_fraction"), std::string::npos) << e;
+  e = refusal(with("/gap/height", 3e-6));
+  EXPECT_NE(e.find("spec.json: /gap/height: expected a gap wider than the largest grain"), std::string::npos) << e;
+  EXPECT_NE(e.find("widen the gap"), std::string::npos) << e;
+  e = refusal(with("/gap/length", json::array({16.5e-6, 16e-6})));
+  EXPECT_NE(e.find("spec.json: /gap/length: expected a length Lx of a whole number of fluid spacings"),
+            std::string::npos) << e;
+  e = refusal(with("/gap/length", json::array({2e-6, 16e-6})));
+  EXPECT_NE(e.find("spec.json: /gap/length: expected periodic lengths of at least twice the kernel support"),
+            std::string::npos) << e;
+  // Random sequential addition that cannot go on: 30 % of large grains in a thin gap, few draws.
+  json jam = with("/grains/volume_fraction", 0.3);
+  jam["grains"]["max_attempts"] = 50;
+  e = refusal(jam);
+  EXPECT_NE(e.find("spec.json: /grains: could not place grain"), std::string::npos) << e;
+  e = refusal(with("/model/kernel", "gaussian"));
+  EXPECT_NE(e.find("spec.json: /model/kernel: expected one of"), std::string::npos) << e;
+  e = refusal(with("/grains/colour", "green"));
+  EXPECT_NE(e.find("spec.json: /grains/colour"), std::string::npos) << e;
+}
+
+}  // namespace
