@@ -40,3 +40,6 @@ target_link_libraries(dem_sphere_test PRIVATE demsph_dem Boost::headers)
 demsph_add_test(dem_face_contact_test SOURCES face_contact_step_test.cpp)
 target_include_directories(dem_face_contact_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(dem_face_contact_test PRIVATE demsph_dem)
+# A slurry grain pressed onto the workpiece carries its load through its contacts (issue 19).
+demsph_dem_test(dem_pressed_grain_test pressed_grain_test.cpp)
+target_link_libraries(dem_pressed_grain_test PRIVATE demsph_dem)
