@@ -1,7 +1,8 @@
 // The analytic references of verification/analytic (couette.hpp, stokes.hpp) against independent values: a
 // Crank–Nicolson finite-difference solution of the start-up Couette problem, Boost.Math quadrature, the two
-// equivalent series forms against each other, the geometry library's icosahedron, and the numbers of
-// docs/method.md §5.
+// equivalent series forms against each other, the geometry library's icosahedron, Ewald's lattice sum, the
+// published forms of Stokes' and Hasimoto's laws, bounds by inclusion, and numbers computed by hand from the
+// cases' data (docs/method.md §5).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -224,11 +225,18 @@ TEST(Icosahedron, ClosedFormsMatchMethodNotes) {
   EXPECT_NEAR(ico::volumeEquivalentRadius(kCircumradius) / um, 1.69197, kHalfUlp6);
   EXPECT_NEAR(ico::area(kCircumradius) / (um * um), 38.2982, 10 * kHalfUlp6);
   EXPECT_NEAR(ico::kInertiaOverMassEdgeSquared, 0.261803, 0.5e-6);
-  EXPECT_DOUBLE_EQ(ico::translationalRadius(kCircumradius), 1.7252e-6);
-  EXPECT_DOUBLE_EQ(ico::rotationalRadius(kCircumradius), 1.7298e-6);
+  // The resistance radii (data/reference/icosahedron_stokes.json, a boundary-element computation) against
+  // what is known without it: the Stokes resistance of a body lies between those of a body it contains and
+  // of one that contains it (Hill & Power 1956, Q. J. Mech. Appl. Math. 9, 313: the drag is monotone under
+  // inclusion), so the in-sphere (1.58931 µm) and the circumsphere (2 µm) bound both radii, strictly, since
+  // the icosahedron is neither sphere.
+  for (double r : {ico::translationalRadius(kCircumradius), ico::rotationalRadius(kCircumradius)}) {
+    EXPECT_GT(r, ico::inradius(kCircumradius));
+    EXPECT_LT(r, kCircumradius);
+  }
   // Linear in the circumradius.
   EXPECT_DOUBLE_EQ(ico::edge(3.0 * kCircumradius), 3.0 * ico::edge(kCircumradius));
-  EXPECT_DOUBLE_EQ(ico::translationalRadius(3.0 * kCircumradius), 3.0 * 1.7252e-6);
+  EXPECT_DOUBLE_EQ(ico::translationalRadius(3.0 * kCircumradius), 3.0 * ico::translationalRadius(kCircumradius));
 }
 
 TEST(Icosahedron, ClosedFormsMatchTheGeometryLibrary) {
@@ -251,14 +259,23 @@ TEST(Icosahedron, ClosedFormsMatchTheGeometryLibrary) {
 TEST(StokesResistance, IcosahedronDragAndTorqueMatchMethodNotes) {
   const double rt = icosahedron::translationalRadius(kCircumradius);
   const double rr = icosahedron::rotationalRadius(kCircumradius);
-  // method.md §5: 14.63 µN at 5 m/s; 2.93 µN·µm at γ̇ = 0.5 µs⁻¹ (half a unit of the last quoted digit).
-  EXPECT_NEAR(stokesDrag(kEta, rt, 5.0), 14.63e-6, 0.005e-6);
-  EXPECT_NEAR(fixedBodyShearTorque(kEta, rr, 0.5e6), 2.93e-12, 0.005e-12);
-  // 8π η R³ γ̇/2 = 4π η R³ γ̇ (method.md's form); a free body spins at γ̇/2 with zero torque.
-  EXPECT_NEAR(fixedBodyShearTorque(kEta, rr, 0.5e6), 4.0 * std::numbers::pi * kEta * rr * rr * rr * 0.5e6,
-              1e-15 * 2.93e-12);
-  EXPECT_DOUBLE_EQ(freeSpinRate(0.5e6), 0.25e6);
-  EXPECT_EQ(stokesTorque(kEta, rr, shearRotationRate(0.5e6) - freeSpinRate(0.5e6)), 0.0);
+  // The drag in its other published form, the drag coefficient C_D = 24/Re of creeping flow past a sphere
+  // (Re = ρ U 2R / η; e.g. White, Fluid Mechanics, §7.6): F = C_D · ½ ρ U² · π R², any density ρ. Rounding.
+  const double rho = 1130.0, u = 5.0, re = rho * u * 2.0 * rt / kEta;
+  EXPECT_NEAR(stokesDrag(kEta, rt, u), 24.0 / re * 0.5 * rho * u * u * std::numbers::pi * rt * rt, 1e-14 * 14.63e-6);
+  // By hand from the case's data (η = 0.09 Pa s, R_t = 1.7252 µm, U = 5 m/s, R_r = 1.7298 µm, γ̇ = 0.5 µs⁻¹):
+  // 6π · 0.09 · 1.7252e-6 · 5 = 1.46337e-5 N and 4π · 0.09 · 1.7298³e-18 · 0.5e6 = 2.92691e-12 N m, which
+  // method.md rounds to 14.63 µN and 2.93 µN·µm. Tolerance: half a unit of the 6th digit.
+  EXPECT_NEAR(stokesDrag(kEta, rt, u), 1.46337e-5, 0.5e-10);
+  EXPECT_NEAR(fixedBodyShearTorque(kEta, rr, 0.5e6), 2.92691e-12, 0.5e-17);
+  // A torque-free sphere in simple shear turns with the fluid, at half its vorticity (Jeffery 1922, Proc. R.
+  // Soc. A 102, 161): ω_z = ½ (∂v/∂x − ∂u/∂y) of u = γ̇ y x̂, by central differences of the velocity field
+  // (exact for a linear field up to rounding), in magnitude.
+  const double g = 0.5e6, d = 1e-7;
+  auto ux = [&](double y) { return g * y; };
+  const double vorticity = 0.0 - (ux(d) - ux(-d)) / (2.0 * d);
+  EXPECT_NEAR(freeSpinRate(g), -0.5 * vorticity, 1e-9 * g);
+  EXPECT_EQ(stokesTorque(kEta, rr, shearRotationRate(g) - freeSpinRate(g)), 0.0);
 }
 
 TEST(StokesResistance, WallAndPeriodicFactorsAreOneWhenUnconfined) {
@@ -266,9 +283,51 @@ TEST(StokesResistance, WallAndPeriodicFactorsAreOneWhenUnconfined) {
   EXPECT_EQ(hasimotoCubicInverseFactor(0.0), 1.0);
   EXPECT_EQ(faxenCentrePlaneFactor(1e-6, 1e300), 1.0);
   EXPECT_EQ(hasimotoCubicFactor(1e-6, 1e300), 1.0);
-  // Leading terms: the first-order reflections 1.004 λ and 2.8373 R/L (tolerance: the cubic terms at 1e-4).
+  // Faxén's leading term, 1.004 λ (Faxén 1923, as quoted in Happel & Brenner; tolerance: the cubic term at
+  // 1e-4). (Not an independent value: no other source is at hand for the two-wall coefficient.)
   EXPECT_NEAR((1.0 - faxenCentrePlaneInverseFactor(1e-4)) / 1e-4, 1.004, 1e-7);
-  EXPECT_NEAR((1.0 - hasimotoCubicInverseFactor(1e-4)) / 1e-4, 2.8373, 1e-7);
+}
+
+/// The lattice constant ξ of the simple cubic lattice of unit side: the potential at a site of the periodic
+/// Coulomb (or Stokeslet) sum of the other sites with a neutralising background, by Ewald's split at α = 2:
+///   ξ = Σ_{n≠0} erfc(α|n|)/|n| + Σ_{k≠0} 4π exp(−|k|²/(4α²))/|k|² − 2α/√π − π/α²,   k = 2π m,
+/// each sum over |n_i|, |m_i| ≤ 6 (the dropped terms are below erfc(12)/6 and exp(−π² 36/4)/…: 1e-60).
+/// Hasimoto's first-order coefficient is −ξ: the periodic images' mean flow at a sphere is the lattice sum of
+/// the Stokeslet, whose non-decaying part is the same lattice sum as Coulomb's (Hasimoto 1959, §3; the same
+/// constant is the finite-size correction of the diffusion coefficient, 2.837297, Yeh & Hummer 2004, J. Phys.
+/// Chem. B 108, 15873).
+double simpleCubicEwaldConstant() {
+  const double alpha = 2.0, pi = std::numbers::pi;
+  double sum = 0.0;
+  for (int i = -6; i <= 6; ++i)
+    for (int j = -6; j <= 6; ++j)
+      for (int k = -6; k <= 6; ++k) {
+        if (i == 0 && j == 0 && k == 0) continue;
+        const double n2 = double(i * i + j * j + k * k), r = std::sqrt(n2), k2 = 4.0 * pi * pi * n2;
+        sum += std::erfc(alpha * r) / r + 4.0 * pi * std::exp(-k2 / (4.0 * alpha * alpha)) / k2;
+      }
+  return sum - 2.0 * alpha / std::sqrt(pi) - pi / (alpha * alpha);
+}
+
+TEST(StokesResistance, HasimotosFactorMatchesTheLatticeSumAndHisVolumeFractionSeries) {
+  // The first-order coefficient from an independent computation, the Ewald sum (−2.8372975): the code's
+  // 2.8373 is it rounded to 5 digits (tolerance: that rounding, 5e-5, plus the cubic term at 1e-4, 4e-8).
+  const double xi = simpleCubicEwaldConstant();
+  EXPECT_NEAR(xi, -2.837297, 0.5e-6);  // Yeh & Hummer's value (half a unit of its last digit)
+  EXPECT_NEAR((1.0 - hasimotoCubicInverseFactor(1e-4)) / 1e-4, -xi, 5e-5 + 4.2e-8);
+  // Hasimoto's series in the volume fraction c = (4π/3)(R/L)³ as he published it (coefficients as quoted by
+  // Sangani & Acrivos 1982, Int. J. Multiphase Flow 8, 343): 1/K = 1 − 1.7601 c^{1/3} + c − 1.5593 c². The
+  // code's R/L form has these rounded (1.7601 (4π/3)^{1/3} = 2.83727, 4π/3 = 4.18879, 1.5593 (4π/3)² =
+  // 27.359): tolerance the difference of each rounded coefficient times its power of R/L, plus the rounding
+  // of 1.7601 itself (5e-5 · 1.612 R/L).
+  for (double x : {0.02, 0.05, 0.1, 0.15, 0.2}) {
+    const double c = 4.0 * std::numbers::pi / 3.0 * x * x * x;
+    const double published = 1.0 - 1.7601 * std::cbrt(c) + c - 1.5593 * c * c;
+    const double tol = (std::abs(2.8373 - 1.7601 * std::cbrt(4.0 * std::numbers::pi / 3.0)) + 8.1e-5) * x +
+                       std::abs(4.19 - 4.0 * std::numbers::pi / 3.0) * x * x * x +
+                       std::abs(27.4 - 1.5593 * std::pow(4.0 * std::numbers::pi / 3.0, 2)) * std::pow(x, 6);
+    EXPECT_NEAR(hasimotoCubicInverseFactor(x), published, tol) << "R/L = " << x;
+  }
 }
 
 TEST(StokesResistance, FaxenFactorForTheIcosahedronAtTwentyMicrons) {
