@@ -23,6 +23,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <string>
@@ -126,18 +127,41 @@ DEMSPH_TYPED_TEST_AND_SLOW(ShearWaveConvergence, ErrorFallsAtSecondOrderToTheLat
 // The target, error < 2 % at 20 particles per wavelength: met by the cubic spline (1.6 %); not by
 // Wendland C2 (2.5 %) and the quintic spline (3.2 %), and that is the discrete method's error, not the
 // code's: the prediction of the lattice sum through the integrator (independent of the solver's loops) is
-// above 2 % there, and the solver reproduces it (to 1e-6 of the amplitude, as in
-// AmplitudeFollowsTheLatticeSum...).
+// above 2 % there. Asserted for every kernel, two-sided:
+//   - the measured error against the continuum equals the lattice prediction's, within 1e-6 of the
+//     amplitude (AmplitudeFollowsTheLatticeSum...'s tolerance in double): a solver that did better or worse
+//     than the discrete method fails;
+//   - the lattice prediction's error is where it was measured (stated per kernel below: 1.6066 %, 3.2057 %,
+//     2.4943 %), within 0.05 % of the amplitude (a tenth of the gap between the 2 % target and Wendland's
+//     2.49 %; the measured values are deterministic): a kernel or integrator change that moves it either way
+//     fails, and the number is re-measured and restated;
+//   - and the cubic spline meets the 2 % target.
+template <class Kernel>
+constexpr double latticeErrorAt20() {
+  if constexpr (std::is_same_v<Kernel, kernels::CubicSpline>) {
+    return 0.016066;
+  } else if constexpr (std::is_same_v<Kernel, kernels::WendlandC2>) {
+    return 0.024943;
+  } else if constexpr (std::is_same_v<Kernel, kernels::QuinticSpline>) {
+    return 0.032057;
+  } else {
+    static_assert(sizeof(Kernel) == 0, "a new kernel: measure its lattice error at 20 per wavelength");
+    return 0.0;
+  }
+}
+
 TYPED_TEST(ShearWaveConvergence, TwentyPerWavelengthAgainstTheTwoPercentTarget) {
   using Kernel = typename TypeParam::Kernel;
   using Real = typename TypeParam::Real;
   const ShearWaveResult& r = runShearWave<Kernel, Real>(20);
   this->RecordProperty("error_20", sci(r.error()));
+  const double lattice = r.predicted / r.continuum - 1.0;
+  std::printf("[shear wave 20/λ] %s: error %.6e, lattice prediction %.6e\n", kernels::nameOf<Kernel>().data(),
+              r.error(), lattice);
+  EXPECT_NEAR(r.error(), lattice, 1e-6);
+  EXPECT_NEAR(lattice, latticeErrorAt20<Kernel>(), 5e-4);
   if constexpr (std::is_same_v<Kernel, kernels::CubicSpline>) {
     EXPECT_NEAR(r.error(), 0.0, 0.02);  // the target
-  } else {
-    EXPECT_GT(r.predicted / r.continuum - 1.0, 0.02);  // missed by the method
-    EXPECT_NEAR(r.measured / r.predicted - 1.0, 0.0, 1e-6);
   }
 }
 
