@@ -1,6 +1,6 @@
 // Conservation in a fully periodic box (Nassauer, Liedke & Kuna 2016, Eqs. 15, 16, 18, 19,
 // doi 10.1007/s40571-015-0097-9):
-//  * mass: constant particle count and particle mass (exact);
+//  * mass: the particle count stays, and N m is ρ0 times the box's volume (the exact geometry);
 //  * momentum: the pressure term (Eq. 15) and the Morris term (Eq. 18) are antisymmetric pair by pair,
 //    so without a body force Σ m v stays constant to round-off; with gravity it grows exactly as M g t;
 //  * the density sum: Eq. 16 gives both particles of a pair the same m v_ab·∇_a W_ab, so
@@ -77,8 +77,16 @@ DEMSPH_TYPED_TEST_AND_SLOW(Conservation, MassIsExact) {
   const double dt = 0.5 * solver.limits().min();
   for (int n = 0; n < steps(); ++n) solver.step(dt);
   EXPECT_EQ(solver.state().size(), n0);
-  // The particle mass is ρ0 l³, set once: exact (the same rounding as Real(ρ0 l³)).
-  EXPECT_EQ(solver.state().mass, Real(PaperFluid::rho0 * kSpacing * kSpacing * kSpacing));
+  // The fluid's mass against the exact geometry: the particles fill the periodic box (lo … hi, the domain the
+  // solver was given) at density ρ0, so N m = ρ0 (hi − lo)_x (hi − lo)_y (hi − lo)_z. This holds only if the
+  // solver's particle mass is one lattice cell's (ρ0 l³, not e.g. ρ0 h³) and no particle is lost or doubled
+  // across the periodic faces. Tolerance: the rounding of m to Real (half an ulp: 1.1e-16 double, 6e-8 float)
+  // and of the box's product (3 ε in double), relative.
+  const Eigen::Vector3d extent = solver.domain().hi - solver.domain().lo;
+  const double exact = PaperFluid::rho0 * extent.prod();
+  const double total = double(solver.state().size()) * double(solver.state().mass);
+  const double tol = (std::is_same_v<Real, double> ? 5.0 * std::numeric_limits<double>::epsilon() : 6e-8) * exact;
+  EXPECT_NEAR(total, exact, tol);
 }
 
 // Without a body force, Σ m v is constant to round-off. Scale: S = Σ m |v|. Each step adds dt Σ_a a_a,
