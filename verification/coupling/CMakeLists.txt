@@ -11,7 +11,9 @@ target_link_libraries(coupling_wall_test PRIVATE demsph_dem)
 # The paper-variant short run repeats the wall_integral one's code path (label `long`: not under the sanitizers).
 demsph_add_test(coupling_couette_test SOURCES couette_test.cpp LONG "ThePapersCouplingIsBiasedHigh" PAPER "Paper[.]")
 target_link_libraries(coupling_couette_test PRIVATE demsph_run)
-demsph_add_test(coupling_grain_test SOURCES grain_test.cpp)
+# The grain in Couette flow: short runs in the default set (~3 s in Release), the paper's full cases (fixed and
+# free grain, the settling grain: 30–40 s each) in GrainInCouettePaper, label `paper`.
+demsph_add_test(coupling_grain_test SOURCES grain_test.cpp PAPER "^GrainInCouettePaper[.]")
 target_link_libraries(coupling_grain_test PRIVATE demsph_run)
 # A grain spinning in fluid at rest: the symmetric-stress torque term (exact) and Stokes' torque (the shipped
 # case, 5 s in Release: label `long`).
