@@ -77,11 +77,13 @@ TYPED_TEST(TimeStepLimits, LimitsMatchTheirClosedForms) {
   }
   ASSERT_GT(amax, 0.0);
   const double h = 1.5e-6, c = std::sqrt(PaperFluid::chi * PaperFluid::B / PaperFluid::rho0);
-  const double nu = PaperFluid::eta / PaperFluid::rho0;
   const sph::TimeStepLimits t = solver.limits();
   const double tol = std::is_same_v<Real, double> ? 1e-15 : 2e-7;
   EXPECT_NEAR(t.acoustic / (0.25 * h / (c + vmax)) - 1.0, 0.0, tol);
-  EXPECT_NEAR(t.viscous / (0.125 * h * h / nu) - 1.0, 0.0, 1e-15);  // no state in it
+  // The viscous limit 0.125 h²/ν, ν = η/ρ0, by hand from PEG300's numbers (η = 0.09 Pa s, ρ0 = 1130 kg/m³,
+  // h = 1.5 µm; method.md §5): 0.125 × 2.25e-12 × 1130 / 0.09 = 3.53125e-9 s, an exact decimal. No state in
+  // it: the solver's rounding only (1e-15 relative).
+  EXPECT_NEAR(t.viscous / 3.53125e-9 - 1.0, 0.0, 1e-15);
   EXPECT_NEAR(t.force / (0.25 * std::sqrt(h / amax)) - 1.0, 0.0, tol);
   EXPECT_EQ(t.min(), std::min({t.acoustic, t.viscous, t.force}));
 }
