@@ -114,7 +114,7 @@ TEST(GrainInCouette, TheFluidsMomentumChangesByTheBodiesReactions) {
   }
   // The balance above holds with the coupling switched off too (no force anywhere, no change of momentum).
   // What needs the coupling: the grain's drag, the mean of its x force over the last half of the run
-  // (0.075 … 0.15 µs, 3.4 … 6.8 response times), which the fluid's momentum above carries as its reaction.
+  // (0.075 … 0.15 µs), which the fluid's momentum above carries as its reaction.
   const auto& gx = s.at("grain_x");
   double drag = 0.0;
   for (std::size_t i = gx.size() / 2; i < gx.size(); ++i) drag += gx[i];
