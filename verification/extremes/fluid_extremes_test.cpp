@@ -198,7 +198,8 @@ TEST(ExtremeStiffness, TheAutomaticStepShrinksWithTheSoundSpeedAndTheRunStaysAcc
       EXPECT_GE(dt, acousticLimit(f) * (1 - 1e-12));
       EXPECT_LE(dt, 0.25 * kH / soundSpeed(f) * (1 + 1e-12));
     } else {
-      EXPECT_NEAR(dt / viscousLimit(f), 1.0, 1e-12);
+      // 0.125 h²/ν by hand for PEG300 (η = 0.09 Pa s, ρ0 = 1130 kg/m³, h = 1.5 µm): 3.53125e-9 s exactly.
+      EXPECT_NEAR(dt / 3.53125e-9, 1.0, 1e-12);
     }
     fs::remove_all(r.dir);
   }
@@ -212,8 +213,10 @@ TEST(ExtremeViscosity, VeryViscousFluidRunsAtTheViscousLimitAndDecaysAtTheAnalyt
   const Fluid f{100.0, 1e7, 1.0};
   const FluidRun r = runDoc(shearWave(f, 5e-10), "");
   expectStableAtTheAnalyticRate(r, f);
-  EXPECT_NEAR(r.result.summary.dt / viscousLimit(f), 1.0, 1e-12);
-  EXPECT_NEAR(r.result.summary.dtViscous / viscousLimit(f), 1.0, 1e-12);
+  // 0.125 h²/ν by hand (η = 100 Pa s, ρ0 = 1130 kg/m³, h = 1.5 µm): 0.125 × 2.25e-12 × 1130 / 100 =
+  // 3.178125e-12 s, an exact decimal; the solver's rounding only (1e-12 relative).
+  EXPECT_NEAR(r.result.summary.dt / 3.178125e-12, 1.0, 1e-12);
+  EXPECT_NEAR(r.result.summary.dtViscous / 3.178125e-12, 1.0, 1e-12);
   fs::remove_all(r.dir);
 }
 
