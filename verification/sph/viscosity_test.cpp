@@ -210,6 +210,11 @@ TYPED_TEST(ViscousPairTerm, ContinuumShearViscosityMatchesKinematicViscosity) {
   std::printf("[continuum viscosity] %-20s ν = %.6e m²/s, kinematicViscosity = %.6e, R = %.6f, ratio/R − 1 = %.2e\n",
               std::string(V::name).c_str(), nu, nominal, R, nu / (nominal * R) - 1);
   EXPECT_NEAR(nu / (nominal * R), 1.0, 1e-9);
+  if constexpr (std::is_same_v<V, k::MorrisViscosity>) {
+    // And kinematicViscosity() itself against ν = η/ρ0 by hand for PEG300: 0.09 Pa s / 1130 kg/m³ =
+    // 7.964602e-5 m²/s (method.md §5 quotes 7.965e-5); half a unit of the 7th digit.
+    EXPECT_NEAR(nominal, 7.964602e-5, 0.5e-11);
+  }
   EXPECT_NEAR(R, 0.985, 0.015);  // the regularisation costs about 1 % (R = 0.9902): R in (0.97, 1)
 }
 
