@@ -4,11 +4,11 @@
 // skipped when `liggghts` is not on PATH.
 //
 // Compared over the same window, the last 20 % of the run (the monitors' window; LIGGGHTS' averages of
-// deck.outputEvery steps whose end lies in it): the force on each wall within 2 % (issue 6), every bin of the
-// velocity profile within 1 % of the wall speed (issue 6), the density range within 1 kg/m³. Measured:
-// forces to 8e-5, profile to 2e-4 m/s. Also LIGGGHTS' own numbers against those recorded in
-// data/reference/liggghts_<case>.json, which the tests that do not run LIGGGHTS compare with: so the record
-// stays what LIGGGHTS gives.
+// deck.outputEvery steps whose end lies in it): the force on each wall and every bin of the velocity profile
+// (the issue's targets, 2 % and 1 % of the wall speed, are met by far: measured forces to 8e-5, profile to
+// 3e-4 m/s; asserted to a few times that, each test with its numbers), the density range within 1 kg/m³.
+// Also LIGGGHTS' own numbers against those recorded in data/reference/liggghts_<case>.json, which the tests
+// that do not run LIGGGHTS compare with: so the record stays what LIGGGHTS gives.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -84,7 +84,8 @@ void expectSameForcesAndProfile(const BothRuns& both, double tolerance, double b
   for (const char* wall : {"lower", "upper"}) {
     const double theirs = meanAfter(rows(both.liggghtsDir / (std::string("wall_force_") + wall + ".txt")), both.fromStep, 1);
     const double mine = both.mean.at(std::string(wall) + "_force").at(0);
-    std::cout << wall << " wall force x: LIGGGHTS " << theirs << " N, demsph " << mine << " N\n";
+    std::cout << wall << " wall force x: LIGGGHTS " << theirs << " N, demsph " << mine << " N, ratio − 1 = "
+              << mine / theirs - 1.0 << "\n";
     EXPECT_NEAR(mine / theirs, 1.0, tolerance) << wall;
   }
   const std::vector<double> theirs =
@@ -92,7 +93,8 @@ void expectSameForcesAndProfile(const BothRuns& both, double tolerance, double b
   const std::vector<double>& mine = both.mean.at("velocity_profile");
   ASSERT_EQ(theirs.size(), mine.size());
   for (std::size_t b = 0; b < mine.size(); ++b) {
-    std::cout << "bin " << b << ": LIGGGHTS " << theirs[b] << " m/s, demsph " << mine[b] << " m/s\n";
+    std::cout << "bin " << b << ": LIGGGHTS " << theirs[b] << " m/s, demsph " << mine[b] << " m/s, difference "
+              << mine[b] - theirs[b] << " m/s\n";
     EXPECT_NEAR(mine[b], theirs[b], binTolerance) << "bin " << b;
   }
 }
@@ -120,8 +122,12 @@ TEST(LiggghtsCrossCheck, CouetteBetweenBoundaryParticleWallsGivesLiggghtsNumbers
   if (liggghts.empty()) GTEST_SKIP() << "liggghts is not on PATH: the cross-check was not run";
   const BothRuns both = runBoth(liggghts, "couette_boundary_particles");
   ASSERT_EQ(both.deck.steps, 5000);
-  // Forces within 2 %, bins within 1 % of the 5 m/s wall speed (issue 6).
-  expectSameForcesAndProfile(both, 0.02, 0.05);
+  // The issue's targets are 2 % on the forces and 1 % of the 5 m/s wall speed on the bins; the two codes agree
+  // far better. Measured (LIGGGHTS 3.8, Debian's build): the wall forces to 8.1e-5 and 7.3e-5 relative, the
+  // bins to 3.1e-4 m/s at most (the difference grows towards the moving wall: 2e-5 m/s in bin 0). Tolerances
+  // about 4 × and 3 × that: 3e-4 relative and 1e-3 m/s (they were 250 × and 160 ×: a change of a wall term
+  // by 1 % went unseen).
+  expectSameForcesAndProfile(both, 3e-4, 1e-3);
   // The fluid's density range at the end against LIGGGHTS' thermo columns c_rho_min, c_rho_max (5th and 6th)
   // of its last step, the line before "Loop time of".
   const std::string llog = readFile(both.liggghtsDir / "log.liggghts");

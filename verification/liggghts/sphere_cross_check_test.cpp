@@ -8,7 +8,8 @@
 //   analytic: Hertz theory (e = 1) or the ODE oracle of verification/analytic/collision.hpp for LIGGGHTS'
 //             law (e < 1), whose rebound is exactly e·v;
 //   LIGGGHTS and demsph hertz_liggghts: the same law and the same Verlet step, so equal to round-off
-//             (asserted to 1e-9 relative, one step for the contact time; measured 1e-13) and within
+//             (asserted to 2e-13 relative and the same step count for the contact time; measured 3.1e-14
+//             and the same count) and within
 //             0.5 % of the analytic column (issue 6);
 //   the paper's model: generalized_hertz on the same spheres with the damping c that gives e at that speed
 //             (found with the oracle), against the oracle within 0.5 %.
@@ -160,10 +161,13 @@ TEST(LiggghtsCrossCheck, HertzSphereCollisionsGiveLiggghtsNumbersAndTheory) {
       }
       const Collision theirs = runLiggghts(liggghts, collisionCase(e, v), tag);
       const Collision mine = runDemsph(collisionCase(e, v));
-      // Same law, same integrator: round-off only.
-      EXPECT_NEAR(mine.contactTime, theirs.contactTime, 1.01 * kDt);
-      EXPECT_NEAR(mine.peakForce / theirs.peakForce, 1.0, 1e-9);
-      EXPECT_NEAR(mine.rebound / theirs.rebound, 1.0, 1e-9);
+      // Same law, same integrator: round-off only. Measured (LIGGGHTS 3.8, Debian's build): the same number of
+      // contact steps in all six cases, peak force and rebound within 3.1e-14 relative (largest of the 12).
+      // Tolerances: the same step count (half a step), and 2e-13 relative, about 6 × the measured agreement
+      // (the two codes order the same operations differently over 8000 steps; 1e-9 was 3e4 × it).
+      EXPECT_NEAR(mine.contactTime, theirs.contactTime, 0.5 * kDt);
+      EXPECT_NEAR(mine.peakForce / theirs.peakForce, 1.0, 2e-13);
+      EXPECT_NEAR(mine.rebound / theirs.rebound, 1.0, 2e-13);
       std::cout << "e = " << e << ", v = " << v << ": demsph/LIGGGHTS - 1: peak " << mine.peakForce / theirs.peakForce - 1.0
                 << ", rebound " << mine.rebound / theirs.rebound - 1.0 << "; contact steps differ by "
                 << std::lround((mine.contactTime - theirs.contactTime) / kDt) << "\n";
