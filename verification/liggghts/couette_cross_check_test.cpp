@@ -150,17 +150,19 @@ TEST(LiggghtsCrossCheck, CouetteBetweenBoundaryParticleWallsGivesLiggghtsNumbers
 }
 
 // Poiseuille (the deck poiseuille.in, both walls fixed, g = 1.59292e7 m/s² on the fluid, α = 12): the
-// centreline bin (y = 5 µm) within 1 % of LIGGGHTS' (issue 6; measured 1e-4), every bin within 1 % of the
-// centreline speed (0.025 m/s) of LIGGGHTS' bin, the wall forces within 2 %; and each wall carries half the
-// fluid's weight, N m g / 2 = 1.62e-5 N (momentum balance of the steady flow; 2 %).
+// centreline bin (y = 5 µm), every bin and the wall forces against LIGGGHTS' (the issue's targets 1 %, 1 % of
+// the centreline speed and 2 %, met by far). Measured (LIGGGHTS 3.8, Debian's build): centreline 7.2e-6
+// relative, every bin within 4.0e-5 m/s, both wall forces 2.3e-6 relative. Tolerances about 4–5 × that:
+// 3e-5, 2e-4 m/s, 1e-5 (they were 1400 ×, 600 × and 9000 ×). And each wall carries half the fluid's weight,
+// N m g / 2 = 1.62e-5 N (momentum balance of the steady flow, an independent value; 2 %).
 TEST(LiggghtsCrossCheck, PoiseuilleBetweenFixedWallsGivesLiggghtsCentreline) {
   const fs::path liggghts = findLiggghts();
   if (liggghts.empty()) GTEST_SKIP() << "liggghts is not on PATH: the cross-check was not run";
   const BothRuns both = runBoth(liggghts, "poiseuille_boundary_particles");
-  expectSameForcesAndProfile(both, 0.02, 0.025);
+  expectSameForcesAndProfile(both, 1e-5, 2e-4);
   const std::vector<double> theirs = profileAfter(rows(both.liggghtsDir / "velocity_profile_velocity_profile.txt"), both.fromStep);
   ASSERT_EQ(theirs.size(), 9u);
-  EXPECT_NEAR(both.mean.at("velocity_profile").at(4) / theirs[4], 1.0, 0.01);
+  EXPECT_NEAR(both.mean.at("velocity_profile").at(4) / theirs[4], 1.0, 3e-5);
   const double halfWeight = 0.5 * 1800 * 1130e-18 * 1.59292e7;
   EXPECT_NEAR(both.mean.at("lower_force").at(0) / halfWeight, 1.0, 0.02);
   expectTheRecordedReference(both, "liggghts_poiseuille_boundary_particles");
