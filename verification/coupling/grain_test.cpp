@@ -138,7 +138,8 @@ TEST(GrainInCouette, TheFluidsMomentumChangesByTheBodiesReactions) {
 }
 
 TEST(GrainInCouette, AFreeGrainStartedAtRestIsCarriedAndSpunByTheFlow) {
-  // 16 µm: the smallest periodic length the DEM accepts for this grain (2 × twice its bounding diameter).
+  // 16 µm: a short periodic length the DEM accepts for this grain (at least twice its bounding diameter; 8 µm is
+  // the least since the margin of 2 was dropped, 2026-12-22), kept at 16 µm so the measured bands stay.
   // 33 steps of 3 ns (0.099 µs, 4.4 response times m/(6πηR_t) = 22 ns), a row every step.
   json doc = shortened("icosahedron_free", 16e-6, 33 * 3e-9);
   doc["time"]["dt"] = 3e-9;
