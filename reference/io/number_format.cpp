@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <sstream>
 
 namespace demsph::io {
 
@@ -24,6 +25,13 @@ std::string formatNumber(double x) {
 
 std::string formatNumber(float x) {
   return shortest(x);
+}
+
+std::string formatNumber(double x, int significantDigits) {
+  std::ostringstream out;
+  out.precision(significantDigits);
+  out << x;
+  return out.str();
 }
 
 }  // namespace demsph::io

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <sstream>
 #include <type_traits>
 
 #include "cases/case_reader.hpp"
 #include "cases/json_reader.hpp"
+#include "io/number_format.hpp"
 
 namespace demsph::run {
 
@@ -33,11 +33,9 @@ constexpr double kMaxCellsPerAxis = 1024.0;
 /// A cell list of more cells than this × the particles + kSparseCellsFloor is refused [-].
 constexpr double kSparseCellsPerParticle = 1024.0, kSparseCellsFloor = 16777216.0;
 
+/// A number in a message: 3 significant digits.
 std::string number(double x) {
-  std::ostringstream out;
-  out.precision(3);
-  out << x;
-  return out.str();
+  return io::formatNumber(x, 3);
 }
 
 /// Lattice layers of `region` along axis k at spacing l (scene.cpp's latticePositions: whole cells, 1e-6 l
@@ -211,16 +209,12 @@ void checkRunLength(const cases::TimeDef& time, const cases::OutputDef& output, 
   const std::string where = caseFile + (fixed                      ? ": /time/dt: "
                                         : time.safetyFactor != 1.0 ? ": /time/safety_factor: "
                                                                    : ": /time: ");
-  std::ostringstream step;
-  step.precision(4);
-  if (fixed) {
-    step << "dt = " << dt << " s";
-  } else {
-    step << "the automatic step " << (time.safetyFactor != 1.0 ? "safety_factor × limit " : "") << "= " << dt
-         << " s (" << limitDetail << ")";
-  }
+  const std::string step =
+      fixed ? "dt = " + io::formatNumber(dt, 4) + " s"
+            : "the automatic step " + std::string(time.safetyFactor != 1.0 ? "safety_factor × limit " : "") + "= " +
+                  io::formatNumber(dt, 4) + " s (" + limitDetail + ")";
   if (!(std::isfinite(dt) && dt >= std::numeric_limits<double>::min())) {
-    throw CaseError(where + step.str() +
+    throw CaseError(where + step +
                     " is not a positive normal number (at least 2.2e-308 s): the run cannot " + "advance" +
                     (fixed ? "" : "; give \"dt\" [s] or change what sets the limit (its terms above)"));
   }
@@ -240,13 +234,13 @@ void checkRunLength(const cases::TimeDef& time, const cases::OutputDef& output, 
                       " steps a run may take; raise the interval");
     }
     throw CaseError(
-        where + step.str() + ": reaching end = " + number(time.end) + " s takes " + number(steps) +
+        where + step + ": reaching end = " + number(time.end) + " s takes " + number(steps) +
         " steps, more than the " + number(kMaxSteps) + " a run may take" +
         (fixed ? "; raise dt or lower time.end" : "; check what sets the limit, or lower time.end"));
   }
   const double sampleBytes = (steps + 2.0) * 8.0 * double(columns + 1);
   if (!(sampleBytes <= double(memoryBudget(given)))) {
-    throw CaseError(where + step.str() + ": the monitors keep a sample of their " + std::to_string(columns) +
+    throw CaseError(where + step + ": the monitors keep a sample of their " + std::to_string(columns) +
                     " columns every step for their window means, " + number(steps) + " steps: about " +
                     formatBytes(sampleBytes) + ", more than " + budgetText(given) +
                     "; raise dt, lower time.end or " + "drop monitors");
