@@ -1,5 +1,8 @@
-// Reading a case file (docs/case-format.md) into a CaseDef, and building the shapes it defines.
-// Every problem is a CaseError naming the file and the JSON path (see json_reader.hpp for the format).
+// Reading a case file (docs/case-format.md) into a CaseDef, and building the shapes it defines. Every problem
+// is a CaseError naming the file and the JSON path (see json_reader.hpp for the format). The work is split by
+// job: case_parse.cpp parses the sections into the aggregates of case_def.hpp, case_checks.cpp checks them
+// against each other (and what `run` needs), monitor_table.cpp holds the monitor types, case_build.cpp builds
+// the shapes and a body's initial velocities.
 #pragma once
 
 #include <filesystem>
@@ -11,6 +14,7 @@
 
 #include "cases/case_def.hpp"
 #include "cases/json_reader.hpp"
+#include "cases/monitor_table.hpp"
 #include "geometry/convex_polyhedron.hpp"
 
 namespace demsph::cases {
@@ -33,10 +37,6 @@ ShapeDef parseShape(const JsonView& shape, const std::filesystem::path& baseDir,
 
 /// The JSON "type" name of a shape.
 const char* shapeTypeName(const ShapeDef& shape);
-
-/// The CSV column names of a monitor, one per component: "<name>" for a scalar, "<name>_x" … for a vector,
-/// "<name>_min", "<name>_max" for a density range, "<name>_0" … "<name>_<bins−1>" for a velocity profile.
-std::vector<std::string> monitorColumns(const MonitorDef& monitor);
 
 /// A body's velocities at t = 0: its "velocity" and "angular_velocity" when free, zero when fixed, the
 /// motion's when prescribed.

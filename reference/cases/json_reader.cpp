@@ -6,8 +6,9 @@
 #include <limits>
 #include <regex>
 #include <set>
-#include <sstream>
 #include <system_error>
+
+#include "io/number_format.hpp"
 
 namespace demsph::cases {
 
@@ -17,10 +18,9 @@ constexpr std::size_t kMaxDescribedChars = 80;
 /// Deeper than this, describeJson writes "..." instead of descending (no recursion without bound) [-].
 constexpr int kMaxDescribedDepth = 16;
 
-std::string formatNumber(double x) {
-  std::ostringstream out;
-  out << x;  // 6 significant digits: enough to show what is wrong
-  std::string text = out.str();
+/// A number in a quaternion message: 6 significant digits, the exponent without its leading zero.
+std::string quaternionNumber(double x) {
+  std::string text = io::formatNumber(x, 6);
   for (const char* sign : {"e-0", "e+0"}) {  // 1e-06 → 1e-6
     if (const auto at = text.find(sign); at != std::string::npos) text.erase(at + 2, 1);
   }
@@ -61,7 +61,7 @@ void describeImpl(const nlohmann::json& value, std::size_t budget, int depth, st
   }
 }
 
-std::string joinQuoted(std::initializer_list<std::string_view> names) {
+std::string joinQuoted(std::span<const std::string_view> names) {
   std::string text;
   for (std::string_view name : names) {
     if (!text.empty()) text += ", ";
@@ -318,6 +318,10 @@ void JsonView::expected(std::string_view what) const {
 }
 
 void JsonView::checkObject(std::initializer_list<std::string_view> allowedKeys) const {
+  checkObject(std::span<const std::string_view>(allowedKeys.begin(), allowedKeys.size()));
+}
+
+void JsonView::checkObject(std::span<const std::string_view> allowedKeys) const {
   if (!value_->is_object()) expected("an object");
   for (const auto& [key, member] : value_->items()) {
     bool known = false;
@@ -441,12 +445,12 @@ geometry::Vec3 JsonView::asPositiveVec3() const {
 
 geometry::Quat JsonView::asUnitQuaternion() const {
   const std::string what =
-      "a unit quaternion [w,x,y,z] (|q| = 1 within " + formatNumber(kUnitQuaternionTol) + ")";
+      "a unit quaternion [w,x,y,z] (|q| = 1 within " + quaternionNumber(kUnitQuaternionTol) + ")";
   const std::vector<double> q = asNumbers(4, "[w,x,y,z]");
   const geometry::Quat quat(q[0], q[1], q[2], q[3]);
   const double norm = quat.norm();
   if (!(std::abs(norm - 1.0) <= kUnitQuaternionTol)) {
-    fail("expected " + what + ", found " + describeJson(*value_) + " (|q| = " + formatNumber(norm) + ")");
+    fail("expected " + what + ", found " + describeJson(*value_) + " (|q| = " + quaternionNumber(norm) + ")");
   }
   return quat.normalized();
 }

@@ -17,6 +17,7 @@
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -84,6 +85,7 @@ class JsonView {
   /// Require an object whose keys are all in `allowedKeys`; an unknown key fails at its own path, listing the
   /// allowed keys.
   void checkObject(std::initializer_list<std::string_view> allowedKeys) const;
+  void checkObject(std::span<const std::string_view> allowedKeys) const;
   bool has(std::string_view key) const;
   /// The member `key`; fails "<where>/<key>: missing (required key)" if absent.
   JsonView at(std::string_view key) const;
@@ -116,13 +118,10 @@ class JsonView {
   int requireInt(std::string_view key, int min, int max) const { return at(key).asInt(min, max); }
   int optionalInt(std::string_view key, int fallback, int min, int max) const;
   std::uint64_t requireUInt64(std::string_view key) const { return at(key).asUInt64(); }
-  bool requireBool(std::string_view key) const { return at(key).asBool(); }
   bool optionalBool(std::string_view key, bool fallback) const;
-  std::string requireString(std::string_view key) const { return at(key).asString(); }
   std::string optionalString(std::string_view key, std::string fallback) const;
   geometry::Vec3 requireVec3(std::string_view key) const { return at(key).asVec3(); }
   geometry::Vec3 optionalVec3(std::string_view key, const geometry::Vec3& fallback) const;
-  geometry::Quat requireUnitQuaternion(std::string_view key) const { return at(key).asUnitQuaternion(); }
   geometry::Quat optionalUnitQuaternion(std::string_view key, const geometry::Quat& fallback) const;
   std::vector<JsonView> requireArray(std::string_view key, std::size_t minSize = 0) const {
     return at(key).items(minSize);

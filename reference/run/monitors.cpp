@@ -11,30 +11,12 @@ using geometry::Vec3;
 
 namespace {
 
-const char* unitOf(const cases::MonitorKind& kind) {
-  return std::visit(
-      []<class Kind>(const Kind&) -> const char* {
-        if constexpr (std::is_same_v<Kind, cases::KineticEnergyMonitor>) return "J";
-        if constexpr (std::is_same_v<Kind, cases::TotalMomentumMonitor>) return "kg m/s";
-        if constexpr (std::is_same_v<Kind, cases::DensityRangeMonitor>) return "kg/m^3";
-        if constexpr (std::is_same_v<Kind, cases::MaxMachMonitor>) return "-";
-        if constexpr (std::is_same_v<Kind, cases::VelocityProfileMonitor>) return "m/s";
-        if constexpr (std::is_same_v<Kind, cases::PressureProfileMonitor>) return "Pa";
-        if constexpr (std::is_same_v<Kind, cases::BodyPositionMonitor>) return "m";
-        if constexpr (std::is_same_v<Kind, cases::BodyVelocityMonitor>) return "m/s";
-        if constexpr (std::is_same_v<Kind, cases::BodyAngularVelocityMonitor>) return "rad/s";
-        if constexpr (std::is_same_v<Kind, cases::BodyForceMonitor>) return "N";
-        if constexpr (std::is_same_v<Kind, cases::BodyTorqueMonitor>) return "N m";
-        if constexpr (std::is_same_v<Kind, cases::ContactCountMonitor>) return "-";
-        if constexpr (std::is_same_v<Kind, cases::WallForceMonitor>) return "N";
-      },
-      kind);
+std::string unitOf(const cases::MonitorKind& kind) {
+  return std::string(cases::monitorType(kind).unit);
 }
 
 bool isScalar(const cases::MonitorKind& kind) {
-  return std::holds_alternative<cases::KineticEnergyMonitor>(kind) ||
-         std::holds_alternative<cases::MaxMachMonitor>(kind) ||
-         std::holds_alternative<cases::ContactCountMonitor>(kind);
+  return cases::monitorType(kind).columns == cases::MonitorColumns::Scalar;
 }
 
 /// The body a body monitor names, or nullptr for any other monitor.
@@ -181,11 +163,11 @@ namespace {
 
 /// Which part of a coupled run samples a monitor: the fluid, the bodies, or both (kinetic energy).
 bool onFluid(const cases::MonitorKind& k) {
-  return !monitoredBody(k) && !std::holds_alternative<cases::ContactCountMonitor>(k);
+  return cases::monitorType(k).side != cases::MonitorSide::Bodies;
 }
 bool onBodies(const cases::MonitorKind& k) {
-  return monitoredBody(k) || std::holds_alternative<cases::ContactCountMonitor>(k) ||
-         std::holds_alternative<cases::KineticEnergyMonitor>(k);
+  const cases::MonitorSide side = cases::monitorType(k).side;
+  return side == cases::MonitorSide::Bodies || side == cases::MonitorSide::Any;
 }
 std::vector<cases::MonitorDef> selectMonitors(const std::vector<cases::MonitorDef>& all, bool (*keep)(const cases::MonitorKind&)) {
   std::vector<cases::MonitorDef> out;

@@ -4,13 +4,14 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <sstream>
 #include <type_traits>
 
+#include "cases/case_checks.hpp"
 #include "cases/case_reader.hpp"
 #include "geometry/closest_point.hpp"
 #include "coupling/fluid_packing.hpp"
 #include "geometry/shell_particles.hpp"
+#include "io/number_format.hpp"
 
 namespace demsph::run {
 
@@ -35,11 +36,9 @@ std::vector<Eigen::Vector3d> latticePositions(const cases::BoxRegion& region, do
 
 namespace {
 
+/// A number in a message: 4 significant digits.
 std::string formatNumber(double x) {
-  std::ostringstream out;
-  out.precision(4);
-  out << x;
-  return out.str();
+  return io::formatNumber(x, 4);
 }
 
 Eigen::Vector3d initialVelocity(const cases::InitialVelocity& iv, const Eigen::Vector3d& x,
@@ -59,14 +58,6 @@ Eigen::Vector3d initialVelocity(const cases::InitialVelocity& iv, const Eigen::V
         return v;
       },
       iv);
-}
-
-void refuseCoupled(const cases::CaseDef& def) {
-  if (def.fluid && !def.bodies.empty()) {
-    throw CaseError(def.file + ": /bodies: this case has a fluid and " + std::to_string(def.bodies.size()) + " bod" +
-                    (def.bodies.size() == 1 ? "y" : "ies") +
-                    ": a coupled case (buildCoupledScene), not a fluid-only or DEM-only one");
-  }
 }
 
 }  // namespace
@@ -134,9 +125,8 @@ void setInitialFields(const cases::CaseDef& def, FluidScene& scene) {
   }
 }
 
+/// The fluid of a fluid or coupled run (the case checked by cases::checkFluidRun or checkCoupledRun).
 FluidScene fluidPart(const cases::CaseDef& def) {
-  if (!def.fluid)
-    throw CaseError(def.file + ": /fluid: missing (`run` needs a fluid or bodies: there is nothing to run)");
   const cases::FluidDef& f = *def.fluid;
 
   FluidScene scene;
@@ -175,7 +165,7 @@ FluidScene fluidPart(const cases::CaseDef& def) {
 }  // namespace
 
 FluidScene buildFluidScene(const cases::CaseDef& def) {
-  refuseCoupled(def);
+  cases::checkFluidRun(def);
   FluidScene scene = fluidPart(def);
   checkProfileBins(def, scene);
   return scene;
@@ -191,13 +181,8 @@ std::vector<std::uint32_t> DemScene::groupOf() const {
 namespace {
 
 /// The bodies (tiles expanded), the periodic-length check and the impact speed: what DEM-only and coupled
-/// runs share.
+/// runs share (the case checked by cases::checkDemRun or checkCoupledRun).
 DemScene demPart(const cases::CaseDef& def) {
-  if (def.bodies.empty()) throw CaseError(def.file + ": /bodies: missing (a DEM run needs bodies)");
-  if (!def.time) {
-    throw CaseError(def.file +
-                    ": /time: missing (required by `run`: \"end\" [s] is the simulated time to reach)");
-  }
   DemScene scene;
   scene.caseName = def.name;
   scene.caseFile = def.file;
@@ -215,11 +200,6 @@ DemScene demPart(const cases::CaseDef& def) {
   for (std::size_t i = 0; i < def.bodies.size(); ++i) {
     const cases::BodyDef& d = def.bodies[i];
     const std::string at = def.file + ": /bodies/" + std::to_string(i);
-    if (!d.material) {
-      throw CaseError(
-          at + "/material: missing (required by `run`: the contact law needs the body's \"E\" [Pa] and " +
-          "\"nu\" [-])");
-    }
     const geometry::ConvexPolyhedron& shape = shapes.build(d.shape, d.name);
     const std::optional<double> sphereRadius = cases::sphereRadius(d.shape);
     dem::DemBody b;
@@ -280,18 +260,6 @@ DemScene demPart(const cases::CaseDef& def) {
           }
     }
     scene.groups.push_back(std::move(group));
-  }
-
-  // The exact sphere contact is sphere–sphere only: a sphere never meets a polyhedron.
-  const auto sphere = std::find_if(def.bodies.begin(), def.bodies.end(),
-                                   [](const cases::BodyDef& d) { return cases::sphereRadius(d.shape).has_value(); });
-  const auto poly = std::find_if(def.bodies.begin(), def.bodies.end(),
-                                 [](const cases::BodyDef& d) { return !cases::sphereRadius(d.shape).has_value(); });
-  if (sphere != def.bodies.end() && poly != def.bodies.end()) {
-    throw CaseError(def.file + ": /bodies/" + std::to_string(poly - def.bodies.begin()) + "/shape: body \"" +
-                    poly->name + "\" is a polyhedron (\"" + cases::shapeTypeName(poly->shape) + "\") and body \"" +
-                    sphere->name + "\" a \"sphere\": demsph's sphere contact is exact between two spheres only; " +
-                    "make every body a sphere, or use \"geodesic_sphere\" polyhedra");
   }
 
   // Minimum image: a body meets one image of each other body when every periodic length is at least the sum
@@ -371,17 +339,9 @@ DemScene demPart(const cases::CaseDef& def) {
 }  // namespace
 
 DemScene buildDemScene(const cases::CaseDef& def) {
-  refuseCoupled(def);
+  cases::checkDemRun(def);
   DemScene scene = demPart(def);
-  if (!scene.time.dt) {
-    const bool anyFree = std::any_of(scene.bodies.begin(), scene.bodies.end(), [](const dem::DemBody& b) {
-      return b.body.motion == dem::Motion::Free;
-    });
-    if (!anyFree) {
-      throw CaseError(def.file +
-                      ": /time/dt: missing (the automatic DEM step resolves the impacts of the free " +
-                      "bodies, and this case has none: give \"dt\" [s])");
-    }
+  if (!scene.time.dt) {  // the case has a free body (checkDemRun); its impact speed needs the built scene
     if (!(scene.impactSpeed > 0.0)) {
       throw CaseError(
           def.file + ": /time/dt: missing (the automatic DEM step resolves an impact at the impact " +
@@ -393,18 +353,7 @@ DemScene buildDemScene(const cases::CaseDef& def) {
 }
 
 CoupledScene buildCoupledScene(const cases::CaseDef& def) {
-  if (!std::holds_alternative<boost::mp11::mp_identity<kernels::MorrisViscosity>>(def.model.viscosity)) {
-    throw CaseError(def.file + ": /model/viscosity: expected \"morris\" in a coupled case (the wall couplings " +
-                    "take the fluid's dynamic viscosity η), found \"" +
-                    std::string(cases::choiceName(def.model.viscosity)) + "\"");
-  }
-  for (std::size_t i = 0; i < def.bodies.size(); ++i) {
-    if (cases::sphereRadius(def.bodies[i].shape)) {
-      throw CaseError(def.file + ": /bodies/" + std::to_string(i) + "/shape: body \"" + def.bodies[i].name +
-                      "\" is a \"sphere\", which is DEM-only: the fluid couples to polyhedra (use " +
-                      "\"geodesic_sphere\")");
-    }
-  }
+  cases::checkCoupledRun(def);
   CoupledScene scene;
   scene.fluid = fluidPart(def);
   scene.dem = demPart(def);
