@@ -5,10 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "cases/inspect_report.hpp"
 
@@ -121,6 +124,76 @@ TEST(CaseReader, DocumentedExampleIsAValidCaseWithTwoContacts) {
   const CaseDef def = parseCase(nlohmann::json::parse(json), "case-format.md", dataPath("cases"));
   ASSERT_EQ(def.bodies.size(), 3u);
   EXPECT_EQ(inspectReport(def)["contacts"].size(), 2u);  // the icosahedron touches the cube and the grain
+}
+
+TEST(MonitorTable, TheDocsListEveryMonitorTypeWithItsKeysColumnsAndSide) {
+  // docs/case-format.md, "Monitors": a table of the fluid's types, then one of the DEM's; each row
+  // | `type` | keys | unit | value | columns |. Every row names a type of monitor_table.cpp, every type has a
+  // row in each table of its side, with each of its keys and its columns as the table gives them.
+  std::ifstream doc(std::string(DEMSPH_SOURCE_DIR) + "/docs/case-format.md");
+  ASSERT_TRUE(doc) << "docs/case-format.md";
+  std::string line;
+  bool inSection = false;
+  int table = -1;  // 0: the fluid's, 1: the DEM's
+  bool inTable = false;
+  std::map<std::string, std::array<std::vector<std::string>, 2>> rows;  // type → its rows' cells, per table
+  while (std::getline(doc, line)) {
+    if (line.rfind("## ", 0) == 0) inSection = line == "## Monitors";
+    if (!inSection) continue;
+    if (line.rfind("| `type` |", 0) == 0) {
+      ++table;
+      inTable = true;
+      continue;
+    }
+    if (line.rfind("|", 0) != 0) {
+      inTable = false;
+      continue;
+    }
+    if (!inTable || line.rfind("|---", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::size_t at = 1;
+    while (at < line.size()) {
+      const std::size_t end = line.find(" | ", at);
+      cells.push_back(line.substr(at, end == std::string::npos ? std::string::npos : end - at));
+      if (end == std::string::npos) break;
+      at = end + 3;
+    }
+    ASSERT_EQ(cells.size(), 5u) << line;
+    ASSERT_TRUE(cells[0].size() > 3 && cells[0].front() == ' ' && cells[0][1] == '`') << line;
+    const std::string type = cells[0].substr(2, cells[0].rfind('`') - 2);
+    ASSERT_NE(findMonitorType(type), nullptr) << "docs/case-format.md lists \"" << type << "\", not a monitor type";
+    ASSERT_LT(table, 2);
+    rows[type][static_cast<std::size_t>(table)] = cells;
+  }
+  ASSERT_EQ(table, 1) << "expected two monitor tables (the fluid's, the DEM's)";
+  const auto columnsText = [](MonitorColumns c) -> std::string {
+    switch (c) {
+      case MonitorColumns::Scalar: return "`NAME`";
+      case MonitorColumns::Vector: return "`NAME_x`, `NAME_y`, `NAME_z`";
+      case MonitorColumns::Range: return "`NAME_min`, `NAME_max`";
+      case MonitorColumns::Bins: return "`NAME_0` … `NAME_<bins−1>`";
+    }
+    return "?";
+  };
+  for (const MonitorType& t : monitorTypes()) {
+    const std::string type(t.type);
+    const bool fluidTable = t.side != MonitorSide::Bodies, demTable = t.side == MonitorSide::Bodies || t.side == MonitorSide::Any;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const bool expected = k == 0 ? fluidTable : demTable;
+      const std::vector<std::string>& cells = rows[type][k];
+      EXPECT_EQ(!cells.empty(), expected) << type << (k == 0 ? " in the fluid's table" : " in the DEM's table");
+      if (cells.empty()) continue;
+      for (const MonitorKey& key : t.keys) {
+        std::string quoted = "`";
+        quoted.append(key.name).append("`");
+        EXPECT_TRUE(contains(cells[1], quoted)) << type;
+      }
+      if (t.keys.empty()) {
+        EXPECT_EQ(cells[1], "–") << type;  // no key of its own
+      }
+      EXPECT_EQ(cells[4].substr(0, cells[4].find_last_not_of(" |") + 1), columnsText(t.columns)) << type;
+    }
+  }
 }
 
 // ---- errors: each names the file, the JSON path and what was expected -------------------------------------
