@@ -3,12 +3,12 @@
 // it reads the sections they relate, and the monitors are read from their table (monitor_table.cpp).
 #include "cases/case_reader.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 #include <type_traits>
 #include <utility>

@@ -21,6 +21,8 @@ constexpr const char* kDeckName = "in.liggghts";
 
 /// A number as the deck writes it: the shortest text that reads back to the same double.
 std::string num(double x) { return io::formatNumber(x); }
+/// A number in a message: 4 significant digits.
+std::string message(double x) { return io::formatNumber(x, 4); }
 
 [[noreturn]] void refuse(const CaseDef& def, const std::string& path, const std::string& what) {
   throw CaseError(def.file + ": " + path + ": " + what);
@@ -136,15 +138,13 @@ double timeStep(const CaseDef& def, double c0, double alpha) {
   const double acoustic = 0.25 * h / (c0 + initialMaxSpeed(f));
   const double nu = alpha * h * c0 / 20.0;  // kernels/viscosity/artificial_liggghts.hpp
   const double viscous = nu > 0.0 ? 0.125 * h * h / nu : acoustic;
-  std::ostringstream what;
-  what.precision(4);
-  what << "the LIGGGHTS export needs a fixed \"dt\": LIGGGHTS runs one timestep, demsph's automatic step is "
-          "recomputed before every step from max|v| and max|a|; at t = 0 the acoustic limit 0.25 h/(c + "
-          "max|v|) is "
-       << acoustic << " s and the viscous limit 0.125 h²/ν (ν = α h c/20) is " << viscous
-       << " s, so safety_factor × their minimum = " << t.safetyFactor * std::min(acoustic, viscous)
-       << " s is a starting point (the force limit is not known before a run)";
-  refuse(def, "/time", what.str());
+  refuse(def, "/time",
+         "the LIGGGHTS export needs a fixed \"dt\": LIGGGHTS runs one timestep, demsph's automatic step is "
+         "recomputed before every step from max|v| and max|a|; at t = 0 the acoustic limit 0.25 h/(c + "
+         "max|v|) is " + message(acoustic) + " s and the viscous limit 0.125 h²/ν (ν = α h c/20) is " +
+             message(viscous) + " s, so safety_factor × their minimum = " +
+             message(t.safetyFactor * std::min(acoustic, viscous)) +
+             " s is a starting point (the force limit is not known before a run)");
 }
 
 /// LIGGGHTS' largest step count of `run N` and of an output period (a 32-bit int: its run.cpp refuses more,
@@ -156,13 +156,9 @@ constexpr double kMaxLiggghtsSteps = 2147483647.0;
 long long stepsOf(const CaseDef& def, const std::string& key, double x, double dt) {
   const double n = std::round(x / dt);
   if (!(n <= kMaxLiggghtsSteps)) {
-    std::ostringstream what;
-    what.precision(4);
-    what << x << " s / dt " << dt << " s = ";
-    if (std::isfinite(n)) what << n;
-    else what << "more than 1.8e308";
-    what << " steps, more than LIGGGHTS' run and output periods can count (2^31 − 1)";
-    refuse(def, key, what.str());
+    refuse(def, key,
+           message(x) + " s / dt " + message(dt) + " s = " + (std::isfinite(n) ? message(n) : "more than 1.8e308") +
+               " steps, more than LIGGGHTS' run and output periods can count (2^31 − 1)");
   }
   return std::max(1LL, static_cast<long long>(n));
 }
@@ -658,11 +654,9 @@ LiggghtsDeck exportLiggghts(const CaseDef& def) {
   double atoms = atomsIn(f.region);
   for (const FluidWallDef& w : f.walls) atoms += atomsIn(w.region);
   if (!(atoms <= kMaxLiggghtsSteps)) {
-    std::ostringstream what;
-    what.precision(4);
-    what << "at spacing " << f.spacing << " m the deck would create " << atoms
-         << " atoms, more than LIGGGHTS' 32-bit atom IDs can number (2^31 − 1)";
-    refuse(def, "/fluid/spacing", what.str());
+    refuse(def, "/fluid/spacing",
+           "at spacing " + message(f.spacing) + " m the deck would create " + message(atoms) +
+               " atoms, more than LIGGGHTS' 32-bit atom IDs can number (2^31 − 1)");
   }
   deck.groups.push_back({"fluid", 1, layersOf(f.region, f.spacing)});
   for (std::size_t w = 0; w < f.walls.size(); ++w) {
