@@ -62,6 +62,12 @@ constexpr std::string_view nameOf() {
     return ScalarName<T>::name;
 }
 
+/// Every combination of the axes' members, the first axis varying slowest:
+/// mp_list<mp_list<A1, B1>, mp_list<A1, B2>, …>. What the run instantiations (reference/run/*_instantiate.hpp)
+/// and the benchmarks iterate over, so that a new member of any axis is in every combination it belongs to.
+template <class... Axes>
+using Combinations = mp::mp_product<mp::mp_list, Axes...>;
+
 /// JSON names of an axis, in registry order.
 template <class List>
 std::vector<std::string_view> names() {
