@@ -6,8 +6,12 @@
 #include <concepts>
 #include <string_view>
 
+#include <Eigen/Core>
+
 #include "geometry/convex_polyhedron.hpp"
 #include "kernels/contact/material.hpp"
+#include "kernels/coupling/wall_contact.hpp"
+#include "kernels/smoothing/kernel.hpp"
 
 namespace demsph::kernels {
 
@@ -53,5 +57,30 @@ concept FrictionLaw = requires(const typename F::Params& p, const Material& m, d
   { F::mix(m, m, x) } -> std::same_as<typename F::Params>;
   { F::force(p, x, v) } -> std::same_as<geometry::Vec3>;
 };
+
+/// A wall coupling (kernels/coupling): how the SPH fluid and a solid body act on each other. What the case
+/// builder and the coupled loop need of every one: a JSON name, and the stand-off kFluidStandOffOverL in
+/// [0, 1) [-]: the fluid's lattice sites are kept more than this × l outside a body (the contact laws' rest
+/// distance at zero pressure; 0 where the fluid may start at the surface). The coupled loop
+/// (reference/run/run_coupled_impl.hpp) runs one of two kinds: a contact law (WallContactLaw, applied by
+/// coupling::FluidBodyCoupling) or the dummy particles (DummyParticleWall, coupling::DummyParticleCoupling);
+/// registry.hpp checks that every member of WallCouplings is one of them for every smoothing kernel.
+template <class W>
+concept WallCoupling = requires {
+  { W::name } -> std::convertible_to<std::string_view>;
+  { W::kFluidStandOffOverL } -> std::convertible_to<double>;
+} && (W::kFluidStandOffOverL >= 0.0 && W::kFluidStandOffOverL < 1.0);
+
+/// A contact-law wall coupling for kernel K: per SPH particle and the closest point of a body's surface, the
+/// particle's acceleration [m/s²] from a WallContact (distance, normal, relative velocity, density), with
+/// Params made once from the fluid's constants. The body gets −m_a times it at the surface point (Newton's
+/// third law, pair by pair), so the law must be a function of the contact alone: the loop relies on it, and
+/// the property suite (verification/coupling/wall_coupling_properties_test.cpp) checks what follows from it.
+template <class W, class K>
+concept WallContactLaw = WallCoupling<W> && SmoothingKernel<K> &&
+    requires(const WallFluid& f, const typename W::template Params<K>& p, const WallContact& c) {
+      { W::template make<K>(f) } -> std::same_as<typename W::template Params<K>>;
+      { W::template acceleration<K>(p, c) } -> std::same_as<Eigen::Vector3d>;
+    };
 
 }  // namespace demsph::kernels

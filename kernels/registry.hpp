@@ -9,9 +9,11 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
+#include "kernels/concepts.hpp"
 #include "kernels/contact/generalized_hertz.hpp"
 #include "kernels/contact/hertz_liggghts.hpp"
 #include "kernels/contact/linear_volume.hpp"
@@ -40,6 +42,28 @@ using ContactDetectors = mp::mp_list<HalfspaceOverlap, BoundingSphere, SinglePla
 using NormalLaws = mp::mp_list<GeneralizedHertz, LinearVolume, HertzLiggghts>;
 using FrictionLaws = mp::mp_list<SmoothedCoulomb, NoFriction>;
 using WallCouplings = mp::mp_list<VirtualParticleWall, WallIntegral, DummyParticleWall>;
+
+// Every member satisfies its axis's concept (kernels/concepts.hpp), checked here once for the lists rather than
+// in each header, so that a new member cannot be registered without it.
+template <class T>
+using IsContactDetector = mp::mp_bool<ContactDetector<T>>;
+template <class T>
+using IsNormalLaw = mp::mp_bool<NormalLaw<T>>;
+template <class T>
+using IsFrictionLaw = mp::mp_bool<FrictionLaw<T>>;
+template <class T>
+using IsSmoothingKernel = mp::mp_bool<SmoothingKernel<T>>;
+/// A wall coupling the coupled loop can run with kernel K: the dummy particles (their own loop) or a contact law.
+template <class WallAndKernel>
+using IsRunnableWall = mp::mp_bool<WallCoupling<mp::mp_first<WallAndKernel>> &&
+                                   (std::is_same_v<mp::mp_first<WallAndKernel>, DummyParticleWall> ||
+                                    WallContactLaw<mp::mp_first<WallAndKernel>, mp::mp_second<WallAndKernel>>)>;
+static_assert(mp::mp_all_of<ContactDetectors, IsContactDetector>::value, "a ContactDetectors member is no ContactDetector");
+static_assert(mp::mp_all_of<NormalLaws, IsNormalLaw>::value, "a NormalLaws member is no NormalLaw");
+static_assert(mp::mp_all_of<FrictionLaws, IsFrictionLaw>::value, "a FrictionLaws member is no FrictionLaw");
+static_assert(mp::mp_all_of<SmoothingKernels, IsSmoothingKernel>::value, "a SmoothingKernels member is no SmoothingKernel");
+static_assert(mp::mp_all_of<mp::mp_product<mp::mp_list, WallCouplings, SmoothingKernels>, IsRunnableWall>::value,
+              "a WallCouplings member is neither DummyParticleWall nor a WallContactLaw for every smoothing kernel");
 
 /// Scalar types, named like the other variants.
 template <class T>

@@ -37,39 +37,12 @@
 
 #include <Eigen/Core>
 
+#include "kernels/concepts.hpp"
+#include "kernels/coupling/wall_contact.hpp"
 #include "kernels/smoothing/kernel.hpp"
+#include "kernels/viscosity/morris.hpp"
 
 namespace demsph::kernels {
-
-/// One SPH particle against one solid surface point.
-struct WallContact {
-  double distance = 0.0;                               ///< δ, particle to surface, clamped ≥ δ_min [m]
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   ///< unit, from the surface to the particle [-]
-  Eigen::Vector3d relativeVelocity = Eigen::Vector3d::Zero();  ///< v_a − v_surface [m/s]
-  double density = 0.0;                                ///< ρ_a [kg/m³]
-};
-
-/// The fluid constants a wall coupling uses.
-struct WallFluid {
-  double spacing = 0.0;  ///< lattice spacing l [m]
-  double h = 0.0;        ///< smoothing length [m]
-  double B = 0.0;        ///< Tait pressure constant, the wall repulsion's stiffness [Pa]
-  double chi = 1.0;      ///< Tait exponent, the repulsion's exponent [-]
-  double eta = 0.0;      ///< dynamic viscosity [Pa s]
-  double mass = 0.0;     ///< SPH particle mass [kg]
-};
-
-/// The smallest distance a law is evaluated at, in units of l: the repulsion there is 9 l² B (χ = 1).
-inline constexpr double kMinDistanceOverL = 0.05;
-
-/// Eq. 37: the force on the SPH particle along the contact normal [N], ≥ 0.
-inline double wallRepulsion(const WallFluid& f, double distance) {
-  const double l = f.spacing;
-  if (!(2.0 * distance < l)) return 0.0;
-  const double ratio = l / (2.0 * distance);
-  const double power = f.chi == 1.0 ? ratio : std::pow(ratio, f.chi);
-  return l * l * f.B * (power - 1.0);
-}
 
 struct VirtualParticleWall {
   static constexpr std::string_view name = "virtual_particle";
@@ -95,8 +68,10 @@ struct VirtualParticleWall {
     Eigen::Vector3d a = (wallRepulsion(f, r) / f.mass) * c.normal;
     if (r < K::support * h) {
       const double dWdr = p.sigmaVP * K::template dfdq<double>(r / h) / h;
-      const double s = 2.0 * f.eta * f.mass * r * dWdr / (c.density * c.density * (r * r + 0.01 * h * h));
-      a += s * c.relativeVelocity;
+      // The Morris pair term (Eq. 18) with b the virtual particle: a's mass and density, at r_ab = δ n.
+      const MorrisViscosity::Pair<double> q{f.mass, c.density, c.density, r * c.normal, c.relativeVelocity,
+                                            r, dWdr, h, 0.0};
+      a += MorrisViscosity::acceleration(MorrisViscosity::Params{f.eta}, q);
     }
     return a;
   }
@@ -136,7 +111,7 @@ class WallIntegralTable {
   double I1(double d) const { return lerp(I1_, d); }
 
  private:
-  /// ∫_a^b q² f'(q)/(q² + 0.01) dq, 8-point Gauss–Legendre (the integrand is smooth on one grid interval
+  /// ∫_a^b q² f'(q)/(q² + ε) dq (ε = MorrisViscosity::kRegularisation, 0.01), 8-point Gauss–Legendre (the integrand is smooth on one grid interval
   /// except at the kernel's knots, which fall on the grid points).
   static double gauss(double a, double b) {
     static constexpr std::array<double, 4> x{0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
@@ -148,7 +123,7 @@ class WallIntegralTable {
     for (int k = 0; k < 4; ++k)
       for (const double sign : {-1.0, 1.0}) {
         const double q = m + sign * r * x[k];
-        s += w[k] * q * q * K::template dfdq<double>(q) / (q * q + 0.01);
+        s += w[k] * q * q * K::template dfdq<double>(q) / (q * q + MorrisViscosity::kRegularisation);
       }
     return s * r;
   }

@@ -23,11 +23,18 @@ struct ArtificialViscosityLiggghts {
   template <class Real>
   using Pair = MorrisViscosity::Pair<Real>;
 
+  /// η_art [m²] for the smoothing length h [m]: the set value, or LIGGGHTS' default 0.01 h² (the one place it
+  /// is written; the column form of the fluid's fast pair loop uses it too).
+  template <class Real>
+  static Real etaArtOf(const Params& p, Real h) {
+    return p.etaArt >= 0.0 ? Real(p.etaArt) : Real(0.01) * h * h;
+  }
+
   template <class Real>
   static Eigen::Matrix<Real, 3, 1> acceleration(const Params& p, const Pair<Real>& q) {
     const Real vr = q.vab.dot(q.rab);
     if (!(vr < Real(0))) return Eigen::Matrix<Real, 3, 1>::Zero();
-    const Real etaArt = p.etaArt >= 0.0 ? Real(p.etaArt) : Real(0.01) * q.h * q.h;
+    const Real etaArt = etaArtOf<Real>(p, q.h);
     const Real mu = q.h * vr / (q.r * q.r + etaArt);
     const Real pi = (-Real(p.alpha) * q.c * mu + Real(p.beta) * mu * mu) * Real(2) / (q.rhoA + q.rhoB);
     // ∇_a W_ab = (r_ab/r) dW/dr.

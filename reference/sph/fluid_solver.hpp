@@ -519,12 +519,13 @@ class FluidSolver {
   /// pressure and continuity terms of ratesReference, regrouped. With F = (dW/dr)/r, so that ∇_a W_ab = F r_ab,
   ///   dv_a/dt += [−m (p_a/ρ_a² + p_b/ρ_b²) F] r_ab + [2 m η F r² / (ρ_a ρ_b (r² + 0.01 h²))] v_ab,
   ///   dρ_a/dt += m F (v_ab · r_ab),
-  /// with one division per pair, 1/(r (r² + 0.01 h²)), from which 1/r and 1/(r² + 0.01 h²) follow. `aux` is
-  /// 1/ρ.
+  /// with one division per pair, 1/(r (r² + 0.01 h²)), from which 1/r and 1/(r² + 0.01 h²) follow: F and the
+  /// viscous factor come from MorrisViscosity::factors, the pair function the reference loop's
+  /// MorrisViscosity::acceleration uses (inlined: the loop still vectorises). `aux` is 1/ρ.
   struct MorrisColumns {
     Real eps, m, twoEtaM;
     explicit MorrisColumns(const FluidSolver& s)
-        : eps(Real(0.01) * Real(s.params_.h()) * Real(s.params_.h())),
+        : eps(kernels::MorrisViscosity::regularisation(Real(s.params_.h()))),
           m(s.state_.mass),
           twoEtaM((Real(s.visc_.eta) + Real(s.visc_.eta)) * s.state_.mass) {}
     void operator()(std::uint32_t cnt, const Real* __restrict r2s, const Real* __restrict rs,
@@ -536,12 +537,10 @@ class FluidSolver {
       // The constants in locals: the outputs cannot alias them, so the loop vectorises.
       const Real eps = this->eps, m = this->m, twoEtaM = this->twoEtaM;
       for (std::uint32_t t = 0; t < cnt; ++t) {
-        const Real r2 = r2s[t];
-        const Real denom = Real(1) / (rs[t] * (r2 + eps));  // 1 / (r (r² + 0.01 h²))
-        const Real dWdr = dWs[t];
-        const Real F = dWdr * ((r2 + eps) * denom);  // (dW/dr) / r
+        // F = (dW/dr)/r and G = r (dW/dr)/(r² + ε h²), the pair function's own (one division).
+        const auto [F, G] = kernels::MorrisViscosity::factors(r2s[t], rs[t], dWs[t], eps);
         const Real sP = -m * pps[t] * F;
-        const Real sV = twoEtaM * (dWdr * r2 * denom) * (invRhoA * auxs[t]);
+        const Real sV = twoEtaM * G * (invRhoA * auxs[t]);
         const Real dx = dxs[t], dy = dys[t], dz = dzs[t], vx = vxs[t], vy = vys[t], vz = vzs[t];
         axs[t] = sP * dx + sV * vx;
         ays[t] = sP * dy + sV * vy;
@@ -565,7 +564,7 @@ class FluidSolver {
           h(Real(s.params_.h())),
           alphaC(Real(s.visc_.alpha) * Real(s.soundSpeed())),
           beta(Real(s.visc_.beta)),
-          etaArt(s.visc_.etaArt >= 0.0 ? Real(s.visc_.etaArt) : Real(0.01) * Real(s.params_.h()) * Real(s.params_.h())) {}
+          etaArt(kernels::ArtificialViscosityLiggghts::etaArtOf(s.visc_, Real(s.params_.h()))) {}
     void operator()(std::uint32_t cnt, const Real* __restrict r2s, const Real* __restrict rs,
                     const Real* __restrict dWs, const Real* __restrict pps, const Real* __restrict auxs,
                     const Real* __restrict dxs, const Real* __restrict dys, const Real* __restrict dzs,
