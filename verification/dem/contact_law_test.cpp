@@ -1,7 +1,15 @@
-// DEM contact variants of kernels/ (normal laws, friction, detectors) against independent values:
+// DEM contact variants of kernels/ (normal laws, friction, detectors) against independent values. The
+// property suites are typed over the registry lists (kernels/registry.hpp: NormalLaws, FrictionLaws,
+// ContactDetectors), so that a variant is checked the day it is registered:
+//   * every normal law: no force without overlap at any approach rate; undamped, a repulsive force growing
+//     with the overlap and independent of the rate; damping adds while closing and takes while opening; its
+//     impact duration against a quadrature of the energy integral t = 2 ∫ dd / sqrt(v² − 2U(d)/m);
+//   * every friction law: Coulomb's bound |F_t| ≤ μ Fn, opposite to the slip, proportional to Fn;
+//   * every detector: no contact beyond the bounding spheres, a well-formed contact, invariance under a
+//     rigid translation;
 //   * the laws' closed forms: the generalised Hertz law on an exact spherical cap is (4/3) E* sqrt(R) d^1.5
-//     sqrt(1 − d/(3R)) (method.md §2); F(0) = 0; Fn ≥ 0 under any damping;
-//   * the laws' impact durations against a quadrature of the energy integral t = 2 ∫ dd / sqrt(v² − 2U(d)/m);
+//     sqrt(1 − d/(3R)) (method.md §2); the paper's laws' factor (1 + c ḋ) and Fn ≥ 0; hertz_liggghts is
+//     Hertz plus LIGGGHTS' γn ḋ;
 //   * the smoothed Coulomb law's limits and the exact creep speed;
 //   * the bounding-sphere detector's lens volume against a quadrature of the cross-section areas;
 //   * the single-plane detector against the exact overlap: never smaller (its cap holds the overlap), equal for
@@ -13,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "geometry/geometry_oracles.hpp"
 #include "geometry/overlap.hpp"
@@ -24,6 +33,7 @@ namespace {
 
 namespace g = demsph::geometry;
 namespace k = demsph::kernels;
+namespace mp = boost::mp11;
 using g::Vec3;
 
 constexpr double kPi = std::numbers::pi;
@@ -51,25 +61,111 @@ TEST(GeneralizedHertz, SphericalCapGivesHertzWithTheCapCorrection) {
   EXPECT_NEAR(k::GeneralizedHertz::k, 0.752253, 5e-7);  // 4/(3 sqrt π), method.md §2
 }
 
+/// Suite names from the registry's JSON names (NormalLawProperties/hertz_liggghts, …).
+struct RegistryNames {
+  template <class T>
+  static std::string GetName(int) {
+    return std::string(k::nameOf<T>());
+  }
+};
+
+/// A spherical cap of depth d [m] on a sphere of radius R [m] pressed into a plane: Vo = π d² (R − d/3).
+k::ContactGeometry sphereCap(double R, double d) {
+  return k::ContactGeometry{true, closed_form::capVolume(R, d), Vec3::Zero(), Vec3::UnitZ(), d};
+}
+
+// ---- every normal law of the registry (kernels::NormalLaws) -----------------------------------------------
+
 template <class Law>
 class NormalLawProperties : public ::testing::Test {};
-using Laws = ::testing::Types<k::GeneralizedHertz, k::LinearVolume>;
-TYPED_TEST_SUITE(NormalLawProperties, Laws);
+using Laws = mp::mp_rename<k::NormalLaws, ::testing::Types>;
+TYPED_TEST_SUITE(NormalLawProperties, Laws, RegistryNames);
 
-TYPED_TEST(NormalLawProperties, ZeroOverlapGivesZeroForceAndDampingNeverPulls) {
+TYPED_TEST(NormalLawProperties, ZeroOverlapGivesZeroForceAtAnyApproachRate) {
+  // No overlap, no force: with damping on (c = 0.5 s/m, e = 0.5) and the bodies closing, at rest or opening.
+  // Exact: every law's force carries a factor of the overlap (volume or depth).
+  using Law = TypeParam;
+  k::Material m = steel();
+  m.damping = 0.5;
+  m.restitution = 0.5;
+  const typename Law::Params p = Law::mix(m, m, k::PairScale{1e-6, 1e-6, 1e-14, 2e-14});
+  const k::ContactGeometry none{true, 0.0, Vec3::Zero(), Vec3::UnitZ(), 0.0};
+  for (double rate : {-3.0, 0.0, 3.0}) EXPECT_EQ(Law::force(p, none, rate), 0.0) << "approach rate " << rate;
+}
+
+TYPED_TEST(NormalLawProperties, UndampedForceIsRepulsiveGrowsWithOverlapAndIgnoresTheRate) {
+  // Without damping (c = 0, e = 1) the force is elastic: positive for any overlap, strictly increasing with
+  // the depth of a spherical cap, and a function of the overlap alone (the same, bit for bit, whatever the
+  // approach rate: no energy is lost over a loading-unloading cycle).
+  using Law = TypeParam;
+  const double R = 1e-4;
+  const typename Law::Params p = Law::mix(steel(), steel(), k::PairScale{2 * R, 2 * R, 1e-8, 1e-8});
+  double previous = 0.0;
+  for (double d : {1e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5}) {
+    const k::ContactGeometry cap = sphereCap(R, d);
+    const double F = Law::force(p, cap, 0.0);
+    EXPECT_GT(F, previous) << "d = " << d;
+    for (double rate : {-2.0, 2.0}) EXPECT_EQ(Law::force(p, cap, rate), F) << "d = " << d << ", rate " << rate;
+    previous = F;
+  }
+}
+
+TYPED_TEST(NormalLawProperties, DampingAddsToTheForceWhileClosingAndTakesFromItWhileOpening) {
+  // With damping the force at a given overlap increases with the approach rate: above the elastic force while
+  // the bodies close, below it while they open (the work over a cycle is lost, never gained).
+  using Law = TypeParam;
+  const double R = 1e-4;
+  k::Material m = steel();
+  m.damping = 0.5;      // s/m
+  m.restitution = 0.5;  // -
+  const typename Law::Params damped = Law::mix(m, m, k::PairScale{2 * R, 2 * R, 1e-8, 1e-8});
+  const typename Law::Params elasticOnly = Law::mix(steel(), steel(), k::PairScale{2 * R, 2 * R, 1e-8, 1e-8});
+  const k::ContactGeometry cap = sphereCap(R, 1e-6);
+  const double elastic = Law::force(elasticOnly, cap, 0.0);
+  EXPECT_EQ(Law::force(damped, cap, 0.0), elastic);  // at rest damping does nothing (exact)
+  EXPECT_GT(Law::force(damped, cap, 0.1), elastic);
+  EXPECT_LT(Law::force(damped, cap, -0.1), elastic);
+  EXPECT_GT(Law::force(damped, cap, 0.2), Law::force(damped, cap, 0.1));
+}
+
+// The paper's two laws clip at Fn ≥ 0 and damp by the factor (1 + c ḋ) (Eq. 2; hertz_liggghts, like
+// LIGGGHTS, adds γn ḋ and turns tensile instead): a property of these two laws, not of the axis.
+template <class Law>
+class PapersDampedLaw : public ::testing::Test {};
+using PapersLaws = ::testing::Types<k::GeneralizedHertz, k::LinearVolume>;
+TYPED_TEST_SUITE(PapersDampedLaw, PapersLaws, RegistryNames);
+
+TYPED_TEST(PapersDampedLaw, DampingIsTheFactorOnePlusCTimesTheRateAndNeverPulls) {
   using Law = TypeParam;
   k::Material m = steel();
   m.damping = 0.5;  // s/m
   const typename Law::Params p = Law::mix(m, m, k::PairScale{1e-6, 1e-6});
-  const k::ContactGeometry none{true, 0.0, Vec3::Zero(), Vec3::UnitZ(), 0.0};
-  EXPECT_EQ(Law::force(p, none, 3.0), 0.0);
   const k::ContactGeometry some{true, 1e-21, Vec3::Zero(), Vec3::UnitZ(), 1e-8};
   const double elastic = Law::force(p, some, 0.0);
   EXPECT_GT(elastic, 0.0);
-  // Closing at ḋ adds the factor (1 + c ḋ) exactly; opening fast enough clips at zero (Fn ≥ 0).
+  // Closing at ḋ adds the factor (1 + c ḋ) exactly (round-off); opening fast enough clips at zero (Fn ≥ 0).
   EXPECT_NEAR(Law::force(p, some, 1.0), elastic * 1.5, 1e-14 * elastic);
   EXPECT_NEAR(Law::force(p, some, -1.0), elastic * 0.5, 1e-14 * elastic);
   EXPECT_EQ(Law::force(p, some, -10.0), 0.0);
+}
+
+TEST(HertzLiggghts, SphereOnAPlaneIsHertzAndTheDampingIsLiggghtsGammaN) {
+  // On a sphere (depth d, R* the reduced radius) the elastic term is Hertz, (4/3) E* sqrt(R*) d^1.5
+  // (Johnson 1985, §4.2), and the damping term γn ḋ with γn = −2 sqrt(5/6) β sqrt(2 E* sqrt(R* d) m*),
+  // β = ln e / sqrt(ln² e + π²) (LIGGGHTS' normal_model_hertz.h). Round-off: 1e-13 relative.
+  const double R = 1e-4, d = 1e-6, mA = 3e-8, mB = 1e-8;
+  k::Material m = steel();
+  m.restitution = 0.6;
+  const k::PairScale s{R, 3 * R, mA, mB};
+  const k::HertzLiggghts::Params p = k::HertzLiggghts::mix(m, m, s);
+  const double Estar = k::contactModulus(m, m), Rstar = R * 3 * R / (4 * R), mstar = mA * mB / (mA + mB);
+  const k::ContactGeometry g{true, 0.0, Vec3::Zero(), Vec3::UnitZ(), d};
+  const double hertz = 4.0 / 3.0 * Estar * std::sqrt(Rstar) * std::pow(d, 1.5);
+  EXPECT_NEAR(k::HertzLiggghts::force(p, g, 0.0), hertz, 1e-13 * hertz);
+  const double beta = std::log(0.6) / std::sqrt(std::log(0.6) * std::log(0.6) + kPi * kPi);
+  const double gamma = -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(2.0 * Estar * std::sqrt(Rstar * d) * mstar);
+  // The difference of two forces 12 x larger than it: round-off 1e-15, sqrt(5/6) written to 20 digits.
+  EXPECT_NEAR(k::HertzLiggghts::force(p, g, 0.3) - hertz, gamma * 0.3, 1e-12 * gamma * 0.3);
 }
 
 /// t = 2 ∫₀^dmax dd / sqrt(v² − 2 U(d)/m) for a sphere of radius R (Vo = π d² R, the law's small-d limit).
@@ -138,7 +234,86 @@ TEST(SmoothedCoulomb, CreepSpeedOnAnInclineBalancesGravity) {
   }
 }
 
+// ---- every friction law of the registry (kernels::FrictionLaws) -------------------------------------------
+
+template <class Friction>
+class FrictionLawProperties : public ::testing::Test {};
+using Frictions = mp::mp_rename<k::FrictionLaws, ::testing::Types>;
+TYPED_TEST_SUITE(FrictionLawProperties, Frictions, RegistryNames);
+
+TYPED_TEST(FrictionLawProperties, BoundedByCoulombOpposesTheSlipAndScalesWithTheNormalForce) {
+  // Whatever the law, with the pair's μ (the materials' mean, 0.4): 0 ≤ |F_t| ≤ μ Fn (Coulomb's bound; 1e-14
+  // relative for round-off), F_t anti-parallel to the slip velocity or zero (dissipative: F_t · v_t ≤ 0, no
+  // component across it beyond round-off), zero without slip, and proportional to Fn (round-off).
+  using Friction = TypeParam;
+  k::Material a = steel(), b = steel();
+  a.friction = 0.3;
+  b.friction = 0.5;
+  const double mu = 0.4;
+  const typename Friction::Params p = Friction::mix(a, b, 1e-3);
+  Rng rng(77);
+  for (double Fn : {1e-6, 1.0, 3e4}) {
+    EXPECT_EQ(Friction::force(p, Fn, Vec3::Zero()).norm(), 0.0);
+    for (double speed : {1e-7, 1e-4, 1e-3, 1e-2, 10.0}) {
+      const Vec3 vt = speed * rng.unitVector();
+      const Vec3 F = Friction::force(p, Fn, vt);
+      EXPECT_LE(F.norm(), mu * Fn * (1.0 + 1e-14)) << "Fn " << Fn << ", |v_t| " << speed;
+      EXPECT_LE(F.dot(vt), 0.0);
+      EXPECT_NEAR(F.cross(vt).norm(), 0.0, 1e-14 * F.norm() * speed);
+      EXPECT_NEAR((Friction::force(p, 2.0 * Fn, vt) - 2.0 * F).norm(), 0.0, 1e-14 * F.norm());
+    }
+  }
+}
+
 // ---- detectors ---------------------------------------------------------------------------------------------
+
+// ---- every detector of the registry (kernels::ContactDetectors) ------------------------------------------
+
+template <class Detector>
+class ContactDetectorProperties : public ::testing::Test {};
+using DetectorTypes = mp::mp_rename<k::ContactDetectors, ::testing::Types>;
+TYPED_TEST_SUITE(ContactDetectorProperties, DetectorTypes, RegistryNames);
+
+TYPED_TEST(ContactDetectorProperties, ApartIsNoContactAndAContactIsWellFormedAndMovesWithTheBodies) {
+  // Random grain pairs (radius 1, 18 planes): beyond the sum of the bounding radii no contact; a contact has a
+  // positive volume and depth and a unit normal (1e-12), and a rigid translation of both bodies by t changes
+  // nothing but the point, which moves by t (the detectors see only relative geometry). Tolerance: round-off
+  // of clips on coordinates of order 1 that moved by ~1 (1e-10 of the grain's size and volume).
+  using Detector = TypeParam;
+  Rng rng(9090);
+  const Vec3 t(0.3, -0.7, 1.1);
+  int touching = 0;
+  const int pairs = 60;
+  for (int i = 0; i < pairs; ++i) {
+    const g::ConvexPolyhedron a = g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1.0, 0.7});
+    const g::ConvexPolyhedron b0 = g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1.0, 0.7});
+    const Vec3 dir = rng.unitVector();
+    const g::Quat q = rng.rotation();
+    const double reach = a.boundingRadius() + b0.boundingRadius();
+    // b's centroid just beyond the reach from a's (the bounding radii are about the centroids).
+    const Vec3 farPosition = a.centroid() + (reach * (1 + 1e-9)) * dir - q * b0.centroid();
+    const g::ConvexPolyhedron far = b0.transformed(g::Pose{farPosition, q});
+    EXPECT_FALSE(Detector::detect(a, far).touching) << "pair " << i;
+    const g::ConvexPolyhedron b = b0.transformed(g::Pose{rng.uniform(1.4, 2.4) * dir, q});
+    const k::ContactGeometry cg = Detector::detect(a, b);
+    if (!cg.touching) continue;
+    ++touching;
+    EXPECT_GT(cg.volume, 0.0) << "pair " << i;
+    EXPECT_GT(cg.depth, 0.0) << "pair " << i;
+    EXPECT_NEAR(cg.normal.norm(), 1.0, 1e-12) << "pair " << i;
+    const g::Pose shift{t, g::Quat::Identity()};
+    const k::ContactGeometry moved = Detector::detect(a.transformed(shift), b.transformed(shift));
+    ASSERT_TRUE(moved.touching) << "pair " << i;
+    EXPECT_NEAR(moved.volume, cg.volume, 1e-10) << "pair " << i;
+    EXPECT_NEAR(moved.depth, cg.depth, 1e-10) << "pair " << i;
+    EXPECT_NEAR((moved.normal - cg.normal).norm(), 0.0, 1e-10) << "pair " << i;
+    EXPECT_NEAR((moved.point - cg.point - t).norm(), 0.0, 1e-10) << "pair " << i;
+  }
+  // The sample exercises the contact branch: at least 20 % of the placements touch (the bounding spheres,
+  // which reach farther than the grains, see all 60; every pair's `far` placement exercises the other outcome).
+  EXPECT_GE(touching, 0.2 * pairs);
+}
+
 
 TEST(BoundingSphereDetector, LensVolumeMatchesCrossSectionQuadrature) {
   // Two dummy spheres at distance D: the lens volume as ∫ π min(ρ_A², ρ_B²) dz along the centre line

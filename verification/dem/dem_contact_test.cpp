@@ -14,6 +14,7 @@
 #include <utility>
 #include <numbers>
 #include <sstream>
+#include <string>
 #include <type_traits>
 
 #include "dem/dem_scenes.hpp"
@@ -34,8 +35,16 @@ constexpr double kPi = std::numbers::pi;
 
 template <class Detector>
 class ContactBalance : public ::testing::Test {};
-using Detectors = ::testing::Types<k::HalfspaceOverlap, k::BoundingSphere, k::SinglePlane>;
-TYPED_TEST_SUITE(ContactBalance, Detectors);
+/// Suite names from the registry's JSON names (ContactBalance/single_plane, …).
+struct RegistryNames {
+  template <class T>
+  static std::string GetName(int) {
+    return std::string(k::nameOf<T>());
+  }
+};
+// Every detector of the registry, so that a new one is checked the day it is registered.
+using Detectors = boost::mp11::mp_rename<k::ContactDetectors, ::testing::Types>;
+TYPED_TEST_SUITE(ContactBalance, Detectors, RegistryNames);
 
 TYPED_TEST(ContactBalance, NewtonsThirdLawAndAngularMomentumBalanceHoldForRandomGrainPairs) {
   // One force at one point on both bodies: Σ F = 0 and Σ (T + x × F) = 0 to round-off (1e-12 of |F| and
