@@ -4,6 +4,10 @@
 # buoyancy_test: the buoyancy column, and its convergence in l under `paper`).
 demsph_add_test(coupling_wall_test SOURCES wall_coupling_test.cpp)
 demsph_add_test(coupling_dummy_particles_test SOURCES dummy_particles_test.cpp)
+# Every wall coupling × smoothing kernel of the registry: a static plate under a fluid at pressure p (~0.1 s).
+demsph_add_test(coupling_wall_properties_test SOURCES wall_coupling_properties_test.cpp)
+target_include_directories(coupling_wall_properties_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
+target_link_libraries(coupling_wall_properties_test PRIVATE demsph_dem)
 target_include_directories(coupling_dummy_particles_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
 target_link_libraries(coupling_dummy_particles_test PRIVATE demsph_dem)
 target_include_directories(coupling_wall_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
