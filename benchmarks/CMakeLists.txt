@@ -23,7 +23,7 @@ set_target_properties(demsph_bench_sph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 # Smoke run (~0.2 s): the smallest scene of the fast path for two kernels and the reference path; no timing checked.
 add_test(NAME bench_sph_smoke
          COMMAND demsph_bench_sph --benchmark_min_time=0.01
-                 "--benchmark_filter=^BM_FluidStep(Reference)?<kernels::CubicSpline,.double>/10$|^BM_FluidStep<kernels::WendlandC2,.float>/10$")
+                 "--benchmark_filter=^BM_FluidStep(Reference)?<cubic_spline,.double>/10$|^BM_FluidStep<wendland_c2,.float>/10$")
 set_tests_properties(bench_sph_smoke PROPERTIES LABELS bench ENVIRONMENT "${DEMSPH_TEST_ENVIRONMENT}" TIMEOUT 120
                      FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;Failed to match any benchmarks")
 

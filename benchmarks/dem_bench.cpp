@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "dem/dem_scenes.hpp"
@@ -73,9 +74,6 @@ void BM_Detect(benchmark::State& state) {
     state.counters["force_err_median"] = err[err.size() / 2];
   }
 }
-BENCHMARK_TEMPLATE(BM_Detect, k::HalfspaceOverlap)->ArgName("overlapping")->Arg(1)->Arg(0);
-BENCHMARK_TEMPLATE(BM_Detect, k::BoundingSphere)->ArgName("overlapping")->Arg(1)->Arg(0);
-BENCHMARK_TEMPLATE(BM_Detect, k::SinglePlane)->ArgName("overlapping")->Arg(1)->Arg(0);
 
 /// n³ grains (radius 1 mm) on a lattice of pitch 1.8 mm in a periodic box, random orientations and speeds of
 /// 0.1 m/s: a dense bed with ~3 exact contacts per grain.
@@ -116,9 +114,25 @@ void BM_DemBed(benchmark::State& state) {
   state.counters["contacts/s"] = benchmark::Counter(double(contacts), benchmark::Counter::kIsRate);
   state.counters["contacts/body"] = double(contacts) / (double(steps) * bodies);
 }
-BENCHMARK_TEMPLATE(BM_DemBed, k::HalfspaceOverlap)->ArgName("n")->Arg(4)->Arg(10)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_DemBed, k::BoundingSphere)->ArgName("n")->Arg(4)->Arg(10)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_DemBed, k::SinglePlane)->ArgName("n")->Arg(4)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// One row per detector of the registry (kernels::ContactDetectors), named by its JSON name, registered before
+// main runs: BM_Detect<name>/overlapping:1|0 and BM_DemBed<name>/n:4|10.
+const bool kRegistered = [] {
+  boost::mp11::mp_for_each<boost::mp11::mp_transform<boost::mp11::mp_identity, k::ContactDetectors>>([](auto tag) {
+    using Detector = typename decltype(tag)::type;
+    const std::string args = "<" + std::string(k::nameOf<Detector>()) + ">";
+    benchmark::RegisterBenchmark(("BM_Detect" + args).c_str(), &BM_Detect<Detector>)
+        ->ArgName("overlapping")
+        ->Arg(1)
+        ->Arg(0);
+    benchmark::RegisterBenchmark(("BM_DemBed" + args).c_str(), &BM_DemBed<Detector>)
+        ->ArgName("n")
+        ->Arg(4)
+        ->Arg(10)
+        ->Unit(benchmark::kMillisecond);
+  });
+  return true;
+}();
 
 }  // namespace
 }  // namespace demsph::benchmarks

@@ -15,6 +15,8 @@
 // docs/sph-validation.md.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -129,13 +131,14 @@ void BM_ShearWaveDecay(benchmark::State& state) {
   state.SetLabel(std::string(kernels::nameOf<Kernel>()) + "/" + std::string(kernels::nameOf<Real>()));
 }
 
-/// sites³ for ~10³ … ~10⁵ particles; the quintic spline (support 3h) needs >= 14 sites across the box.
+/// sites³ for ~10³ … ~10⁵ particles, from the smallest box that holds three cutoffs across (sites ≥ 3 q_s h/l
+/// = 4.5 q_s: 10 for a support of 2h, 14 for the quintic spline's 3h).
+template <class Kernel>
 void sizes(benchmark::internal::Benchmark* b) {
-  for (int sites : {10, 16, 22, 32, 47}) b->Arg(sites);
-  b->Unit(benchmark::kMillisecond);
-}
-void sizesQuintic(benchmark::internal::Benchmark* b) {
-  for (int sites : {14, 22, 32, 47}) b->Arg(sites);
+  const int smallest = int(std::ceil(4.5 * Kernel::support));
+  b->Arg(std::max(smallest, 10));
+  for (int sites : {16, 22, 32, 47})
+    if (sites > std::max(smallest, 10)) b->Arg(sites);
   b->Unit(benchmark::kMillisecond);
 }
 
@@ -188,32 +191,42 @@ BENCHMARK(BM_FluidScale)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-// One line per member of the registries (kernels/registry.hpp: SmoothingKernels × Scalars).
-BENCHMARK_TEMPLATE(BM_FluidStep, kernels::CubicSpline, double)->Apply(sizes);
-BENCHMARK_TEMPLATE(BM_FluidStep, kernels::QuinticSpline, double)->Apply(sizesQuintic);
-BENCHMARK_TEMPLATE(BM_FluidStep, kernels::WendlandC2, double)->Apply(sizes);
-BENCHMARK_TEMPLATE(BM_FluidStep, kernels::CubicSpline, float)->Apply(sizes);
-BENCHMARK_TEMPLATE(BM_FluidStep, kernels::QuinticSpline, float)->Apply(sizesQuintic);
-BENCHMARK_TEMPLATE(BM_FluidStep, kernels::WendlandC2, float)->Apply(sizes);
-BENCHMARK_TEMPLATE(BM_ShearWaveDecay, kernels::CubicSpline, double)
-    ->Arg(10)
-    ->Arg(20)
-    ->Arg(40)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_ShearWaveDecay, kernels::QuinticSpline, double)
-    ->Arg(10)
-    ->Arg(20)
-    ->Arg(40)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_ShearWaveDecay, kernels::WendlandC2, double)
-    ->Arg(10)
-    ->Arg(20)
-    ->Arg(40)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_FluidStepReference, kernels::CubicSpline, double)
-    ->Arg(10)
-    ->Arg(22)
-    ->Unit(benchmark::kMillisecond);
+/// "<cubic_spline, double>": a row's template arguments by their registry (JSON) names.
+template <class... T>
+std::string registryArgs() {
+  std::string out;
+  ((out += (out.empty() ? "<" : ", ") + std::string(kernels::nameOf<T>())), ...);
+  return out + ">";
+}
+
+// The rows of every registry member, from the lists (kernels/registry.hpp), registered before main runs:
+// BM_FluidStep over SmoothingKernels × Scalars, BM_ShearWaveDecay over SmoothingKernels (double); the reference
+// path once, for the speed-up.
+const bool kRegistered = [] {
+  namespace mp = boost::mp11;
+  mp::mp_for_each<kernels::Combinations<kernels::SmoothingKernels, kernels::Scalars>>([](auto combination) {
+    [&]<class Kernel, class Real>(mp::mp_list<Kernel, Real>) {
+      benchmark::RegisterBenchmark(("BM_FluidStep" + registryArgs<Kernel, Real>()).c_str(), &BM_FluidStep<Kernel, Real>)
+          ->Apply(sizes<Kernel>);
+    }(combination);
+  });
+  mp::mp_for_each<mp::mp_transform<mp::mp_identity, kernels::SmoothingKernels>>([](auto tag) {
+    using Kernel = typename decltype(tag)::type;
+    benchmark::RegisterBenchmark(("BM_ShearWaveDecay" + registryArgs<Kernel, double>()).c_str(),
+                                 &BM_ShearWaveDecay<Kernel, double>)
+        ->Arg(10)
+        ->Arg(20)
+        ->Arg(40)
+        ->Unit(benchmark::kMillisecond);
+  });
+  using First = mp::mp_first<kernels::SmoothingKernels>;
+  benchmark::RegisterBenchmark(("BM_FluidStepReference" + registryArgs<First, double>()).c_str(),
+                               &BM_FluidStepReference<First, double>)
+      ->Arg(10)
+      ->Arg(22)
+      ->Unit(benchmark::kMillisecond);
+  return true;
+}();
 
 }  // namespace
 }  // namespace demsph::benchmarks
