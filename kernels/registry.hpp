@@ -30,12 +30,23 @@
 #include "kernels/smoothing/wendland_c2.hpp"
 #include "kernels/viscosity/artificial_liggghts.hpp"
 #include "kernels/viscosity/morris.hpp"
+#ifdef DEMSPH_TEST_DUMMY_VARIANT  // CMake option: a test-only kernel, appended below (docs/adding-a-variant.md)
+#include "variants/dummy_kernel.hpp"
+#endif
 
 namespace demsph::kernels {
 
 namespace mp = boost::mp11;
 
-using SmoothingKernels = mp::mp_list<CubicSpline, QuinticSpline, WendlandC2>;
+// A variant is its header plus its line here: from these lists come its instantiation (reference/run), its
+// axis's property suites (verification, typed over the lists), its benchmark rows and its JSON name in the case
+// format and its error messages (docs/adding-a-variant.md).
+using SmoothingKernels = mp::mp_list<CubicSpline, QuinticSpline, WendlandC2
+#ifdef DEMSPH_TEST_DUMMY_VARIANT
+                                     ,
+                                     verification::DummyKernel  // test-only (verification/variants/dummy_kernel.hpp)
+#endif
+                                     >;
 using EquationsOfState = mp::mp_list<TaitEos, LinearEos>;
 using Viscosities = mp::mp_list<MorrisViscosity, ArtificialViscosityLiggghts>;
 using ContactDetectors = mp::mp_list<HalfspaceOverlap, BoundingSphere, SinglePlane>;

@@ -22,7 +22,11 @@ namespace mp = boost::mp11;
 using Names = std::vector<std::string_view>;
 
 TEST(Registry, ListsTheJsonNamesOfEveryAxisInOrder) {
+#ifdef DEMSPH_TEST_DUMMY_VARIANT  // the test-only kernel of verification/variants/dummy_kernel.hpp, appended
+  EXPECT_EQ(k::names<k::SmoothingKernels>(), (Names{"cubic_spline", "quintic_spline", "wendland_c2", "dummy_kernel"}));
+#else
   EXPECT_EQ(k::names<k::SmoothingKernels>(), (Names{"cubic_spline", "quintic_spline", "wendland_c2"}));
+#endif
   EXPECT_EQ(k::names<k::EquationsOfState>(), (Names{"tait", "linear"}));
   EXPECT_EQ(k::names<k::Viscosities>(), (Names{"morris", "artificial_liggghts"}));
   EXPECT_EQ(k::names<k::Scalars>(), (Names{"double", "float"}));
