@@ -286,6 +286,9 @@ BENCHMARK_CAPTURE(BM_Overlap, spheres_apart, PairKind::SpheresApart);
 BENCHMARK_CAPTURE(BM_Overlap, separated_face_plane, PairKind::SeparatedByFacePlane);
 BENCHMARK_CAPTURE(BM_Overlap, separated_edge_edge, PairKind::SeparatedEdgeEdge);
 BENCHMARK_CAPTURE(BM_Overlap, overlapping, PairKind::Overlapping);
+// Exactly one pass over the overlapping pairs: the instructions per call under valgrind --tool=callgrind
+// (docs/benchmarks.md), repeatable where the timings are not.
+BENCHMARK_CAPTURE(BM_Overlap, overlapping_one_pass, PairKind::Overlapping)->Iterations(kPairCount);
 BENCHMARK_CAPTURE(BM_Intersection, spheres_apart, PairKind::SpheresApart);
 BENCHMARK_CAPTURE(BM_Intersection, separated_face_plane, PairKind::SeparatedByFacePlane);
 BENCHMARK_CAPTURE(BM_Intersection, separated_edge_edge, PairKind::SeparatedEdgeEdge);

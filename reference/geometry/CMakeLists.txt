@@ -1,4 +1,5 @@
 add_library(demsph_geometry STATIC
+  clip_mesh.cpp
   convex_polyhedron.cpp
   mass_properties.cpp
   overlap.cpp

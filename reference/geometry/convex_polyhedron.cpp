@@ -56,106 +56,34 @@ struct Clipper {
 }
 
 
-  /// Returns false when nothing of positive volume is left. `eps`: on-plane tolerance [m].
-  static bool clip(ConvexPolyhedron& p, const Plane& plane, int owner, int source, double eps) {
-    const std::size_t nv = p.vertices_.size();
-    std::vector<double> s(nv);
-    double smin = std::numeric_limits<double>::infinity();
-    double smax = -smin;
-    for (std::size_t i = 0; i < nv; ++i) {
-      s[i] = plane.signedDistance(p.vertices_[i]);
-      smin = std::min(smin, s[i]);
-      smax = std::max(smax, s[i]);
+  /// *this = the polyhedron of `mesh` (no merge, no edges, caches not refreshed), reusing p's storage.
+  static void assign(ConvexPolyhedron& p, const ClipMesh& mesh) {
+    p.vertices_.assign(mesh.vertices.begin(), mesh.vertices.end());
+    p.faces_.resize(mesh.faces.size());
+    for (std::size_t i = 0; i < mesh.faces.size(); ++i) {
+      const MeshFace& g = mesh.faces[i];
+      Face& f = p.faces_[i];
+      f.plane = g.plane;
+      const std::span<const int> loop = mesh.loop(g);
+      f.loop.assign(loop.begin(), loop.end());
+      f.owner = g.owner;
+      f.source = g.source;
     }
-    if (smax <= eps) return true;    // the plane cuts nothing: redundant (or touching)
-    if (smin >= -eps) return false;  // everything outside or on the plane: no volume left
-
-    std::vector<Vec3> verts;
-    verts.reserve(nv + 8);
-    std::vector<int> newIndex(nv, -1);
-    std::vector<char> onCap;
-    onCap.reserve(nv + 8);
-    for (std::size_t i = 0; i < nv; ++i) {
-      if (s[i] <= eps) {
-        newIndex[i] = static_cast<int>(verts.size());
-        verts.push_back(p.vertices_[i]);
-        onCap.push_back(s[i] >= -eps);
-      }
-    }
-    std::vector<std::pair<std::uint64_t, int>> cuts;
-    auto cutVertex = [&](int a, int b) {
-      const int lo = std::min(a, b), hi = std::max(a, b);
-      const std::uint64_t key = (static_cast<std::uint64_t>(lo) << 32) | static_cast<std::uint32_t>(hi);
-      for (const auto& [k, idx] : cuts)
-        if (k == key) return idx;
-      // Interpolate from the lower index so both faces sharing the edge get the same point bit for bit.
-      const double t = s[lo] / (s[lo] - s[hi]);
-      const int idx = static_cast<int>(verts.size());
-      verts.push_back(p.vertices_[lo] + t * (p.vertices_[hi] - p.vertices_[lo]));
-      onCap.push_back(1);
-      cuts.emplace_back(key, idx);
-      return idx;
-    };
-
-    std::vector<Face> faces;
-    faces.reserve(p.faces_.size() + 1);
-    std::vector<char> used(verts.size() + 16, 0);
-    for (const Face& f : p.faces_) {
-      Face g{f.plane, {}, f.owner, f.source};
-      g.loop.reserve(f.loop.size() + 1);
-      const std::size_t n = f.loop.size();
-      for (std::size_t k = 0; k < n; ++k) {
-        const int a = f.loop[k], b = f.loop[(k + 1) % n];
-        if (s[a] <= eps) g.loop.push_back(newIndex[a]);
-        if ((s[a] < -eps && s[b] > eps) || (s[a] > eps && s[b] < -eps)) g.loop.push_back(cutVertex(a, b));
-      }
-      if (g.loop.size() >= 3) faces.push_back(std::move(g));
-    }
-    // The cap: every vertex of the kept faces that lies on the plane, ordered counter-clockwise about n.
-    used.assign(verts.size(), 0);
-    for (const Face& f : faces)
-      for (int v : f.loop) used[v] = 1;
-    std::vector<int> cap;
-    Vec3 centre = Vec3::Zero();
-    for (std::size_t i = 0; i < verts.size(); ++i)
-      if (used[i] && onCap[i]) {
-        cap.push_back(static_cast<int>(i));
-        centre += verts[i];
-      }
-    if (cap.size() >= 3) {
-      centre /= static_cast<double>(cap.size());
-      const Vec3& n = plane.normal;
-      int axis = 0;
-      n.cwiseAbs().minCoeff(&axis);
-      const Vec3 u = n.cross(Vec3::Unit(axis)).normalized();
-      const Vec3 w = n.cross(u);
-      std::vector<std::pair<double, int>> byAngle;
-      byAngle.reserve(cap.size());
-      for (int v : cap) {
-        const Vec3 d = verts[v] - centre;
-        byAngle.emplace_back(std::atan2(d.dot(w), d.dot(u)), v);
-      }
-      std::sort(byAngle.begin(), byAngle.end());
-      Face c{plane, {}, owner, source};
-      for (const auto& [angle, v] : byAngle) c.loop.push_back(v);
-      faces.push_back(std::move(c));
-    }
-    if (faces.size() < 4) return false;
-    // Drop vertices no face uses (on-plane vertices whose faces all vanished).
-    std::vector<int> remap(verts.size(), -1);
-    std::vector<Vec3> compact;
-    compact.reserve(verts.size());
-    for (const Face& f : faces)
-      for (int v : f.loop)
-        if (remap[v] < 0) {
-          remap[v] = static_cast<int>(compact.size());
-          compact.push_back(verts[v]);
-        }
-    for (Face& f : faces)
-      for (int& v : f.loop) v = remap[v];
-    p.vertices_ = std::move(compact);
-    p.faces_ = std::move(faces);
     p.edges_.clear();
+  }
+
+  /// Returns false when nothing of positive volume is left. `eps`: on-plane tolerance [m]. The clip of
+  /// ClipWorkspace (clip_mesh.hpp) on this thread's meshes: one algorithm for the construction and the overlap.
+  static bool clip(ConvexPolyhedron& p, const Plane& plane, int owner, int source, double eps) {
+    thread_local ClipMesh in, out;
+    thread_local ClipWorkspace workspace;
+    in.assign(p);
+    switch (workspace.clip(in, out, plane, owner, source, eps)) {
+      case ClipOutcome::Unchanged: return true;
+      case ClipOutcome::Empty: return false;
+      case ClipOutcome::Clipped: break;
+    }
+    assign(p, out);
     return true;
   }
 };
@@ -229,6 +157,13 @@ ConvexPolyhedron ConvexPolyhedron::fromPlanes(std::span<const Plane> input, std:
   }
   poly.finalize(name);
   return poly;
+}
+
+ConvexPolyhedron ConvexPolyhedron::fromMesh(const ClipMesh& mesh, std::string_view name) {
+  ConvexPolyhedron p;
+  Clipper::assign(p, mesh);
+  p.finalize(name);
+  return p;
 }
 
 ConvexPolyhedron ConvexPolyhedron::fromPlaneVectors(std::span<const Vec3> vectors, std::string_view name) {

@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/clip_mesh.hpp"
 #include "geometry/types.hpp"
 
 namespace demsph::geometry {
@@ -89,6 +90,9 @@ class ConvexPolyhedron {
   /// Merge vertices within kMergeRelTol, drop degenerate faces, build edges, check closure, cache the centroid,
   /// volume and bounding radius. Throws GeometryError naming `name` if the surface is not closed.
   void finalize(std::string_view name);
+
+  /// The polyhedron of a clip mesh, finalized (throws GeometryError naming `name` like finalize()).
+  static ConvexPolyhedron fromMesh(const ClipMesh& mesh, std::string_view name);
 
   /// Low-level constructor for already consistent data (closed surface, CCW loops); finalize() is called.
   ConvexPolyhedron(std::vector<Vec3> vertices, std::vector<Face> faces, std::string_view name);

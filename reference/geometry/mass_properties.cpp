@@ -2,6 +2,7 @@
 #include "geometry/mass_properties.hpp"
 
 #include <numbers>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -9,11 +10,12 @@ namespace demsph::geometry {
 
 namespace {
 
-Vec3 apexOf(const ConvexPolyhedron& poly) {
+Vec3 apexOf(const std::vector<Vec3>& vertices) {
   Vec3 g = Vec3::Zero();
-  for (const Vec3& v : poly.vertices()) g += v;
-  return poly.vertices().empty() ? g : Vec3(g / static_cast<double>(poly.vertices().size()));
+  for (const Vec3& v : vertices) g += v;
+  return vertices.empty() ? g : Vec3(g / static_cast<double>(vertices.size()));
 }
+Vec3 apexOf(const ConvexPolyhedron& poly) { return apexOf(poly.vertices()); }
 
 /// Calls f(a, b, c) with the three vertices of every fan triangle of every face, relative to `apex`.
 template <class F>
@@ -29,13 +31,28 @@ void forEachTetrahedron(const ConvexPolyhedron& poly, const Vec3& apex, F&& f) {
   }
 }
 
-}  // namespace
+/// The same fan over a clip mesh (the same triangles in the same order as its polyhedron's).
+template <class F>
+void forEachTetrahedron(const ClipMesh& mesh, const Vec3& apex, F&& f) {
+  const auto& v = mesh.vertices;
+  for (const MeshFace& face : mesh.faces) {
+    const int* loop = mesh.loops.data() + face.first;
+    const Vec3 a = v[std::size_t(loop[0])] - apex;
+    for (int k = 1; k + 1 < face.count; ++k) {
+      const Vec3 b = v[std::size_t(loop[k])] - apex;
+      const Vec3 c = v[std::size_t(loop[k + 1])] - apex;
+      f(a, b, c);
+    }
+  }
+}
 
-VolumeCentroid volumeAndCentroid(const ConvexPolyhedron& poly) {
-  const Vec3 apex = apexOf(poly);
+/// Volume and centroid of a polyhedron or a clip mesh (one arithmetic for both: the same bits).
+template <class Mesh>
+VolumeCentroid volumeAndCentroidOf(const Mesh& mesh, const std::vector<Vec3>& vertices) {
+  const Vec3 apex = apexOf(vertices);
   double vol6 = 0.0;     // 6 × volume
   Vec3 first = Vec3::Zero();  // 24 × ∫(x − apex) dV
-  forEachTetrahedron(poly, apex, [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+  forEachTetrahedron(mesh, apex, [&](const Vec3& a, const Vec3& b, const Vec3& c) {
     const double d = a.dot(b.cross(c));
     vol6 += d;
     first += d * (a + b + c);
@@ -45,6 +62,12 @@ VolumeCentroid volumeAndCentroid(const ConvexPolyhedron& poly) {
   out.centroid = vol6 != 0.0 ? Vec3(apex + first / (4.0 * vol6)) : apex;
   return out;
 }
+
+}  // namespace
+
+VolumeCentroid volumeAndCentroid(const ConvexPolyhedron& poly) { return volumeAndCentroidOf(poly, poly.vertices()); }
+
+VolumeCentroid volumeAndCentroid(const ClipMesh& mesh) { return volumeAndCentroidOf(mesh, mesh.vertices); }
 
 double surfaceArea(const ConvexPolyhedron& poly) {
   double area = 0.0;

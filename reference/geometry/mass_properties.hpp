@@ -6,6 +6,7 @@
 // second-moment tensor. All quantities are in the frame the vertices are written in.
 #pragma once
 
+#include "geometry/clip_mesh.hpp"
 #include "geometry/convex_polyhedron.hpp"
 
 namespace demsph::geometry {
@@ -34,6 +35,9 @@ struct VolumeCentroid {
   Vec3 centroid = Vec3::Zero();
 };
 VolumeCentroid volumeAndCentroid(const ConvexPolyhedron& poly);
+/// The same of a clip mesh, with the same arithmetic in the same order of vertices and faces (the same bits
+/// as the polyhedron of that mesh).
+VolumeCentroid volumeAndCentroid(const ClipMesh& mesh);
 
 double surfaceArea(const ConvexPolyhedron& poly);
 

@@ -27,42 +27,53 @@ bool separatedByFaceOf(const ConvexPolyhedron& p, const ConvexPolyhedron& q, dou
   return false;
 }
 
-/// A ∩ B as a clipped face mesh (faces tagged, no merge, no edges, caches not refreshed), or nullopt.
-std::optional<ConvexPolyhedron> clippedIntersection(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {
-  if (a.empty() || b.empty()) return std::nullopt;
-  if ((a.centroid() - b.centroid()).norm() >= a.boundingRadius() + b.boundingRadius()) return std::nullopt;
+/// A ∩ B as a clipped face mesh (faces tagged, no merge, no edges) in one of the workspace's meshes, or
+/// nullptr.
+const ClipMesh* clippedIntersection(const ConvexPolyhedron& a, const ConvexPolyhedron& b, OverlapWorkspace& ws) {
+  if (a.empty() || b.empty()) return nullptr;
+  if ((a.centroid() - b.centroid()).norm() >= a.boundingRadius() + b.boundingRadius()) return nullptr;
   const double eps = kClipRelTol * std::max(a.lengthScale(), b.lengthScale());
-  if (separatedByFaceOf(a, b, eps) || separatedByFaceOf(b, a, eps)) return std::nullopt;
+  if (separatedByFaceOf(a, b, eps) || separatedByFaceOf(b, a, eps)) return nullptr;
   // Clip by B's faces that face A first: they are the ones that cut, so an empty result shows early and
   // later clips work on a smaller mesh (3.4× faster on separated edge–edge pairs, 1.8× on overlapping ones).
   const Vec3 towardA = a.centroid() - b.centroid();
   const int nb = static_cast<int>(b.faces().size());
-  std::vector<std::pair<double, int>> order(nb);
-  for (int i = 0; i < nb; ++i) order[i] = {-b.faces()[i].plane.normal.dot(towardA), i};
-  std::sort(order.begin(), order.end());
-  ConvexPolyhedron out = a;
-  for (const auto& [key, i] : order) {
-    if (!out.clipInPlace(b.faces()[i].plane, 1, i, eps)) return std::nullopt;
+  ws.order.resize(std::size_t(nb));
+  for (int i = 0; i < nb; ++i) ws.order[std::size_t(i)] = {-b.faces()[std::size_t(i)].plane.normal.dot(towardA), i};
+  std::sort(ws.order.begin(), ws.order.end());
+  int current = 0;
+  ws.mesh[current].assign(a);
+  for (const auto& [key, i] : ws.order) {
+    switch (ws.clip.clip(ws.mesh[current], ws.mesh[1 - current], b.faces()[std::size_t(i)].plane, 1, i, eps)) {
+      case ClipOutcome::Unchanged: break;
+      case ClipOutcome::Clipped: current = 1 - current; break;
+      case ClipOutcome::Empty: return nullptr;
+    }
   }
-  return out;
+  return &ws.mesh[current];
 }
 
 }  // namespace
 
 std::optional<ConvexPolyhedron> intersection(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {
-  std::optional<ConvexPolyhedron> out = clippedIntersection(a, b);
-  if (!out) return out;
+  thread_local OverlapWorkspace workspace;
+  const ClipMesh* mesh = clippedIntersection(a, b, workspace);
+  if (!mesh) return std::nullopt;
   try {
-    out->finalize("overlap");
+    return ConvexPolyhedron::fromMesh(*mesh, "overlap");
   } catch (const GeometryError&) {
     return std::nullopt;  // an overlap too small for a valid topology (features below the merge tolerance)
   }
-  return out;
 }
 
 OverlapResult overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {
+  thread_local OverlapWorkspace workspace;
+  return overlap(a, b, workspace);
+}
+
+OverlapResult overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, OverlapWorkspace& workspace) {
   OverlapResult r;
-  const std::optional<ConvexPolyhedron> o = clippedIntersection(a, b);
+  const ClipMesh* o = clippedIntersection(a, b, workspace);
   if (!o) return r;
   const VolumeCentroid vc = volumeAndCentroid(*o);
   if (!(vc.volume > 0.0)) return r;
@@ -71,7 +82,7 @@ OverlapResult overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {
   r.centroid = vc.centroid;
   Vec3 sumA = Vec3::Zero();
   double areaScale = 0.0;
-  for (const Face& f : o->faces()) {
+  for (const MeshFace& f : o->faces) {
     const Vec3 va = faceVectorArea(*o, f);
     areaScale += va.norm();
     if (f.owner == 0) sumA += va;
@@ -85,7 +96,7 @@ OverlapResult overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b) {
     r.normal = d.norm() > kClipRelTol * a.lengthScale() ? Vec3(d.normalized()) : Vec3::Zero();
   }
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const Vec3& v : o->vertices()) {
+  for (const Vec3& v : o->vertices) {
     const double t = r.normal.dot(v);
     lo = std::min(lo, t);
     hi = std::max(hi, t);

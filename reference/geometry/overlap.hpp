@@ -17,6 +17,10 @@
 // A touching contact (zero volume) and separated bodies give the empty result: overlapping = false, zeros.
 #pragma once
 
+#include <utility>
+#include <vector>
+
+#include "geometry/clip_mesh.hpp"
 #include "geometry/convex_polyhedron.hpp"
 
 namespace demsph::geometry {
@@ -30,13 +34,25 @@ struct OverlapResult {
   bool normalFromFaces = true;    ///< false when n_f came from the centroid fallback
 };
 
+/// Scratch storage of overlap(): the two meshes the clip alternates between, the clip's own scratch and the
+/// order of B's planes. Its contents carry no meaning from one call to the next (the result does not depend
+/// on them); once grown to the sizes of the bodies it meets, a call allocates nothing. One per thread.
+struct OverlapWorkspace {
+  ClipMesh mesh[2];
+  ClipWorkspace clip;
+  std::vector<std::pair<double, int>> order;
+};
+
 /// The intersection polyhedron A ∩ B (faces tagged owner 0 = A, 1 = B, finalized: merged vertices, edges,
 /// its own volume, centroid and bounding radius), or nullopt if it has no volume. Early-outs: bounding
 /// spheres apart, or a face plane of either body with the other body wholly outside. overlap() skips the
 /// finalize step (it needs only volume, centroid, face areas and vertices).
 std::optional<ConvexPolyhedron> intersection(const ConvexPolyhedron& a, const ConvexPolyhedron& b);
 
-/// Vo, Co, n_f and d of A ∩ B (see the conventions above).
+/// Vo, Co, n_f and d of A ∩ B (see the conventions above), with the caller's workspace.
+OverlapResult overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, OverlapWorkspace& workspace);
+
+/// The same with this thread's own workspace (thread_local: no allocation per call in steady state).
 OverlapResult overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b);
 
 }  // namespace demsph::geometry
