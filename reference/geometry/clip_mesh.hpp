@@ -48,7 +48,8 @@ enum class ClipOutcome {
   Empty,      ///< nothing of positive volume is left: `out` is unspecified
 };
 
-/// Scratch storage of the clip, kept between calls (no allocation once it has grown to the meshes' sizes).
+/// Scratch storage of the clip, kept between calls (no allocation once it has grown to the meshes' sizes; the
+/// arrays only grow, and each call uses a prefix of them).
 class ClipWorkspace {
  public:
   /// in ∩ {plane} into out (a different mesh than in). The face created by the cut gets (owner, source);

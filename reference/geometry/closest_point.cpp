@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <vector>
 
 namespace demsph::geometry {
 
@@ -40,10 +41,12 @@ SurfacePoint closestPoint(const ConvexPolyhedron& poly, const Vec3& x) {
   const auto& verts = poly.vertices();
   const double eps = kClipRelTol * poly.lengthScale();
   const int nf = static_cast<int>(faces.size());
-  // Signed plane distances; on the stack for the usual grains (no allocation per query).
+  // Signed plane distances; on the stack for the usual grains, else in this thread's buffer, which keeps its
+  // size (no allocation per query in steady state).
   std::array<double, 64> stackBuffer{};
-  std::vector<double> heapBuffer;
-  if (nf > static_cast<int>(stackBuffer.size())) heapBuffer.resize(nf);
+  thread_local std::vector<double> heapBuffer;
+  if (nf > static_cast<int>(stackBuffer.size()) && heapBuffer.size() < std::size_t(nf))
+    heapBuffer.resize(std::size_t(nf));
   double* s = nf > static_cast<int>(stackBuffer.size()) ? heapBuffer.data() : stackBuffer.data();
   int imax = 0;
   for (int i = 0; i < nf; ++i) {
