@@ -61,26 +61,39 @@ std::vector<CandidatePair> candidatePairsBruteForce(std::span<const BoundingSphe
 }
 
 std::vector<CandidatePair> candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box) {
+  std::vector<CandidatePair> out;
+  BroadPhaseScratch scratch;
+  candidatePairs(spheres, box, out, scratch);
+  return out;
+}
+
+void candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box, std::vector<CandidatePair>& out,
+                    BroadPhaseScratch& scratch) {
+  out.clear();
   const auto n = static_cast<std::uint32_t>(spheres.size());
-  std::vector<std::uint32_t> mobile;
+  std::vector<std::uint32_t>& mobile = scratch.mobile;
+  mobile.clear();
   for (std::uint32_t i = 0; i < n; ++i)
     if (spheres[i].mobile) mobile.push_back(i);
   // Only pairs with a mobile body are candidates: none without one; a few mobile bodies against every body
   // directly (cheaper than a grid over many immobile ones).
-  if (n < 2 || mobile.empty()) return {};
-  std::vector<CandidatePair> out;
+  if (n < 2 || mobile.empty()) return;
   if (mobile.size() <= kDirectMobile) {
     for (std::uint32_t i : mobile)
       for (std::uint32_t j = 0; j < n; ++j)
         if (j != i && (!spheres[j].mobile || j > i)) testPair(spheres, box, i, j, out);
     sortPairs(out);
-    return out;
+    return;
   }
-  std::vector<double> radii(n);
+  std::vector<double>& radii = scratch.radii;
+  radii.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) radii[i] = spheres[i].radius;
   std::nth_element(radii.begin(), radii.begin() + n / 2, radii.end());
   const double largeRadius = kLargeBodyFactor * radii[n / 2];
-  std::vector<std::uint32_t> regular, large;
+  std::vector<std::uint32_t>& regular = scratch.regular;
+  std::vector<std::uint32_t>& large = scratch.large;
+  regular.clear();
+  large.clear();
   double rmax = 0.0;
   for (std::uint32_t i = 0; i < n; ++i) {
     if (spheres[i].radius > largeRadius) {
@@ -125,16 +138,19 @@ std::vector<CandidatePair> candidatePairs(std::span<const BoundingSphere> sphere
   };
   auto key = [&](const std::array<long, 3>& ix) { return (ix[2] * dims[1] + ix[1]) * dims[0] + ix[0]; };
   // The occupied cells as a sorted list of (cell, body): a cell's bodies are a run found by binary search.
-  std::vector<std::pair<long, std::uint32_t>> occupied;
-  occupied.reserve(regular.size());
+  std::vector<std::pair<long, std::uint32_t>>& occupied = scratch.occupied;
+  occupied.clear();
   for (std::uint32_t i : regular) occupied.emplace_back(key(cellOf(box.wrap(spheres[i].centre))), i);
   std::sort(occupied.begin(), occupied.end());
   // Each mobile regular body against the bodies of its cell and the neighbouring cells (an immobile one
   // always, a mobile one of a higher index: each pair once); in parallel, each query into its own list.
-  std::vector<std::uint32_t> queries;
+  std::vector<std::uint32_t>& queries = scratch.queries;
+  queries.clear();
   for (std::uint32_t i : regular)
     if (spheres[i].mobile) queries.push_back(i);
-  std::vector<std::vector<CandidatePair>> found(queries.size());
+  std::vector<std::vector<CandidatePair>>& found = scratch.found;
+  if (found.size() < queries.size()) found.resize(queries.size());
+  for (std::size_t q = 0; q < queries.size(); ++q) found[q].clear();
   const std::ptrdiff_t count = std::ptrdiff_t(queries.size());
 #pragma omp parallel for schedule(dynamic, 16) if (count > 64)
   for (std::ptrdiff_t q = 0; q < count; ++q) {
@@ -163,9 +179,8 @@ std::vector<CandidatePair> candidatePairs(std::span<const BoundingSphere> sphere
           }
         }
   }
-  for (const std::vector<CandidatePair>& f : found) out.insert(out.end(), f.begin(), f.end());
+  for (std::size_t q = 0; q < queries.size(); ++q) out.insert(out.end(), found[q].begin(), found[q].end());
   sortPairs(out);
-  return out;
 }
 
 }  // namespace demsph::dem

@@ -16,6 +16,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "geometry/types.hpp"
@@ -57,6 +58,19 @@ inline constexpr std::size_t kDirectMobile = 8;
 
 /// Pairs with |c_b + shift − c_a| < r_a + r_b and at least one mobile body, sorted by (a, b).
 std::vector<CandidatePair> candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box);
+
+/// The broad phase's scratch lists, kept between calls (their contents mean nothing from one call to the next).
+struct BroadPhaseScratch {
+  std::vector<std::uint32_t> mobile, regular, large, queries;
+  std::vector<double> radii;
+  std::vector<std::pair<long, std::uint32_t>> occupied;
+  std::vector<std::vector<CandidatePair>> found;  ///< per query (at least as many as queries)
+};
+
+/// The same list into `out` (replaced), with the caller's scratch: no allocation once both have grown to the
+/// scene's sizes (the DEM searches every step).
+void candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box, std::vector<CandidatePair>& out,
+                    BroadPhaseScratch& scratch);
 
 /// The same by testing every pair (the oracle).
 std::vector<CandidatePair> candidatePairsBruteForce(std::span<const BoundingSphere> spheres, const PeriodicBox& box);

@@ -143,16 +143,19 @@ class DemSolver {
     }
     omega_.resize(bodies_.size());
     for (std::size_t i = 0; i < bodies_.size(); ++i) omega_[i] = bodies_[i].body.omega();
-    pairs_ = candidatePairs(spheres_, params_.box);
+    candidatePairs(spheres_, params_.box, pairs_, broadScratch_);
     // Each pair's contact in parallel (one record per pair), then the forces in pair order.
     results_.resize(pairs_.size());
     touching_.assign(pairs_.size(), 0);
     const std::ptrdiff_t count = std::ptrdiff_t(pairs_.size());
 #pragma omp parallel if (count > 1)
     {
-      geometry::ConvexPolyhedron image;  // a periodic image of body b (per thread)
+      // Periodic images, per thread and per body b (one body's image keeps its sizes: thread_local storage
+      // that is reused from step to step without allocating).
+      thread_local std::vector<geometry::ConvexPolyhedron> images;
+      if (images.size() < bodies_.size()) images.resize(bodies_.size());
 #pragma omp for schedule(dynamic, 1)
-      for (std::ptrdiff_t k = 0; k < count; ++k) results_[std::size_t(k)] = contact(std::size_t(k), image);
+      for (std::ptrdiff_t k = 0; k < count; ++k) results_[std::size_t(k)] = contact(std::size_t(k), images);
     }
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
       const CandidatePair& pair = pairs_[k];
@@ -243,23 +246,25 @@ class DemSolver {
   }
 
   /// The contact geometry of a candidate pair (b met through its periodic image shifted by pair.shift).
-  kernels::ContactGeometry geometryOf(const CandidatePair& pair, geometry::ConvexPolyhedron& image) const {
+  kernels::ContactGeometry geometryOf(const CandidatePair& pair,
+                                      std::vector<geometry::ConvexPolyhedron>& images) const {
     const DemBody& A = bodies_[pair.a];
     const DemBody& B = bodies_[pair.b];
     if (A.isSphere() && B.isSphere())
       return kernels::sphereLens(A.body.x, A.sphereRadius, B.body.x + pair.shift, B.sphereRadius);
     const bool shifted = pair.shift.squaredNorm() > 0.0;
+    geometry::ConvexPolyhedron& image = images[pair.b];
     if (shifted) image.assignTransformed(world_[pair.b], geometry::Pose{pair.shift, geometry::Quat::Identity()});
     return Detector::detect(world_[pair.a], shifted ? image : world_[pair.b]);
   }
 
   /// The contact of candidate pair k (touching_[k] records whether there is one); nothing is added to the
   /// bodies.
-  Contact contact(std::size_t k, geometry::ConvexPolyhedron& image) {
+  Contact contact(std::size_t k, std::vector<geometry::ConvexPolyhedron>& images) {
     const CandidatePair& pair = pairs_[k];
     const DemBody& A = bodies_[pair.a];
     const DemBody& B = bodies_[pair.b];
-    const kernels::ContactGeometry g = geometryOf(pair, image);
+    const kernels::ContactGeometry g = geometryOf(pair, images);
     touching_[k] = g.touching;
     if (!g.touching) return Contact{};
     const Vec3 vA = A.body.v + omega_[pair.a].cross(g.point - A.body.x);
@@ -281,6 +286,7 @@ class DemSolver {
   std::vector<geometry::ConvexPolyhedron> world_;
   std::vector<dem::BoundingSphere> spheres_;
   std::vector<CandidatePair> pairs_;
+  dem::BroadPhaseScratch broadScratch_;  ///< the broad phase's lists, kept from step to step
   std::vector<Contact> results_;   ///< per candidate pair: its contact (valid where touching_)
   std::vector<char> touching_;     ///< per candidate pair
   std::vector<Contact> contacts_;

@@ -197,6 +197,11 @@ demsph_add_cli_test(cli_study_missing_file ARGS study ${PROJECT_SOURCE_DIR}/data
 # (alloc_counter.cpp replaces this executable's operator new; the timing is in benchmarks/scene_bench.cpp).
 demsph_add_test(run_scene_memory_test SOURCES scene_memory_test.cpp alloc_counter.cpp)
 target_link_libraries(run_scene_memory_test PRIVATE demsph_run)
+# "Geometry without allocation" (issue 17): a warm overlap, closest point and DEM step (a floor scene and a
+# periodic chain through the broad phase's grid) allocate nothing (alloc_counter.cpp again; < 1 s).
+demsph_add_test(run_allocation_test SOURCES allocation_test.cpp alloc_counter.cpp)
+target_include_directories(run_allocation_test PRIVATE ${PROJECT_SOURCE_DIR}/reference)
+target_link_libraries(run_allocation_test PRIVATE demsph_dem)
 # Hostile cases through `demsph run`: refused before the first step, no stale summary left.
 demsph_add_test(run_hostile_test SOURCES hostile_run_test.cpp)
 target_link_libraries(run_hostile_test PRIVATE demsph_run)
