@@ -5,7 +5,6 @@
 #include <cmath>
 #include <numbers>
 #include <random>
-#include <sstream>
 #include <variant>
 #include <vector>
 
@@ -13,6 +12,7 @@
 #include "cases/json_reader.hpp"
 #include "geometry/overlap.hpp"
 #include "geometry/shapes.hpp"
+#include "io/number_format.hpp"
 #include "kernels/registry.hpp"
 
 namespace demsph::cases {
@@ -26,12 +26,7 @@ constexpr double kMaxVolumeFraction = 0.3;
 /// [0, 1) from the top 53 bits, the mapping geometry/shapes.cpp uses (platform independent).
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return io::formatNumber(v, 6); }
 
 /// `length` as a whole number of spacings (within 1e-9 relative), else a CaseError at `where`.
 int wholeSpacings(const JsonView& where, double length, double spacing, const char* what) {
