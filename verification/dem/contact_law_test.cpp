@@ -391,6 +391,15 @@ TEST(SinglePlaneDetector, NeverUnderestimatesTheExactOverlapOfRandomGrains) {
   std::cout << "single_plane: " << overlapping << " overlapping pairs, V_single/V_exact median "
             << ratios[ratios.size() / 2] << ", 90th percentile " << ratios[ratios.size() * 9 / 10] << ", "
             << within << " within 10 %; " << falsePositives << " touching without exact overlap\n";
+  // The single plane's accuracy on this fixed sample (seeded, so deterministic): measured 2026-12-22 on 174
+  // overlapping pairs, median 1.78057, 90th percentile 5.11445, 25 within 10 %, 5 false positives. The bands
+  // (±5 % of the median and of the 90th percentile) catch a change of the clip rule or of the plane choice,
+  // either way; the detector's known cost is that it overestimates a grain's overlap ~1.8-fold.
+  EXPECT_NEAR(ratios[ratios.size() / 2], 1.781, 0.09);
+  EXPECT_NEAR(ratios[ratios.size() * 9 / 10], 5.11, 0.26);
+  EXPECT_LE(falsePositives, 8);
+  EXPECT_GE(within, 15);
+  EXPECT_LE(within, 35);
 }
 
 }  // namespace
