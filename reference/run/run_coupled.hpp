@@ -1,13 +1,12 @@
-// The step loop of a coupled DEM–SPH run (declared here, defined in run_coupled_impl.hpp, instantiated for
-// every smoothing kernel × EOS × wall coupling, per scalar type, in run_coupled_double.cpp and
-// run_coupled_float.cpp; the viscosity is Morris's). The DEM side is type-erased (coupling::DemSide, made by
-// makeDemSide from the case's three DEM axes), so the 18 DEM combinations do not multiply the instantiations.
+// The coupled DEM–SPH run (declared here, defined in run_coupled_impl.hpp as a run type of stepLoop,
+// step_loop.hpp, instantiated for every smoothing kernel × EOS × wall coupling, per scalar type, in
+// run_coupled_double.cpp and run_coupled_float.cpp; the viscosity is Morris's). The DEM side is type-erased
+// (coupling::DemSide, made by makeDemSide, run_coupled_dem.hpp, from the case's three DEM axes), so the 18 DEM
+// combinations do not multiply the instantiations.
 #pragma once
 
-#include <memory>
 #include <ostream>
 
-#include "coupling/dem_side.hpp"
 #include "run/run_case.hpp"
 #include "run/scene.hpp"
 
@@ -35,8 +34,5 @@ inline void warnLightBodies(const DemScene& scene, double fluidDensity, std::ost
            "a smaller time.safety_factor\n";
   }
 }
-
-/// The DEM of a scene, as DemSolver<Detector, Law, Friction> for the scene's model.
-std::unique_ptr<coupling::DemSide> makeDemSide(const DemScene& scene);
 
 }  // namespace demsph::run

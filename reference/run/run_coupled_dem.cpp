@@ -1,6 +1,7 @@
 // makeDemSide: the DEM of a coupled run for every combination of the three DEM registries.
-#include "coupling/dem_side.hpp"
-#include "run/run_coupled.hpp"
+#include "run/run_coupled_dem.hpp"
+
+#include <variant>
 
 namespace demsph::run {
 

@@ -7,6 +7,7 @@
 #include "cases/json_reader.hpp"
 #include "run/run_dem_impl.hpp"
 #include "run/scene_limits.hpp"
+#include "run/step_loop.hpp"
 
 namespace demsph::run {
 

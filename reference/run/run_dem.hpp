@@ -1,5 +1,6 @@
-// The step loop of a DEM-only run (declared here, defined in run_dem_impl.hpp, instantiated for every
-// combination of the three DEM registries, detector × normal law × friction, in run_dem.cpp).
+// The DEM-only run (declared here, defined in run_dem_impl.hpp as a run type of stepLoop, step_loop.hpp,
+// instantiated for every combination of the three DEM registries, detector × normal law × friction, in
+// run_dem.cpp) and the check of a DEM step at t = 0 (run_dem.cpp), which the coupled run shares.
 #pragma once
 
 #include <ostream>

@@ -1,5 +1,7 @@
-// The step loop of one instantiation (declared here, defined in run_model_impl.hpp, instantiated for every
-// registry combination in run_model_double.cpp and run_model_float.cpp).
+// The fluid run (declared here, defined in run_model_impl.hpp as a run type of stepLoop, step_loop.hpp,
+// instantiated for every registry combination in run_model_double.cpp and run_model_float.cpp) and what the
+// coupled run shares with it: the check of the step at t = 0 (run_model.cpp), the Mach watch, the initial state
+// in the solver's scalar type.
 #pragma once
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 #include <ostream>
 #include <sstream>
 #include <string>
-#include <string_view>
 
 #include "run/run_case.hpp"
 #include "run/scene.hpp"
@@ -25,26 +26,22 @@ RunResult runModel(const FluidScene& scene, const RunOptions& options);
 void checkTimeStep(const FluidScene& scene, const sph::TimeStepLimits& limits0, std::ostream& log,
                    std::size_t memoryBudget = 0);
 
-/// The series.csv columns of `monitors` (time excluded) [-].
-std::size_t monitorColumnCount(const std::vector<cases::MonitorDef>& monitors);
-
-/// The shared check of both: refuse (CaseError at /time/dt or /time/safety_factor) or, with allow_unstable_dt,
-/// warn on `log` about a step above kStepMargin × `limit` [s]; the message names the limit and its `limitDetail`.
-void checkStepMargin(const cases::TimeDef& time, const std::string& caseFile, double limit,
-                     std::string_view limitName, const std::string& limitDetail, std::ostream& log);
-
-/// A step above this multiple of the stability limit at t = 0 is refused [-]. Below the lowest measured
-/// threshold of instability (1.17 × the viscous limit, Wendland C2; docs/sph-validation.md), so no refused step
-/// is stable and no accepted one blows up at the viscous limit.
-inline constexpr double kStepMargin = 1.1;
 /// max |v| / c above which the weakly compressible model is warned about [-].
 inline constexpr double kMachWarning = 0.1;
 
-/// Output k of a run at k · interval [s]; the last one at `end` (an interval that does not divide `end` gives
-/// a shorter last one; a time within 1e-9 end of `end` is `end`).
-inline double outputTime(std::size_t k, double interval, double end) {
-  const double tk = double(k) * interval;
-  return tk >= end * (1.0 - 1e-9) ? end : tk;
+/// The scene's initial state (double) in the solver's scalar type.
+template <class Real>
+sph::FluidState<Real> castState(const sph::FluidState<double>& in) {
+  sph::FluidState<Real> out;
+  out.x.reserve(in.size());
+  for (const auto& x : in.x) out.x.push_back(x.cast<Real>());
+  out.resize(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    out.v[i] = in.v[i].cast<Real>();
+    out.rho[i] = Real(in.rho[i]);
+  }
+  out.mass = Real(in.mass);
+  return out;
 }
 
 /// The largest Mach number max|v|/c of a fluid run, and its one warning on `log` the first time it exceeds

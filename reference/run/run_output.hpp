@@ -1,12 +1,14 @@
 // The output folder of a run: series.csv, the VTK files and their collection, summary.json.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "geometry/convex_polyhedron.hpp"
 #include "io/series_csv.hpp"
 #include "io/summary.hpp"
 #include "io/vtk.hpp"
@@ -18,6 +20,28 @@ namespace demsph::run {
 /// run's case is read, so that a run refused for its case leaves no summary saying "ok" about a run that did
 /// not happen. Throws io::OutputError if it cannot be removed.
 void removeStaleSummary(const std::filesystem::path& dir);
+
+/// The surfaces of a DEM solver's bodies (dem::DemSolver, coupling::DemSide) at their current poses, with the
+/// velocity of the material point at every vertex (v + ω × (p − x)): what bodies_NNNNNN.vtp shows.
+template <class Solver>
+io::SurfaceMesh surfaceMesh(const Solver& solver) {
+  io::SurfaceMesh mesh;
+  const auto bodies = solver.bodies();
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const geometry::ConvexPolyhedron& shape = solver.worldShape(i);
+    const auto first = static_cast<std::int64_t>(mesh.points.size());
+    for (const geometry::Vec3& p : shape.vertices()) {
+      mesh.points.push_back(p);
+      mesh.velocity.push_back(bodies[i].body.velocityAt(p));
+    }
+    for (const geometry::Face& f : shape.faces()) {
+      for (int v : f.loop) mesh.connectivity.push_back(first + v);
+      mesh.offsets.push_back(static_cast<std::int64_t>(mesh.connectivity.size()));
+      mesh.bodyId.push_back(static_cast<std::int64_t>(i));
+    }
+  }
+  return mesh;
+}
 
 class RunOutput {
  public:
