@@ -98,18 +98,18 @@ inline std::optional<std::string> checkBodies(std::span<const dem::DemBody> bodi
 /// escape depth a sphere passes through another one without a diagnostic (docs/stability.md).
 inline constexpr double kDeepOverlapWarning = 0.1;
 
-/// The deepest overlap of a run, d / min(r_a, r_b), and its one warning on `log` the first time a contact is
-/// deeper than kDeepOverlapWarning × the smaller bounding radius.
+/// The one warning on `log` of a run the first time a contact is deeper than kDeepOverlapWarning × the smaller
+/// bounding radius.
 class DeepOverlapWatch {
  public:
   explicit DeepOverlapWatch(std::ostream& log) : log_(log) {}
   void check(std::span<const dem::Contact> contacts, std::span<const dem::DemBody> bodies, double t,
              std::uint64_t step) {
+    if (warned_) return;
     for (const dem::Contact& c : contacts) {
       const double r = std::min(bodies[c.a].radius(), bodies[c.b].radius());
       const double ratio = c.depth / r;
-      max_ = std::max(max_, ratio);
-      if (!(ratio > kDeepOverlapWarning) || warned_) continue;
+      if (!(ratio > kDeepOverlapWarning)) continue;
       warned_ = true;
       std::ostringstream w;
       w.precision(4);
@@ -119,13 +119,12 @@ class DeepOverlapWatch {
         << ": the contact laws assume small overlaps (check the initial positions, the stiffness, the impact "
            "speed; a bounding_sphere detector sees a flat body as its bounding sphere)\n";
       log_ << w.str() << std::flush;
+      return;
     }
   }
-  double max() const { return max_; }
 
  private:
   std::ostream& log_;
-  double max_ = 0.0;
   bool warned_ = false;
 };
 
@@ -134,31 +133,20 @@ class DeepOverlapWatch {
 template <class Real>
 std::optional<std::string> checkState(const sph::FluidState<Real>& s, double rho0) {
   const double lo = kMinDensityRatio * rho0, hi = kMaxDensityRatio * rho0;
-  auto vector = [](const auto& v) {
-    std::ostringstream out;
-    out.precision(9);
-    out << '(' << double(v[0]) << ", " << double(v[1]) << ", " << double(v[2]) << ')';
-    return out.str();
-  };
   for (std::size_t i = 0; i < s.size(); ++i) {
     const auto& x = s.x[i];
     const auto& v = s.v[i];
     const double rho = double(s.rho[i]);
+    if (detail::finite3(x) && detail::finite3(v) && rho >= lo && rho <= hi) continue;  // the common case
     const std::string who = "particle " + std::to_string(i) + ": ";
-    if (!(std::isfinite(double(x[0])) && std::isfinite(double(x[1])) && std::isfinite(double(x[2])))) {
-      return who + "position " + vector(x) + " m is not finite";
-    }
-    if (!(std::isfinite(double(v[0])) && std::isfinite(double(v[1])) && std::isfinite(double(v[2])))) {
-      return who + "velocity " + vector(v) + " m/s is not finite";
-    }
+    if (!detail::finite3(x)) return who + "position " + detail::vectorText(x) + " m is not finite";
+    if (!detail::finite3(v)) return who + "velocity " + detail::vectorText(v) + " m/s is not finite";
     if (!std::isfinite(rho)) return who + "density " + std::to_string(rho) + " is not finite";
-    if (!(rho >= lo && rho <= hi)) {
-      std::ostringstream out;
-      out.precision(9);
-      out << who << "density " << rho << " kg/m^3 is outside [" << lo << ", " << hi
-          << "] kg/m^3 (" << kMinDensityRatio << " rho0 .. " << kMaxDensityRatio << " rho0)";
-      return out.str();
-    }
+    std::ostringstream out;
+    out.precision(9);
+    out << who << "density " << rho << " kg/m^3 is outside [" << lo << ", " << hi << "] kg/m^3 ("
+        << kMinDensityRatio << " rho0 .. " << kMaxDensityRatio << " rho0)";
+    return out.str();
   }
   return std::nullopt;
 }
