@@ -193,7 +193,6 @@ class FluidSolver {
     search_ = search;
     listBuilt_ = false;
   }
-  PairSearch pairSearch() const { return search_; }
   /// Verlet skin [m] (default 0.3 h), used from the next list build on. Zero: rebuild whenever one moved.
   void setSkin(double skin) {
     if (!(skin >= 0.0)) throw std::invalid_argument("FluidSolver::setSkin: skin must be >= 0");
