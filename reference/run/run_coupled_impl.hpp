@@ -8,9 +8,9 @@
 //               reactions → DEM kick. Every force of the step is evaluated at the same time, t + dt.
 //   stable step the smallest of the fluid's three limits (its force limit sees the wall accelerations) and,
 //               while two bodies can touch (a free body's bounding sphere overlaps another's: the DEM's broad
-//               phase has a candidate pair), the DEM contact limit t_c/50 at the impact speed. A grain far from
-//               everything does not force the DEM's much shorter step on the fluid; the bounding spheres meet
-//               long before the bodies do (a body moves |v| dt, nanometres, per step).
+//               phase has a candidate pair), the DEM contact limit t_c/50 at the impact speed. A grain far
+//               from everything does not force the DEM's much shorter step on the fluid; the bounding spheres
+//               meet long before the bodies do (a body moves |v| dt, nanometres, per step).
 //   set-up      the same evaluation at t = 0; the step refused above kStepMargin = 1.1 × the fluid's limit
 //               (checkTimeStep) and, with a candidate pair, the DEM's (checkDemTimeStep); warnings for light
 //               bodies and for an unfilled kernel next to the bodies.
@@ -87,14 +87,16 @@ class CoupledRun {
   }
   void watch(double t, std::uint64_t step) {
     mach_.check(maxSpeed(fluid_.state()), t, step);
-    overlap_.check(dem_->contacts(), dem_->bodies(), t, step);  // at t = 0: bodies may start deep in one another
+    overlap_.check(dem_->contacts(), dem_->bodies(), t,
+                   step);  // at t = 0: bodies may start deep in one another
     contactsMax_ = std::max<std::uint64_t>(contactsMax_, dem_->contactCount());
     insideMax_ = std::max<std::uint64_t>(insideMax_, coupling_.insideCount());
     couplingMax_ = std::max<std::uint64_t>(couplingMax_, coupling_.contactCount());
   }
   void sample(double t) { monitors_.sample(t, fluid_.state(), dem_->bodies(), dem_->contactCount()); }
   void write(RunOutput& out, double t) const {
-    out.writeBoth(t, fluid_.state(), [&] { return surfaceMesh(*dem_); }, monitors_.last());
+    out.writeBoth(
+        t, fluid_.state(), [&] { return surfaceMesh(*dem_); }, monitors_.last());
   }
   void summarize(io::RunSummary& s, bool unstable) {
     s.kernel = kernels::nameOf<Kernel>();
@@ -131,15 +133,17 @@ class CoupledRun {
  private:
   static Coupling makeCoupling(const CoupledScene& scene, coupling::DemSide& dem) {
     const FluidScene& fs = scene.fluid;
-    const kernels::WallFluid wallFluid{fs.params.spacing, fs.params.h(), fs.params.eos.B, fs.params.eos.chi,
-                                       fs.fluid.viscosity.value(), fs.params.mass()};
+    const kernels::WallFluid wallFluid{
+        fs.params.spacing,          fs.params.h(),   fs.params.eos.B, fs.params.eos.chi,
+        fs.fluid.viscosity.value(), fs.params.mass()};
     if constexpr (kDummy)
       return Coupling(wallFluid, fs.domain, scene.dem.groupOf(), scene.couplingTorque, fs.params.eos,
                       fs.params.gravity, dem);
     else
       return Coupling(wallFluid, fs.domain, scene.dem.groupOf(), scene.couplingTorque);
   }
-  /// The mean pressure gradient's force on each free body, −G V (domain.mean_pressure_gradient; zero without).
+  /// The mean pressure gradient's force on each free body, −G V (domain.mean_pressure_gradient; zero
+  /// without).
   static std::vector<Eigen::Vector3d> gradientLoads(const CoupledScene& scene) {
     const DemScene& ds = scene.dem;
     std::vector<Eigen::Vector3d> load(ds.bodies.size(), Eigen::Vector3d::Zero());
@@ -169,8 +173,9 @@ class CoupledRun {
     fluid_.computeRates(external());
     dem_->computeForces();
     bodyLoads();
-    const bool anyFree = std::any_of(ds.bodies.begin(), ds.bodies.end(),
-                                     [](const dem::DemBody& b) { return b.body.motion == dem::Motion::Free; });
+    const bool anyFree = std::any_of(ds.bodies.begin(), ds.bodies.end(), [](const dem::DemBody& b) {
+      return b.body.motion == dem::Motion::Free;
+    });
     const double demLimit = anyFree && ds.impactSpeed > 0.0 ? dem_->contactTimeStep(ds.impactSpeed)
                                                             : std::numeric_limits<double>::infinity();
     limits_ = fluid_.limits();
@@ -180,7 +185,8 @@ class CoupledRun {
     if (scene_.packing.open > 0 || scene_.packing.minFill < coupling::kFilledFraction)
       log << "demsph: warning: fluid particles next to the bodies have a kernel that the fluid and the dummy "
           << "particles do not fill (" << scene_.packing.open << " below " << coupling::kOpenFraction
-          << " of sum V W, the least " << scene_.packing.minFill << "): a free surface, an open boundary, or a "
+          << " of sum V W, the least " << scene_.packing.minFill
+          << "): a free surface, an open boundary, or a "
           << "wall thinner than the kernel support " << fluid_.cutoff()
           << " m next to the fluid; the dummy-particle coupling needs walls at least that thick\n";
     return demLimit;

@@ -43,12 +43,14 @@ class DemRun {
     return checkBodies(solver_.bodies(), scene_.impactSpeed, dt);
   }
   void watch(double t, std::uint64_t step) {
-    overlap_.check(solver_.contacts(), solver_.bodies(), t, step);  // at t = 0: bodies may start deep in one another
+    overlap_.check(solver_.contacts(), solver_.bodies(), t,
+                   step);  // at t = 0: bodies may start deep in one another
     contactsMax_ = std::max<std::uint64_t>(contactsMax_, solver_.contacts().size());
   }
   void sample(double t) { monitors_.sample(t, solver_.bodies(), solver_.contacts().size()); }
   void write(RunOutput& out, double t) const {
-    out.writeBodies(t, [&] { return surfaceMesh(solver_); }, monitors_.last());
+    out.writeBodies(
+        t, [&] { return surfaceMesh(solver_); }, monitors_.last());
   }
   void summarize(io::RunSummary& s, bool /*unstable*/) const {
     s.detector = kernels::nameOf<Detector>();

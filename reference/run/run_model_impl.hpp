@@ -56,7 +56,9 @@ class FluidRun {
     return limits_.min();
   }
   void step(double dt) { solver_.step(dt); }
-  std::optional<std::string> check(double /*dt*/) const { return checkState(solver_.state(), scene_.fluid.density); }
+  std::optional<std::string> check(double /*dt*/) const {
+    return checkState(solver_.state(), scene_.fluid.density);
+  }
   void watch(double t, std::uint64_t step) { mach_.check(maxSpeed(solver_.state()), t, step); }
   void sample(double t) {
     monitors_.sample(t, solver_.state(), std::span<const sph::Vec3T<Real>>(solver_.boundaryAccelerations()));
@@ -78,7 +80,8 @@ class FluidRun {
 
  private:
   using Solver = sph::FluidSolver<Kernel, Eos, Viscosity, Real>;
-  static sph::TimeStepLimits checkedLimits(const Solver& solver, const FluidScene& scene, const RunOptions& options) {
+  static sph::TimeStepLimits checkedLimits(const Solver& solver, const FluidScene& scene,
+                                           const RunOptions& options) {
     const sph::TimeStepLimits limits = solver.limits();
     checkTimeStep(scene, limits, *options.log, options.memoryBudget);
     return limits;

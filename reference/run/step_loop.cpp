@@ -24,7 +24,8 @@ void checkStepMargin(const cases::TimeDef& time, const std::string& caseFile, do
        << "), above the allowed margin of " << kStepMargin << " ×";
   const std::string where = caseFile + (fixed ? ": /time/dt: " : ": /time/safety_factor: ");
   if (!time.allowUnstableDt) {
-    throw cases::CaseError(where + what.str() + "; lower it" + (fixed ? ", remove it for the automatic step," : "") +
+    throw cases::CaseError(where + what.str() + "; lower it" +
+                           (fixed ? ", remove it for the automatic step," : "") +
                            " or set \"allow_unstable_dt\": true to run anyway");
   }
   log << "demsph: warning: " << where << what.str() << "; running anyway (allow_unstable_dt)\n" << std::flush;

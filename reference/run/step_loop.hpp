@@ -56,13 +56,13 @@
 namespace demsph::run {
 
 /// A step above this multiple of the stability limit at t = 0 is refused [-]. Below the lowest measured
-/// threshold of instability (1.17 × the viscous limit, Wendland C2; docs/sph-validation.md), so no refused step
-/// is stable and no accepted one blows up at the viscous limit.
+/// threshold of instability (1.17 × the viscous limit, Wendland C2; docs/sph-validation.md), so no refused
+/// step is stable and no accepted one blows up at the viscous limit.
 inline constexpr double kStepMargin = 1.1;
 
-/// Refuse (CaseError at /time/dt or /time/safety_factor) or, with allow_unstable_dt, warn on `log` about a step
-/// above kStepMargin × `limit` [s] at t = 0; the message names the limit and its `limitDetail`. The fluid's
-/// (checkTimeStep) and the DEM's (checkDemTimeStep) check of the step at t = 0.
+/// Refuse (CaseError at /time/dt or /time/safety_factor) or, with allow_unstable_dt, warn on `log` about a
+/// step above kStepMargin × `limit` [s] at t = 0; the message names the limit and its `limitDetail`. The
+/// fluid's (checkTimeStep) and the DEM's (checkDemTimeStep) check of the step at t = 0.
 void checkStepMargin(const cases::TimeDef& time, const std::string& caseFile, double limit,
                      std::string_view limitName, const std::string& limitDetail, std::ostream& log);
 
@@ -109,7 +109,8 @@ RunResult stepLoop(const Scene& scene, const Head& head, const RunOptions& optio
   while (t < end) {
     const double limit = run.stableStep();
     const double next = time.dt ? *time.dt : time.safetyFactor * limit;
-    if (!(next >= std::numeric_limits<double>::min()) || !std::isfinite(next)) {  // summary.json keeps the last good one
+    if (!(next >= std::numeric_limits<double>::min()) ||
+        !std::isfinite(next)) {  // summary.json keeps the last good one
       summary.diagnostic = "step " + std::to_string(steps + 1) + " (t = " + formatSeconds(t) +
                            " s): the automatic time step is " + formatSeconds(next) + " s";
       break;
