@@ -151,9 +151,9 @@ double processCpuSeconds() {
 
 /// The scale of one run (issue 17): the cubic spline, double, Morris, on sites³ particles (10⁴ … 10⁶) and
 /// `threads` threads, 30 steps (two list rebuilds at this drift), timed on the wall. Counters
-/// ns/particle_step (wall; and cpu_ns/particle_step over the CPU time of all threads), peak_rss_bytes/particle
-/// (what the solver, its scene included, added to the process's peak resident set) and
-/// solver_bytes/particle.
+/// ns/particle_step (wall; and cpu_ns/particle_step over the CPU time of all threads),
+/// peak_rss_bytes/particle (what the solver, its scene included, added to the process's peak resident set)
+/// and solver_bytes/particle.
 void BM_FluidScale(benchmark::State& state) {
   const int sites = static_cast<int>(state.range(0));
   const sph::ScopedThreads use(static_cast<int>(state.range(1)));
@@ -200,13 +200,14 @@ std::string registryArgs() {
 }
 
 // The rows of every registry member, from the lists (kernels/registry.hpp), registered before main runs:
-// BM_FluidStep over SmoothingKernels × Scalars, BM_ShearWaveDecay over SmoothingKernels (double); the reference
-// path once, for the speed-up.
+// BM_FluidStep over SmoothingKernels × Scalars, BM_ShearWaveDecay over SmoothingKernels (double); the
+// reference path once, for the speed-up.
 const bool kRegistered = [] {
   namespace mp = boost::mp11;
   mp::mp_for_each<kernels::Combinations<kernels::SmoothingKernels, kernels::Scalars>>([](auto combination) {
     [&]<class Kernel, class Real>(mp::mp_list<Kernel, Real>) {
-      benchmark::RegisterBenchmark(("BM_FluidStep" + registryArgs<Kernel, Real>()).c_str(), &BM_FluidStep<Kernel, Real>)
+      benchmark::RegisterBenchmark(("BM_FluidStep" + registryArgs<Kernel, Real>()).c_str(),
+                                   &BM_FluidStep<Kernel, Real>)
           ->Apply(sizes<Kernel>);
     }(combination);
   });

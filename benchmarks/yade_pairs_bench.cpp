@@ -3,16 +3,18 @@
 // force on a fixed set of overlapping grain pairs, timed here and written out for YADE's Polyhedra to read.
 //
 //   demsph_bench_yade_pairs [Google Benchmark flags]   time detect + force over the pairs (BM_YadePairs)
-//   demsph_bench_yade_pairs --export-pairs FILE        write the pairs: world vertices of A and B, demsph's Vo,
+//   demsph_bench_yade_pairs --export-pairs FILE        write the pairs: world vertices of A and B, demsph's
+//   Vo,
 //                                                      Co, n_f, d, k_V and Fn (JSON, read by yade/pairs.py)
 //   demsph_bench_yade_pairs --export-case CASE FILE    write every body of a case (tile copies expanded) as
 //                                                      world vertices with its mass properties and material
 //                                                      (JSON, read by yade/bed.py)
 //
-// The pairs: pair i is two of the paper's random 18-plane grains (seeds 1000 + 2i and 1001 + 2i, largest plane
-// distance 1 µm, min_ratio 0.7), each under a random rotation, a vertex of B pushed 0.01–0.1 µm into A along a
-// random direction (the "overlapping" scene of geometry_bench.cpp), and the pair moved to x = i · 10 µm so
-// that the pairs of one scene never touch each other. The same bodies, vertex for vertex, are what YADE reads.
+// The pairs: pair i is two of the paper's random 18-plane grains (seeds 1000 + 2i and 1001 + 2i, largest
+// plane distance 1 µm, min_ratio 0.7), each under a random rotation, a vertex of B pushed 0.01–0.1 µm into A
+// along a random direction (the "overlapping" scene of geometry_bench.cpp), and the pair moved to x = i · 10
+// µm so that the pairs of one scene never touch each other. The same bodies, vertex for vertex, are what YADE
+// reads.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -46,13 +48,14 @@ using geo::Quat;
 using geo::Vec3;
 using Json = nlohmann::ordered_json;
 
-constexpr double kRadius = 1e-6;          // largest plane distance of every grain [m] (the paper's scale)
-constexpr double kPairSpacing = 10e-6;    // x offset between neighbouring pairs [m] (> 2 × 2 bounding radii)
-constexpr std::size_t kPairCount = 200;   // pairs in the set
-constexpr int kGrainPlanes = 18;          // the paper's grain
+constexpr double kRadius = 1e-6;         // largest plane distance of every grain [m] (the paper's scale)
+constexpr double kPairSpacing = 10e-6;   // x offset between neighbouring pairs [m] (> 2 × 2 bounding radii)
+constexpr std::size_t kPairCount = 200;  // pairs in the set
+constexpr int kGrainPlanes = 18;         // the paper's grain
 const kernels::Material kMaterial{1e9, 0.3, 0.0, 0.0, 1.0};  // E [Pa], ν, c [s/m] = 0 (YADE's law has none)
 
-/// Reproducible sampling (as geometry_bench.cpp): mt19937_64 is fully specified, the mapping to [0, 1) is ours.
+/// Reproducible sampling (as geometry_bench.cpp): mt19937_64 is fully specified, the mapping to [0, 1) is
+/// ours.
 class Sampler {
  public:
   explicit Sampler(std::uint64_t seed) : engine_(seed) {}
@@ -87,7 +90,8 @@ double rayExit(const ConvexPolyhedron& poly, const Vec3& origin, const Vec3& u) 
 
 Vec3 supportVertex(const ConvexPolyhedron& poly, const Vec3& u) {
   const auto& vs = poly.vertices();
-  return *std::max_element(vs.begin(), vs.end(), [&](const Vec3& p, const Vec3& q) { return u.dot(p) < u.dot(q); });
+  return *std::max_element(vs.begin(), vs.end(),
+                           [&](const Vec3& p, const Vec3& q) { return u.dot(p) < u.dot(q); });
 }
 
 struct PairSet {
@@ -114,7 +118,7 @@ const PairSet& pairSet() {
       const Vec3 u = rng.unitVector();
       const double delta = rng.uniform(0.01, 0.1) * kRadius;
       const Vec3 inside = (rayExit(a0, Vec3::Zero(), u) - delta) * u;  // a point of A, delta inside along u
-      const Vec3 shift = inside - supportVertex(b0, -u);                // B's vertex facing A goes there
+      const Vec3 shift = inside - supportVertex(b0, -u);               // B's vertex facing A goes there
       s.a.push_back(grainA.transformed(geo::Pose{offset, qA}));
       s.b.push_back(grainB.transformed(geo::Pose{offset + shift, qB}));
     }
@@ -128,7 +132,9 @@ kernels::LinearVolume::Params pairParams(const ConvexPolyhedron& a, const Convex
   return kernels::LinearVolume::mix(kMaterial, kMaterial, scale);
 }
 
-Json vec(const Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
+Json vec(const Vec3& v) {
+  return Json::array({v[0], v[1], v[2]});
+}
 Json vertices(const ConvexPolyhedron& p) {
   Json out = Json::array();
   for (const Vec3& v : p.vertices()) out.push_back(vec(v));
@@ -160,7 +166,8 @@ int exportPairs(const std::string& file) {
   }
   Json out;
   out["description"] =
-      "demsph_bench_yade_pairs --export-pairs: grain pairs in world coordinates [m], demsph's halfspace_overlap "
+      "demsph_bench_yade_pairs --export-pairs: grain pairs in world coordinates [m], demsph's "
+      "halfspace_overlap "
       "(Vo [m^3], Co [m], n_f from A into B, d [m]) and linear_volume (kV = E*/R* [N/m^3], Fn = kV Vo [N], "
       "approach rate 0)";
   out["material"] = {{"E", kMaterial.E}, {"nu", kMaterial.nu}, {"damping", kMaterial.damping}};
@@ -227,8 +234,10 @@ void BM_YadePairs(benchmark::State& state) {
     touching += g.touching ? 1 : 0;
     i = (i + 1 == s.a.size()) ? 0 : i + 1;
   }
-  state.counters["pairs/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["overlap_fraction"] = static_cast<double>(touching) / static_cast<double>(state.iterations());
+  state.counters["pairs/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["overlap_fraction"] =
+      static_cast<double>(touching) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_YadePairs);
 
@@ -237,7 +246,8 @@ BENCHMARK(BM_YadePairs);
 
 int main(int argc, char** argv) {
   try {
-    if (argc == 3 && std::strcmp(argv[1], "--export-pairs") == 0) return demsph::benchmarks::exportPairs(argv[2]);
+    if (argc == 3 && std::strcmp(argv[1], "--export-pairs") == 0)
+      return demsph::benchmarks::exportPairs(argv[2]);
     if (argc == 4 && std::strcmp(argv[1], "--export-case") == 0)
       return demsph::benchmarks::exportCase(argv[2], argv[3]);
   } catch (const std::exception& e) {

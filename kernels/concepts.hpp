@@ -3,10 +3,9 @@
 // the per-axis registries (Boost.Mp11 type lists + JSON names) live in registry.hpp.
 #pragma once
 
+#include <Eigen/Core>
 #include <concepts>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "geometry/convex_polyhedron.hpp"
 #include "kernels/contact/material.hpp"
@@ -18,11 +17,11 @@ namespace demsph::kernels {
 /// What a polyhedron–polyhedron detector emits, and nothing else (laws never see shapes).
 /// Conventions as geometry::OverlapResult: normal from A into B, force on B = +Fn·normal.
 struct ContactGeometry {
-  bool touching = false;                            ///< false: no contact (separated or zero volume)
-  double volume = 0.0;                              ///< overlap volume Vo [m³]
-  geometry::Vec3 point = geometry::Vec3::Zero();    ///< where the force acts (overlap centroid Co) [m]
-  geometry::Vec3 normal = geometry::Vec3::Zero();   ///< unit, from A into B [-]
-  double depth = 0.0;                               ///< indentation depth d [m]
+  bool touching = false;                           ///< false: no contact (separated or zero volume)
+  double volume = 0.0;                             ///< overlap volume Vo [m³]
+  geometry::Vec3 point = geometry::Vec3::Zero();   ///< where the force acts (overlap centroid Co) [m]
+  geometry::Vec3 normal = geometry::Vec3::Zero();  ///< unit, from A into B [-]
+  double depth = 0.0;                              ///< indentation depth d [m]
 };
 
 /// A contact detector: a stateless type with a JSON name and a pure detect(A, B) on world-placed bodies.
@@ -33,8 +32,8 @@ concept ContactDetector = requires(const geometry::ConvexPolyhedron& a, const ge
 };
 
 /// A normal force law (kernels/contact): stateless, Params mixed from the two bodies' materials, and the
-/// normal force Fn [N] (positive: repulsive) from the contact geometry and the approach rate ḋ [m/s] (positive
-/// while closing). The paper's laws clip at Fn ≥ 0; hertz_liggghts, like LIGGGHTS, does not.
+/// normal force Fn [N] (positive: repulsive) from the contact geometry and the approach rate ḋ [m/s]
+/// (positive while closing). The paper's laws clip at Fn ≥ 0; hertz_liggghts, like LIGGGHTS, does not.
 /// contactTime(params, mass, radius, speed) estimates the duration of an impact, for the DEM time step;
 /// faceContactTime(params, mass, area) the duration of a flat face of `area` [m²] landing on a flat face (the
 /// stiffest contact a polyhedron can have; +inf for a law that does not see the overlap's shape).
@@ -69,7 +68,8 @@ template <class W>
 concept WallCoupling = requires {
   { W::name } -> std::convertible_to<std::string_view>;
   { W::kFluidStandOffOverL } -> std::convertible_to<double>;
-} && (W::kFluidStandOffOverL >= 0.0 && W::kFluidStandOffOverL < 1.0);
+}
+&&(W::kFluidStandOffOverL >= 0.0 && W::kFluidStandOffOverL < 1.0);
 
 /// A contact-law wall coupling for kernel K: per SPH particle and the closest point of a body's surface, the
 /// particle's acceleration [m/s²] from a WallContact (distance, normal, relative velocity, density), with
@@ -79,8 +79,8 @@ concept WallCoupling = requires {
 template <class W, class K>
 concept WallContactLaw = WallCoupling<W> && SmoothingKernel<K> &&
     requires(const WallFluid& f, const typename W::template Params<K>& p, const WallContact& c) {
-      { W::template make<K>(f) } -> std::same_as<typename W::template Params<K>>;
-      { W::template acceleration<K>(p, c) } -> std::same_as<Eigen::Vector3d>;
-    };
+  { W::template make<K>(f) } -> std::same_as<typename W::template Params<K>>;
+  { W::template acceleration<K>(p, c) } -> std::same_as<Eigen::Vector3d>;
+};
 
 }  // namespace demsph::kernels

@@ -16,17 +16,20 @@ namespace demsph::verification {
 
 /// data/reference/`name`.json, parsed (an exception names the file if it is missing or not JSON).
 inline nlohmann::json referenceFile(const std::string& name) {
-  const std::filesystem::path file = std::filesystem::path(DEMSPH_SOURCE_DIR) / "data/reference" / (name + ".json");
+  const std::filesystem::path file =
+      std::filesystem::path(DEMSPH_SOURCE_DIR) / "data/reference" / (name + ".json");
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file.string() + ": cannot open");
   return nlohmann::json::parse(in);
 }
 
 /// The entry `key` of data/reference/`name`.json, after checking that its unit is `unit`.
-inline nlohmann::json referenceEntry(const std::string& name, const std::string& key, const std::string& unit) {
+inline nlohmann::json referenceEntry(const std::string& name, const std::string& key,
+                                     const std::string& unit) {
   const nlohmann::json doc = referenceFile(name);
   const auto& values = doc.at("values");
-  if (!values.contains(key)) throw std::runtime_error("data/reference/" + name + ".json: no value \"" + key + "\"");
+  if (!values.contains(key))
+    throw std::runtime_error("data/reference/" + name + ".json: no value \"" + key + "\"");
   const auto& entry = values.at(key);
   if (entry.at("unit").get<std::string>() != unit)
     throw std::runtime_error("data/reference/" + name + ".json: /values/" + key + " is in " +
@@ -38,7 +41,8 @@ inline double referenceValue(const std::string& name, const std::string& key, co
   return referenceEntry(name, key, unit).get<double>();
 }
 
-inline std::vector<double> referenceArray(const std::string& name, const std::string& key, const std::string& unit) {
+inline std::vector<double> referenceArray(const std::string& name, const std::string& key,
+                                          const std::string& unit) {
   return referenceEntry(name, key, unit).get<std::vector<double>>();
 }
 

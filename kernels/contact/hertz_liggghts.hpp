@@ -4,12 +4,12 @@
 //   γn = −2 sqrt(5/6) β sqrt(Sn m*),   Sn = 2 E* sqrt(R* d),   β = ln e / sqrt(ln² e + π²)  (β ≤ 0),
 // with d the indentation depth, ḋ the approach rate (positive while closing), E* the contact modulus
 // (material.hpp; LIGGGHTS' Y*), R* = rA rB/(rA + rB) the reduced radius, m* the reduced mass (a fixed or
-// prescribed body counts as infinitely heavy; two of them, m* = ∞, get no damping term: see force()) and e the
-// pair's coefficient of restitution. Like LIGGGHTS by
-// default (limitForce off), the force is not clipped: it turns tensile at the end of a damped impact.
+// prescribed body counts as infinitely heavy; two of them, m* = ∞, get no damping term: see force()) and e
+// the pair's coefficient of restitution. Like LIGGGHTS by default (limitForce off), the force is not clipped:
+// it turns tensile at the end of a damped impact.
 //
-// On two true spheres (the `sphere` shape) d is the exact overlap and this is LIGGGHTS' law, term for term; on
-// polyhedra it is Hertz between the bounding spheres' radii with the polyhedral overlap's depth, a variant
+// On two true spheres (the `sphere` shape) d is the exact overlap and this is LIGGGHTS' law, term for term;
+// on polyhedra it is Hertz between the bounding spheres' radii with the polyhedral overlap's depth, a variant
 // with no claim of accuracy (it ignores the shape, like linear_volume ignores the depth).
 #pragma once
 
@@ -50,9 +50,10 @@ struct HertzLiggghts {
     const double kn = 4.0 / 3.0 * p.Estar * sqrtval;
     const double Sn = 2.0 * p.Estar * sqrtval;
     // sqrt(5/6) as LIGGGHTS writes it. Two bodies that forces cannot move (both fixed or prescribed: m*
-    // infinite; `inspect` reports such a pair, a run never pairs them) have no impact to damp: γn is chosen so
-    // that a free impact rebounds with e, it grows as sqrt(m*) and has no finite value at m* = ∞, where the
-    // relative motion is prescribed and e means nothing. Their force is the elastic term alone (0 × ∞ gave NaN).
+    // infinite; `inspect` reports such a pair, a run never pairs them) have no impact to damp: γn is chosen
+    // so that a free impact rebounds with e, it grows as sqrt(m*) and has no finite value at m* = ∞, where
+    // the relative motion is prescribed and e means nothing. Their force is the elastic term alone (0 × ∞
+    // gave NaN).
     const double gamman = p.beta == 0.0 || std::isinf(p.mstar)
                               ? 0.0
                               : -2.0 * 0.91287092917527685576 * p.beta * std::sqrt(Sn * p.mstar);
@@ -66,7 +67,9 @@ struct HertzLiggghts {
 
   /// The force depends on the depth and the bounding radii only, not on the overlap's shape: a face landing
   /// on a face is no stiffer than contactTime's sphere. +inf [s].
-  static double faceContactTime(const Params&, double, double) { return std::numeric_limits<double>::infinity(); }
+  static double faceContactTime(const Params&, double, double) {
+    return std::numeric_limits<double>::infinity();
+  }
 };
 static_assert(NormalLaw<HertzLiggghts>);
 

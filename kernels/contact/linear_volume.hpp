@@ -1,10 +1,11 @@
 // A linear volume law, as YADE's Polyhedra use (Eliáš, "DEM simulation of railway ballast using polyhedral
-// elemental shapes", 2013; yade Ig2_Polyhedra_Polyhedra_PolyhedraGeom / Law2_PolyhedraGeom_PolyhedraPhys_Volumetric):
+// elemental shapes", 2013; yade Ig2_Polyhedra_Polyhedra_PolyhedraGeom /
+// Law2_PolyhedraGeom_PolyhedraPhys_Volumetric):
 //   Fn = k_V Vo (1 + c ḋ),   Fn ≥ 0,
-// here with the stiffness k_V = E* / R* [N/m³] (R* from the two bounding-sphere radii, so that the law has the
-// units of a force and scales like Hertz with the body size; YADE takes k_V from the material directly). A
-// sphere on a plane then gets Fn ≈ π E* d² (R − d/3)/R: stiffer than Hertz above d/R = (4/(3π))² ≈ 0.18, softer
-// below. Kept for comparison: it ignores the depth, so it cannot know the contact's shape.
+// here with the stiffness k_V = E* / R* [N/m³] (R* from the two bounding-sphere radii, so that the law has
+// the units of a force and scales like Hertz with the body size; YADE takes k_V from the material directly).
+// A sphere on a plane then gets Fn ≈ π E* d² (R − d/3)/R: stiffer than Hertz above d/R = (4/(3π))² ≈ 0.18,
+// softer below. Kept for comparison: it ignores the depth, so it cannot know the contact's shape.
 #pragma once
 
 #include <algorithm>

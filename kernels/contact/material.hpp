@@ -1,9 +1,11 @@
 // The contact material of a DEM body and how two of them combine for one contact (Nassauer, Liedke & Kuna
 // 2016, §2, Eqs. 2–3; doi 10.1007/s40571-015-0097-9):
-//   contact modulus  1/E* = (1 − ν1²)/E1 + (1 − ν2²)/E2   (method.md §2: the paper's text says "Young's modulus";
+//   contact modulus  1/E* = (1 − ν1²)/E1 + (1 − ν2²)/E2   (method.md §2: the paper's text says "Young's
+//   modulus";
 //                                                          E* is what makes a sphere obey Hertz);
-//   damping c, restitution e and friction coefficient μ of a pair: the arithmetic mean of the two bodies' values (equal
-//   materials: the value itself). The paper gives no mixing rule; LIGGGHTS takes pair values from a matrix.
+//   damping c, restitution e and friction coefficient μ of a pair: the arithmetic mean of the two bodies'
+//   values (equal materials: the value itself). The paper gives no mixing rule; LIGGGHTS takes pair values
+//   from a matrix.
 #pragma once
 
 #include <cmath>
@@ -11,10 +13,10 @@
 namespace demsph::kernels {
 
 struct Material {
-  double E = 1e9;         ///< Young's modulus [Pa]
-  double nu = 0.3;        ///< Poisson's ratio [-], in [0, 0.5)
-  double damping = 0.0;   ///< c of Eq. 2 [s/m]: Fn ∝ (1 + c ḋ) (generalized_hertz, linear_volume)
-  double friction = 0.0;  ///< Coulomb coefficient μ [-]
+  double E = 1e9;            ///< Young's modulus [Pa]
+  double nu = 0.3;           ///< Poisson's ratio [-], in [0, 0.5)
+  double damping = 0.0;      ///< c of Eq. 2 [s/m]: Fn ∝ (1 + c ḋ) (generalized_hertz, linear_volume)
+  double friction = 0.0;     ///< Coulomb coefficient μ [-]
   double restitution = 1.0;  ///< coefficient of restitution e [-], in (0, 1] (hertz_liggghts only)
 };
 
@@ -24,7 +26,9 @@ inline double contactModulus(const Material& a, const Material& b) {
 }
 
 /// The pair's mean of a per-body coefficient.
-inline double pairMean(double a, double b) { return 0.5 * (a + b); }
+inline double pairMean(double a, double b) {
+  return 0.5 * (a + b);
+}
 
 /// What a normal law may know about the pair besides the materials: the radii of the two bodies' bounding
 /// spheres (the paper's spherical dummies; a true sphere's radius) [m] and their masses [kg], infinite for a

@@ -20,8 +20,8 @@ struct SmoothedCoulomb {
   static constexpr std::string_view name = "smoothed_coulomb";
 
   struct Params {
-    double mu = 0.0;             ///< μ [-]
-    double regularization = 0.0; ///< v_r [m/s], > 0
+    double mu = 0.0;              ///< μ [-]
+    double regularization = 0.0;  ///< v_r [m/s], > 0
   };
 
   static Params mix(const Material& a, const Material& b, double regularization) {

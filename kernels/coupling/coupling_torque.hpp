@@ -19,9 +19,8 @@
 // pressed on another over a large face) gets too much of it.
 #pragma once
 
-#include <string_view>
-
 #include <Eigen/Core>
+#include <string_view>
 
 namespace demsph::kernels {
 

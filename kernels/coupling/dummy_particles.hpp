@@ -8,16 +8,17 @@
 // once per shape in the body frame (geometry/shell_particles.hpp: pieces of a lattice of spacing l, each of
 // volume V_w) and moved rigidly with it. At every rate evaluation, with the sums over the fluid particles f
 // within the support of w (W_wf = W(|x_w − x_f|)):
-//   pressure      p_w = [Σ_f p_f W_wf + (g − a_w)·Σ_f ρ_f (x_w − x_f) W_wf] / Σ_f W_wf          (Adami Eq. 27)
+//   pressure      p_w = [Σ_f p_f W_wf + (g − a_w)·Σ_f ρ_f (x_w − x_f) W_wf] / Σ_f W_wf          (Adami Eq.
+//   27)
 //                 (g the fluid's body force per unit mass, a_w the acceleration of the body at x_w: the
 //                 hydrostatic and inertial part of the pressure continued into the wall);
-//   density       ρ_w = EOS⁻¹(p_w), mass m_w = ρ_w V_w;                                           (Adami Eq. 28)
-//   velocity      the no-slip velocity the viscous term sees, ṽ_w = 2 v_wall − Σ_f v_f W_wf / Σ_f W_wf
-//                 + ω × Σ_f (x_f − x_w) W_wf / Σ_f W_wf, with v_wall = v + ω × r of the body at w: Adami's Eq. 23
-//                 in the body's rigid frame (dummyNoSlipVelocity says why the last term);
+//   density       ρ_w = EOS⁻¹(p_w), mass m_w = ρ_w V_w;                                           (Adami Eq.
+//   28) velocity      the no-slip velocity the viscous term sees, ṽ_w = 2 v_wall − Σ_f v_f W_wf / Σ_f W_wf
+//                 + ω × Σ_f (x_f − x_w) W_wf / Σ_f W_wf, with v_wall = v + ω × r of the body at w: Adami's
+//                 Eq. 23 in the body's rigid frame (dummyNoSlipVelocity says why the last term);
 // and w enters the fluid's sums like a fluid neighbour:
-//   momentum      dv_a/dt += −m_w (p_a/ρ_a² + p_w/ρ_w²) ∇_a W_aw + Morris(m_w, ρ_a, ρ_w, v_a − ṽ_w)  (Eqs. 15, 18)
-//   continuity    dρ_a/dt += m_w (v_a − v_wall)·∇_a W_aw                                          (Eq. 16)
+//   momentum      dv_a/dt += −m_w (p_a/ρ_a² + p_w/ρ_w²) ∇_a W_aw + Morris(m_w, ρ_a, ρ_w, v_a − ṽ_w)  (Eqs.
+//   15, 18) continuity    dρ_a/dt += m_w (v_a − v_wall)·∇_a W_aw (Eq. 16)
 // (the wall's own velocity in the continuity: the fluid is not to enter the moving wall). The body feels
 // minus each pair force on the fluid, at its particle w: F = −Σ m_a (dv_a/dt)_w, T = Σ (x_w − c) × (−m_a
 // (dv_a/dt)_w); Newton's third law and the balance of the pair torques hold to round-off.
@@ -25,9 +26,8 @@
 // enters no sum.
 #pragma once
 
-#include <string_view>
-
 #include <Eigen/Core>
+#include <string_view>
 
 namespace demsph::kernels {
 
@@ -64,10 +64,11 @@ inline double dummyPressure(const DummySums& s, const Eigen::Vector3d& g, const 
 }
 
 /// The velocity the viscous term sees at a no-slip wall [m/s]: the Shepard mean of the fluid's velocity
-/// relative to the body's rigid motion, mirrored. Adami's Eq. 23 mirrors v_f − v_wall(x_w), the fluid's velocity
-/// relative to the wall's at the dummy particle; here each fluid particle's velocity is taken relative to the
-/// body's rigid motion at its own position, v_body(x_f) = v_wall(x_w) + ω × (x_f − x_w):
-///   ṽ_w = v_wall − Σ_f (v_f − v_body(x_f)) W_wf / Σ_f W_wf = 2 v_wall − Σ v_f W / Σ W + ω × Σ (x_f − x_w) W / Σ W.
+/// relative to the body's rigid motion, mirrored. Adami's Eq. 23 mirrors v_f − v_wall(x_w), the fluid's
+/// velocity relative to the wall's at the dummy particle; here each fluid particle's velocity is taken
+/// relative to the body's rigid motion at its own position, v_body(x_f) = v_wall(x_w) + ω × (x_f − x_w):
+///   ṽ_w = v_wall − Σ_f (v_f − v_body(x_f)) W_wf / Σ_f W_wf = 2 v_wall − Σ v_f W / Σ W + ω × Σ (x_f − x_w) W
+///   / Σ W.
 /// For a translating wall the two are the same; for a rotating one only this form gives a fluid that rotates
 /// rigidly with the body a no-slip velocity equal to the body's own (ω × r at w), so that it feels no viscous
 /// force from it (Adami's form gives it ω × (x_w − x̄_f), x̄_f the Shepard centroid of the neighbours: a

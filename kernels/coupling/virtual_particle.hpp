@@ -30,12 +30,11 @@
 // the drag would make the explicit step unstable). Both laws are exact zero beyond the support (δ ≥ q_s h).
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <numbers>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "kernels/concepts.hpp"
 #include "kernels/coupling/wall_contact.hpp"
@@ -70,7 +69,7 @@ struct VirtualParticleWall {
       const double dWdr = p.sigmaVP * K::template dfdq<double>(r / h) / h;
       // The Morris pair term (Eq. 18) with b the virtual particle: a's mass and density, at r_ab = δ n.
       const MorrisViscosity::Pair<double> q{f.mass, c.density, c.density, r * c.normal, c.relativeVelocity,
-                                            r, dWdr, h, 0.0};
+                                            r,      dWdr,      h,         0.0};
       a += MorrisViscosity::acceleration(MorrisViscosity::Params{f.eta}, q);
     }
     return a;
@@ -82,14 +81,16 @@ struct VirtualParticleWall {
 template <SmoothingKernel K>
 class WallIntegralTable {
  public:
-  static constexpr int kPoints = 517;  // 516 intervals: the knots at q = 1, 2 fall on the grid for supports 2 and 3
+  static constexpr int kPoints =
+      517;  // 516 intervals: the knots at q = 1, 2 fall on the grid for supports 2 and 3
 
   WallIntegralTable() {
     const double qs = K::support;
     const double dq = qs / (kPoints - 1);
     // Ĝ(ẑ) on the grid by integrating downward from q_s: G[i] = 2π ∫_{ẑ_i}^{q_s} q² f'/(q² + 0.01) dq.
     std::array<double, kPoints> G{};
-    for (int i = kPoints - 2; i >= 0; --i) G[i] = G[i + 1] + 2.0 * std::numbers::pi * gauss(i * dq, (i + 1) * dq);
+    for (int i = kPoints - 2; i >= 0; --i)
+      G[i] = G[i + 1] + 2.0 * std::numbers::pi * gauss(i * dq, (i + 1) * dq);
     // Î_k(d_j) = ∫_{d_j}^{q_s} (ẑ − d_j)^k Ĝ(ẑ) dẑ with Ĝ piecewise linear between the grid points
     // (the trapezoid-exact integral of a linear Ĝ times (ẑ − d)^k on every interval).
     for (int j = 0; j < kPoints; ++j) {
@@ -111,8 +112,8 @@ class WallIntegralTable {
   double I1(double d) const { return lerp(I1_, d); }
 
  private:
-  /// ∫_a^b q² f'(q)/(q² + ε) dq (ε = MorrisViscosity::kRegularisation, 0.01), 8-point Gauss–Legendre (the integrand is smooth on one grid interval
-  /// except at the kernel's knots, which fall on the grid points).
+  /// ∫_a^b q² f'(q)/(q² + ε) dq (ε = MorrisViscosity::kRegularisation, 0.01), 8-point Gauss–Legendre (the
+  /// integrand is smooth on one grid interval except at the kernel's knots, which fall on the grid points).
   static double gauss(double a, double b) {
     static constexpr std::array<double, 4> x{0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
                                              0.9602898564975363};

@@ -1,20 +1,20 @@
-// What a contact-law wall coupling (kernels/coupling/virtual_particle.hpp) is given and shares: one SPH particle
-// against one solid surface point (WallContact), the fluid's constants (WallFluid) and the normal repulsion of
-// Nassauer, Liedke & Kuna (2016), Eq. 37, that both of the paper's kind use (doi 10.1007/s40571-015-0097-9).
+// What a contact-law wall coupling (kernels/coupling/virtual_particle.hpp) is given and shares: one SPH
+// particle against one solid surface point (WallContact), the fluid's constants (WallFluid) and the normal
+// repulsion of Nassauer, Liedke & Kuna (2016), Eq. 37, that both of the paper's kind use
+// (doi 10.1007/s40571-015-0097-9).
 #pragma once
 
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 namespace demsph::kernels {
 
 /// One SPH particle against one solid surface point.
 struct WallContact {
-  double distance = 0.0;                               ///< δ, particle to surface, clamped ≥ δ_min [m]
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   ///< unit, from the surface to the particle [-]
+  double distance = 0.0;                              ///< δ, particle to surface, clamped ≥ δ_min [m]
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< unit, from the surface to the particle [-]
   Eigen::Vector3d relativeVelocity = Eigen::Vector3d::Zero();  ///< v_a − v_surface [m/s]
-  double density = 0.0;                                ///< ρ_a [kg/m³]
+  double density = 0.0;                                        ///< ρ_a [kg/m³]
 };
 
 /// The fluid constants a wall coupling uses.

@@ -1,7 +1,7 @@
 // Exact half-space overlap detector: the DEM contact of Nassauer, Liedke & Kuna (2016), §2 and Eq. 4
 // (doi 10.1007/s40571-015-0097-9). The overlap polyhedron of both bodies' half-spaces gives Vo, Co, n_f and
-// the depth d (geometry/overlap.hpp). Gives up nothing geometrically; it costs a clip of A by every plane of B
-// (after bounding-sphere and separating-face early-outs).
+// the depth d (geometry/overlap.hpp). Gives up nothing geometrically; it costs a clip of A by every plane of
+// B (after bounding-sphere and separating-face early-outs).
 #pragma once
 
 #include "geometry/overlap.hpp"

@@ -9,11 +9,11 @@
 // face (it points from A into B), −n_f if it is B's.
 //
 // What it gives up: (1) the cap is the other body's part beyond one plane, so where the overlap is bounded by
-// more than one face of the plane's body (an edge or a vertex of it pressing in) the volume is too large; for a
-// face of one body on a vertex, edge or face of the other (grains on a wall, a face-down grain) it is exact.
-// (2) Only face normals are tried, not edge × edge axes: two bodies separated only by an edge–edge plane are
-// reported touching (with a small cap). (3) The depth assumes the bodies approach from outside (no pass-through).
-// It costs one separating-axis sweep (faces × vertices, both ways) and one clip.
+// more than one face of the plane's body (an edge or a vertex of it pressing in) the volume is too large; for
+// a face of one body on a vertex, edge or face of the other (grains on a wall, a face-down grain) it is
+// exact. (2) Only face normals are tried, not edge × edge axes: two bodies separated only by an edge–edge
+// plane are reported touching (with a small cap). (3) The depth assumes the bodies approach from outside (no
+// pass-through). It costs one separating-axis sweep (faces × vertices, both ways) and one clip.
 #pragma once
 
 #include <algorithm>

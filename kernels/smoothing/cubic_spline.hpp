@@ -16,8 +16,9 @@ struct CubicSpline {
 
   template <class Real>
   static constexpr Real sigma(int dim) {
-    return dim == 1 ? Real(2) / Real(3) : dim == 2 ? Real(10) / (Real(7) * std::numbers::pi_v<Real>)
-                                                   : Real(1) / std::numbers::pi_v<Real>;
+    return dim == 1   ? Real(2) / Real(3)
+           : dim == 2 ? Real(10) / (Real(7) * std::numbers::pi_v<Real>)
+                      : Real(1) / std::numbers::pi_v<Real>;
   }
   /// Dimensionless shape f(q) (`dim` is unused: the same polynomial in every dimension).
   template <class Real>

@@ -3,8 +3,8 @@
 //   f(q) = (3 − q)⁵ − 6 (2 − q)⁵ + 15 (1 − q)⁵ (0 ≤ q < 1),  (3 − q)⁵ − 6 (2 − q)⁵ (1 ≤ q < 2),
 //          (3 − q)⁵ (2 ≤ q < 3),  0 (q ≥ 3);
 //   σ_1 = 1/120, σ_2 = 7/(478π), σ_3 = 1/(120π).
-// σ_3 is often quoted as 3/(359π); integrating the pieces exactly gives ∫_0^3 4π q² f dq = 120π, so that value
-// normalises to 360/359 (0.28 % too much): the property suite checks ∫W = 1 in every dimension.
+// σ_3 is often quoted as 3/(359π); integrating the pieces exactly gives ∫_0^3 4π q² f dq = 120π, so that
+// value normalises to 360/359 (0.28 % too much): the property suite checks ∫W = 1 in every dimension.
 #pragma once
 
 #include <numbers>
@@ -18,7 +18,7 @@ struct QuinticSpline {
 
   template <class Real>
   static constexpr Real sigma(int dim) {
-    return dim == 1 ? Real(1) / Real(120)
+    return dim == 1   ? Real(1) / Real(120)
            : dim == 2 ? Real(7) / (Real(478) * std::numbers::pi_v<Real>)
                       : Real(1) / (Real(120) * std::numbers::pi_v<Real>);
   }

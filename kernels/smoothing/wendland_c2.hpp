@@ -1,5 +1,5 @@
-// Wendland C2 smoothing kernel, support 2h (Wendland, Adv. Comput. Math. 4 (1995) 389; in the form of Dehnen &
-// Aly, MNRAS 425 (2012) 1068, doi 10.1111/j.1365-2966.2012.21526.x, with support 2h). With x = q/2:
+// Wendland C2 smoothing kernel, support 2h (Wendland, Adv. Comput. Math. 4 (1995) 389; in the form of Dehnen
+// & Aly, MNRAS 425 (2012) 1068, doi 10.1111/j.1365-2966.2012.21526.x, with support 2h). With x = q/2:
 //   2D, 3D: f = (1 − x)⁴ (4x + 1),      σ_2 = 7/(4π), σ_3 = 21/(16π);
 //   1D    : f = (1 − x)³ (3x + 1),      σ_1 = 5/8     (the C2 function of one dimension is a different one).
 #pragma once

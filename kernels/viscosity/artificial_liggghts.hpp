@@ -16,9 +16,9 @@ namespace demsph::kernels {
 struct ArtificialViscosityLiggghts {
   static constexpr std::string_view name = "artificial_liggghts";
   struct Params {
-    double alpha = 1.0;   ///< α [-]
-    double beta = 0.0;    ///< β [-]
-    double etaArt = -1;   ///< η_art [m²]; negative: 0.01 h²
+    double alpha = 1.0;  ///< α [-]
+    double beta = 0.0;   ///< β [-]
+    double etaArt = -1;  ///< η_art [m²]; negative: 0.01 h²
   };
   template <class Real>
   using Pair = MorrisViscosity::Pair<Real>;

@@ -19,15 +19,16 @@ struct MorrisViscosity {
   /// The pair data a viscosity term may use (all SI).
   template <class Real>
   struct Pair {
-    Real mb, rhoA, rhoB;              ///< mass of b [kg], densities [kg/m³]
-    Eigen::Matrix<Real, 3, 1> rab;    ///< r_a − r_b [m]
-    Eigen::Matrix<Real, 3, 1> vab;    ///< v_a − v_b [m/s]
-    Real r, dWdr, h;                  ///< |r_ab| [m], dW/dr [1/m⁴], smoothing length [m]
-    Real c;                           ///< speed of sound [m/s]
+    Real mb, rhoA, rhoB;            ///< mass of b [kg], densities [kg/m³]
+    Eigen::Matrix<Real, 3, 1> rab;  ///< r_a − r_b [m]
+    Eigen::Matrix<Real, 3, 1> vab;  ///< v_a − v_b [m/s]
+    Real r, dWdr, h;                ///< |r_ab| [m], dW/dr [1/m⁴], smoothing length [m]
+    Real c;                         ///< speed of sound [m/s]
   };
   /// ε of the regularisation r² + ε h² [-] (Morris et al. 1997; the paper does not say). The one place it is
-  /// written: the pair term below, the column form of the fluid's fast pair loop (reference/sph/fluid_solver.hpp)
-  /// and the virtual-particle and wall-integral couplings (kernels/coupling/virtual_particle.hpp) all use it.
+  /// written: the pair term below, the column form of the fluid's fast pair loop
+  /// (reference/sph/fluid_solver.hpp) and the virtual-particle and wall-integral couplings
+  /// (kernels/coupling/virtual_particle.hpp) all use it.
   static constexpr double kRegularisation = 0.01;
   /// ε h² [m²] for the smoothing length h [m].
   template <class Real>
@@ -35,8 +36,8 @@ struct MorrisViscosity {
     return Real(kRegularisation) * h * h;
   }
   /// The pair's two scalars, from one division 1/(r (r² + ε h²)): F = (dW/dr)/r [1/m⁵], so that
-  /// ∇_a W_ab = F r_ab (the pressure and continuity terms use it too), and G = r (dW/dr)/(r² + ε h²) [1/m⁵], so
-  /// that the Morris term is dv_a/dt = m_b (η_a + η_b) G/(ρ_a ρ_b) v_ab. r2 = r² [m²], epsH2 = ε h² [m²].
+  /// ∇_a W_ab = F r_ab (the pressure and continuity terms use it too), and G = r (dW/dr)/(r² + ε h²) [1/m⁵],
+  /// so that the Morris term is dv_a/dt = m_b (η_a + η_b) G/(ρ_a ρ_b) v_ab. r2 = r² [m²], epsH2 = ε h² [m²].
   template <class Real>
   struct Factors {
     Real F, G;
@@ -54,7 +55,9 @@ struct MorrisViscosity {
     return (q.mb * (eta + eta) * G / (q.rhoA * q.rhoB)) * q.vab;
   }
   /// Kinematic viscosity the term models [m²/s] (for the viscous time-step limit).
-  static double kinematicViscosity(const Params& p, double rho0, double /*h*/, double /*c*/) { return p.eta / rho0; }
+  static double kinematicViscosity(const Params& p, double rho0, double /*h*/, double /*c*/) {
+    return p.eta / rho0;
+  }
 };
 
 }  // namespace demsph::kernels

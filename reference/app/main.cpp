@@ -1,6 +1,7 @@
-// demsph: the command-line tool. Verbs: inspect, run, export liggghts, study, generate slurry. Exit status: 0 success, 1 an error in
-// the case or in writing the output (message on stderr), 2 a usage error or a case file that does not exist,
-// 3 a run the watchdog stopped as unstable (its last good output is kept). No exception leaves main.
+// demsph: the command-line tool. Verbs: inspect, run, export liggghts, study, generate slurry. Exit status: 0
+// success, 1 an error in the case or in writing the output (message on stderr), 2 a usage error or a case
+// file that does not exist, 3 a run the watchdog stopped as unstable (its last good output is kept). No
+// exception leaves main.
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -15,8 +16,8 @@
 #include <vector>
 
 #include "cases/case_reader.hpp"
-#include "cases/json_reader.hpp"
 #include "cases/inspect_report.hpp"
+#include "cases/json_reader.hpp"
 #include "cases/liggghts_export.hpp"
 #include "cases/slurry_generator.hpp"
 #include "io/number_format.hpp"
@@ -86,7 +87,8 @@ constexpr std::string_view kUsage =
     "  --version           print the version and exit\n"
     "\n"
     "Exit status: 0 success; 1 an error in the case or in writing the output (message on stderr); 2 a usage\n"
-    "error or a missing file; 3 a run stopped as unstable (summary.json says why; the last good output is kept).\n"
+    "error or a missing file; 3 a run stopped as unstable (summary.json says why; the last good output is "
+    "kept).\n"
     "The case format is described in docs/case-format.md.\n";
 
 int usageError(const std::string& message) {
@@ -180,7 +182,8 @@ int runVerb(const std::vector<std::string>& args) {
       } else {
         double seconds = -1.0;
         const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), seconds);
-        if (ec != std::errc() || end != value.data() + value.size() || !(seconds >= 0.0) || !std::isfinite(seconds)) {
+        if (ec != std::errc() || end != value.data() + value.size() || !(seconds >= 0.0) ||
+            !std::isfinite(seconds)) {
           return usageError("run: --progress-after expects a number of seconds >= 0, found '" + value + "'");
         }
         options.progressAfter = seconds;
@@ -225,7 +228,8 @@ int runVerb(const std::vector<std::string>& args) {
     };
     line << m.name << ": ";
     list(m.mean);
-    line << ' ' << m.unit << " (mean of the last " << 100.0 * windowOf(def, m.name) << " % of the run); reference ";
+    line << ' ' << m.unit << " (mean of the last " << 100.0 * windowOf(def, m.name)
+         << " % of the run); reference ";
     list(m.reference);
     line << ' ' << m.unit << " (" << m.referenceSource << "); mean/reference = ";
     std::vector<double> ratio;
@@ -248,7 +252,8 @@ int exportVerb(const std::vector<std::string>& args) {
   }
   if (args.empty()) return usageError("export needs a format: export liggghts CASE.json DIR");
   if (args[0] != "liggghts") return usageError("export: unknown format '" + args[0] + "' (known: liggghts)");
-  if (args.size() != 3) return usageError("export liggghts takes a case file and a folder: export liggghts CASE.json DIR");
+  if (args.size() != 3)
+    return usageError("export liggghts takes a case file and a folder: export liggghts CASE.json DIR");
   if (const auto bad = checkCaseFile(args[1])) return *bad;
   if (args[2].empty()) return usageError("export liggghts: the folder name is empty");
   const cases::CaseDef def = cases::readCase(args[1]);
@@ -301,27 +306,29 @@ int studyVerb(const std::vector<std::string>& args) {
       const std::string& value = args[++i];
       double seconds = -1.0;
       const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), seconds);
-      if (ec != std::errc() || end != value.data() + value.size() || !(seconds >= 0.0) || !std::isfinite(seconds))
+      if (ec != std::errc() || end != value.data() + value.size() || !(seconds >= 0.0) ||
+          !std::isfinite(seconds))
         return usageError("study: --progress-after expects a number of seconds >= 0, found '" + value + "'");
       options.progressAfter = seconds;
     } else if (a.starts_with("-") && a.size() > 1) {
       return usageError("study: unknown option '" + a + "'");
     } else {
-      if (studyFile) return usageError("study takes one study file, found '" + *studyFile + "' and '" + a + "'");
+      if (studyFile)
+        return usageError("study takes one study file, found '" + *studyFile + "' and '" + a + "'");
       studyFile = a;
     }
   }
   if (!studyFile) return usageError("study: no study file given");
-  if (!outDir) return usageError("study: --out DIR is required (the folder for study.csv, study.json, runs/)");
+  if (!outDir)
+    return usageError("study: --out DIR is required (the folder for study.csv, study.json, runs/)");
   if (const auto bad = checkCaseFile(*studyFile)) return *bad;
   const run::StudyDef study = run::readStudy(*studyFile);
   sph::setThreads(threads);
   const std::vector<run::StudyRun> runs = run::runStudy(study, *outDir, std::cerr, options);
   std::size_t unstable = 0;
   for (const run::StudyRun& r : runs) unstable += r.status != "ok";
-  std::cout << "study " << cases::shortenForMessage(study.name) << ": " << runs.size() << " runs (" << unstable
-            << " unstable); "
-            << *outDir << "/study.csv\n";
+  std::cout << "study " << cases::shortenForMessage(study.name) << ": " << runs.size() << " runs ("
+            << unstable << " unstable); " << *outDir << "/study.csv\n";
   return kOk;
 }
 
@@ -339,7 +346,8 @@ int generateVerb(const std::vector<std::string>& args) {
     } else if (a.starts_with("-")) {
       return usageError("generate slurry: unknown option '" + a + "'");
     } else {
-      if (specFile) return usageError("generate slurry takes one spec file, found '" + *specFile + "' and '" + a + "'");
+      if (specFile)
+        return usageError("generate slurry takes one spec file, found '" + *specFile + "' and '" + a + "'");
       specFile = a;
     }
   }
@@ -347,7 +355,8 @@ int generateVerb(const std::vector<std::string>& args) {
   if (!outFile) return usageError("generate slurry: --out CASE.json is required");
   if (const auto bad = checkCaseFile(*specFile)) return *bad;
   const cases::SlurrySpec spec = cases::readSlurrySpec(*specFile);
-  const nlohmann::json doc = cases::generateSlurryCase(spec, std::filesystem::path(*specFile).filename().string());
+  const nlohmann::json doc =
+      cases::generateSlurryCase(spec, std::filesystem::path(*specFile).filename().string());
   const std::string text = cases::slurryCaseText(doc);
   std::ofstream out(*outFile, std::ios::binary | std::ios::trunc);
   out << text;

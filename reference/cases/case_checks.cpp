@@ -60,16 +60,18 @@ void checkFluidWalls(const FluidDef& fluid, const DomainDef& domain, const JsonV
     const JsonView box = items[i].at("region").at("box");
     for (Axis k = 0; k < 3; ++k) {
       const double extent = domain.hi[k] - domain.lo[k];
-      if (wall.region.lo[k] < domain.lo[k] - 1e-9 * extent || wall.region.hi[k] > domain.hi[k] + 1e-9 * extent)
-        box.fail("the wall region " + describeBox(wall.region.lo, wall.region.hi) + " does not fit the domain " +
-                 describeBox(domain.lo, domain.hi) + " along " + kAxisNames[k]);
+      if (wall.region.lo[k] < domain.lo[k] - 1e-9 * extent ||
+          wall.region.hi[k] > domain.hi[k] + 1e-9 * extent)
+        box.fail("the wall region " + describeBox(wall.region.lo, wall.region.hi) +
+                 " does not fit the domain " + describeBox(domain.lo, domain.hi) + " along " + kAxisNames[k]);
       if (wall.region.hi[k] - wall.region.lo[k] < fluid.spacing * (1.0 - 1e-6))
         box.fail(std::string("the wall region is thinner than one spacing along ") + kAxisNames[k] +
                  ": it holds no particle");
     }
     if (boxesOverlap(wall.region, fluid.region, tol))
-      box.fail("the wall region " + describeBox(wall.region.lo, wall.region.hi) + " overlaps the fluid region " +
-               describeBox(fluid.region.lo, fluid.region.hi) + " (their particles would coincide)");
+      box.fail("the wall region " + describeBox(wall.region.lo, wall.region.hi) +
+               " overlaps the fluid region " + describeBox(fluid.region.lo, fluid.region.hi) +
+               " (their particles would coincide)");
     for (std::size_t j = 0; j < i; ++j)
       if (boxesOverlap(wall.region, fluid.walls[j].region, tol))
         box.fail("the wall region overlaps the region of the wall \"" + fluid.walls[j].name + "\"");
@@ -105,8 +107,9 @@ void checkFluidFitsDomain(const FluidDef& fluid, const DomainDef& domain, const 
       const double n0 = std::max(1.0, std::floor(ratio)), n1 = std::ceil(ratio);
       fluidView.at("spacing").fail(
           std::string("along the periodic axis ") + axis + " the fluid fills the domain, whose length " +
-          formatLength(length) + " m is " + formatLength(ratio) + " spacings: a periodic lattice needs a whole " +
-          "number (e.g. spacing " + formatLength(length / n0) + " or " + formatLength(length / n1) +
+          formatLength(length) + " m is " + formatLength(ratio) +
+          " spacings: a periodic lattice needs a whole " + "number (e.g. spacing " +
+          formatLength(length / n0) + " or " + formatLength(length / n1) +
           " m), otherwise the layers across the periodic boundary are too close or too far apart");
     }
     const double support = std::visit([](auto tag) { return decltype(tag)::type::support; }, model.kernel);
@@ -123,7 +126,8 @@ void checkFluidFitsDomain(const FluidDef& fluid, const DomainDef& domain, const 
       domainView.at("box").fail(std::string("along the periodic axis ") + axis + " the domain is " +
                                 formatLength(length) + " m long, shorter than 3 kernel supports (3 × " +
                                 formatLength(support) + " h = " + formatLength(3.0 * cutoff) +
-                                " m, in whole cells of at least one cutoff) that the periodic neighbour search needs; make the box longer or h smaller");
+                                " m, in whole cells of at least one cutoff) that the periodic neighbour "
+                                "search needs; make the box longer or h smaller");
     }
   }
 }
@@ -131,8 +135,8 @@ void checkFluidFitsDomain(const FluidDef& fluid, const DomainDef& domain, const 
 /// A fluid or DEM run has one side only.
 void refuseCoupled(const CaseDef& def) {
   if (def.fluid && !def.bodies.empty()) {
-    throw CaseError(def.file + ": /bodies: this case has a fluid and " + std::to_string(def.bodies.size()) + " bod" +
-                    (def.bodies.size() == 1 ? "y" : "ies") +
+    throw CaseError(def.file + ": /bodies: this case has a fluid and " + std::to_string(def.bodies.size()) +
+                    " bod" + (def.bodies.size() == 1 ? "y" : "ies") +
                     ": a coupled case (buildCoupledScene), not a fluid-only or DEM-only one");
   }
 }
@@ -146,9 +150,10 @@ void checkRunBodies(const CaseDef& def) {
   }
   for (std::size_t i = 0; i < def.bodies.size(); ++i) {
     if (!def.bodies[i].material) {
-      throw CaseError(def.file + ": /bodies/" + std::to_string(i) +
-                      "/material: missing (required by `run`: the contact law needs the body's \"E\" [Pa] and " +
-                      "\"nu\" [-])");
+      throw CaseError(
+          def.file + ": /bodies/" + std::to_string(i) +
+          "/material: missing (required by `run`: the contact law needs the body's \"E\" [Pa] and " +
+          "\"nu\" [-])");
     }
   }
   // The exact sphere contact is sphere–sphere only: a sphere never meets a polyhedron.
@@ -159,7 +164,8 @@ void checkRunBodies(const CaseDef& def) {
   if (sphere != def.bodies.end() && poly != def.bodies.end()) {
     throw CaseError(def.file + ": /bodies/" + std::to_string(poly - def.bodies.begin()) + "/shape: body \"" +
                     poly->name + "\" is a polyhedron (\"" + shapeTypeName(poly->shape) + "\") and body \"" +
-                    sphere->name + "\" a \"sphere\": demsph's sphere contact is exact between two spheres only; " +
+                    sphere->name +
+                    "\" a \"sphere\": demsph's sphere contact is exact between two spheres only; " +
                     "make every body a sphere, or use \"geodesic_sphere\" polyhedra");
   }
 }
@@ -200,8 +206,8 @@ void checkMaterialsFitLaw(const CaseDef& def, const std::map<std::string, std::s
                       io::formatNumber(b.material->damping) + " s/m");
     }
     if (!liggghts && b.material->restitution != 1.0) {
-      throw CaseError(at + "restitution: only the normal law \"hertz_liggghts\" reads a restitution; \"" + law +
-                      "\" damps through \"damping\" c [s/m]; found restitution " +
+      throw CaseError(at + "restitution: only the normal law \"hertz_liggghts\" reads a restitution; \"" +
+                      law + "\" damps through \"damping\" c [s/m]; found restitution " +
                       io::formatNumber(b.material->restitution));
     }
   }
@@ -219,8 +225,9 @@ void checkSections(const CaseDef& def, const JsonView& root) {
   }
   if (fluid && fluid->json().is_object() && !def.bodies.empty()) {
     if (const auto walls = fluid->find("walls")) {
-      walls->fail("boundary-particle walls are for fluid cases; a case with bodies couples "
-                  "the fluid to them through model.wall_coupling (make the walls bodies)");
+      walls->fail(
+          "boundary-particle walls are for fluid cases; a case with bodies couples "
+          "the fluid to them through model.wall_coupling (make the walls bodies)");
     }
   }
   if (const auto mon = root.find("monitors"); mon && !fluid && def.bodies.empty()) {
@@ -232,7 +239,8 @@ void checkSections(const CaseDef& def, const JsonView& root) {
 
 void checkTime(const JsonView& time) {
   if (time.json().is_object() && time.has("dt") && time.has("safety_factor")) {
-    time.at("safety_factor").fail("\"safety_factor\" scales the automatic step only; give it or \"dt\", not both");
+    time.at("safety_factor")
+        .fail("\"safety_factor\" scales the automatic step only; give it or \"dt\", not both");
   }
 }
 
@@ -251,12 +259,15 @@ void checkFluidKeysFitModel(const JsonView& v, const ModelDef& model) {
   const bool artificial = viscosityModel == kernels::ArtificialViscosityLiggghts::name;
   if (const auto av = v.find("artificial_viscosity")) {
     if (!artificial) {
-      av->fail("\"artificial_viscosity\" is read by the model viscosity \"artificial_liggghts\" only; the "
-               "model viscosity is \"" + std::string(viscosityModel) + "\"");
+      av->fail(
+          "\"artificial_viscosity\" is read by the model viscosity \"artificial_liggghts\" only; the "
+          "model viscosity is \"" +
+          std::string(viscosityModel) + "\"");
     }
   } else if (artificial) {
-    throw CaseError(v.where() +
-                    "/artificial_viscosity: missing (required key for the model viscosity \"artificial_liggghts\")");
+    throw CaseError(
+        v.where() +
+        "/artificial_viscosity: missing (required key for the model viscosity \"artificial_liggghts\")");
   }
 }
 
@@ -270,13 +281,18 @@ void checkFluid(const CaseDef& def, const JsonView& fluidView, const JsonView& d
 void checkMeanPressureGradient(const CaseDef& def, const JsonView& domainView) {
   if (!def.domain || !def.domain->meanPressureGradientCarriesWeight) return;
   const JsonView at = *domainView.find("mean_pressure_gradient");
-  if (!def.fluid) at.fail("\"weight\" balances the weight of a fluid and its bodies, and this case has no \"fluid\"");
+  if (!def.fluid)
+    at.fail("\"weight\" balances the weight of a fluid and its bodies, and this case has no \"fluid\"");
   if (def.gravity.isZero(0.0))
-    at.fail("\"weight\" balances the weight under gravity, and this case has none (\"gravity\" is absent or zero)");
+    at.fail(
+        "\"weight\" balances the weight under gravity, and this case has none (\"gravity\" is absent or "
+        "zero)");
   for (Axis k = 0; k < 3; ++k)
     if (def.gravity[k] != 0.0 && !def.domain->periodic[k])
-      at.fail(std::string("\"weight\" is for a box periodic along gravity (nothing else carries the weight), and "
-                          "gravity acts along ") + kAxisNames[k] + ", which is not periodic: make it periodic or drop the key");
+      at.fail(
+          std::string("\"weight\" is for a box periodic along gravity (nothing else carries the weight), and "
+                      "gravity acts along ") +
+          kAxisNames[k] + ", which is not periodic: make it periodic or drop the key");
   for (const BodyDef& b : def.bodies)
     if (!std::holds_alternative<FreeMotion>(b.motion))
       at.fail("\"weight\" balances the weight of a suspension that nothing holds, and body \"" + b.name +
@@ -295,8 +311,9 @@ void checkFluidRun(const CaseDef& def) {
 void checkDemRun(const CaseDef& def) {
   refuseCoupled(def);
   checkRunBodies(def);
-  const bool anyFree = std::any_of(def.bodies.begin(), def.bodies.end(),
-                                   [](const BodyDef& b) { return std::holds_alternative<FreeMotion>(b.motion); });
+  const bool anyFree = std::any_of(def.bodies.begin(), def.bodies.end(), [](const BodyDef& b) {
+    return std::holds_alternative<FreeMotion>(b.motion);
+  });
   if (!def.time->dt && !anyFree) {
     throw CaseError(def.file +
                     ": /time/dt: missing (the automatic DEM step resolves the impacts of the free " +
@@ -306,9 +323,10 @@ void checkDemRun(const CaseDef& def) {
 
 void checkCoupledRun(const CaseDef& def) {
   if (!std::holds_alternative<boost::mp11::mp_identity<kernels::MorrisViscosity>>(def.model.viscosity)) {
-    throw CaseError(def.file + ": /model/viscosity: expected \"morris\" in a coupled case (the wall couplings " +
-                    "take the fluid's dynamic viscosity η), found \"" + std::string(choiceName(def.model.viscosity)) +
-                    "\"");
+    throw CaseError(def.file +
+                    ": /model/viscosity: expected \"morris\" in a coupled case (the wall couplings " +
+                    "take the fluid's dynamic viscosity η), found \"" +
+                    std::string(choiceName(def.model.viscosity)) + "\"");
   }
   for (std::size_t i = 0; i < def.bodies.size(); ++i) {
     if (sphereRadius(def.bodies[i].shape)) {

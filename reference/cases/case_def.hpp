@@ -174,7 +174,8 @@ inline const char* motionName(const MotionDef& motion) {
 /// tags): `run` turns the fluid's four (kernel, eos, viscosity, scalar) or the DEM's three (detector,
 /// normal_law, friction) into template arguments with one std::visit.
 struct ModelDef {
-  kernels::Choice<kernels::SmoothingKernels> kernel = kernels::byName<kernels::SmoothingKernels>("cubic_spline");
+  kernels::Choice<kernels::SmoothingKernels> kernel =
+      kernels::byName<kernels::SmoothingKernels>("cubic_spline");
   kernels::Choice<kernels::EquationsOfState> eos = kernels::byName<kernels::EquationsOfState>("tait");
   kernels::Choice<kernels::Viscosities> viscosity = kernels::byName<kernels::Viscosities>("morris");
   kernels::Choice<kernels::Scalars> scalar = kernels::byName<kernels::Scalars>("double");
@@ -213,16 +214,16 @@ using Axis = int;
 
 /// The equation-of-state constants (TaitEos::Params without ρ0, which is the fluid's density).
 struct EosDef {
-  double B = 0.0;           ///< pressure constant [Pa]; from "B", or ρ0 c²/χ when "sound_speed" c is given
-  double chi = 1.0;         ///< exponent χ [-] (the paper's χ = 1)
+  double B = 0.0;    ///< pressure constant [Pa]; from "B", or ρ0 c²/χ when "sound_speed" c is given
+  double chi = 1.0;  ///< exponent χ [-] (the paper's χ = 1)
   bool fromSoundSpeed = false;  ///< whether the file gave "sound_speed" rather than "B"
 };
 
 /// Monaghan's artificial viscosity as LIGGGHTS uses it (model viscosity "artificial_liggghts").
 struct ArtificialViscosityDef {
-  double alpha = 0.0;              ///< α [-]
-  double beta = 0.0;               ///< β [-]
-  std::optional<double> etaArt;    ///< η_art [m²]; absent: 0.01 h²
+  double alpha = 0.0;            ///< α [-]
+  double beta = 0.0;             ///< β [-]
+  std::optional<double> etaArt;  ///< η_art [m²]; absent: 0.01 h²
 };
 
 /// The box the fluid lattice fills: particles at lo + (i + ½) l, for every i with lo + (i + 1) l <= hi.
@@ -269,11 +270,11 @@ struct FluidWallDef {
 };
 
 struct FluidDef {
-  double density = 0.0;                 ///< reference density ρ0 [kg/m³]; also the initial density
-  std::optional<double> viscosity;      ///< dynamic viscosity η [Pa s] (model viscosity "morris")
+  double density = 0.0;             ///< reference density ρ0 [kg/m³]; also the initial density
+  std::optional<double> viscosity;  ///< dynamic viscosity η [Pa s] (model viscosity "morris")
   EosDef eos;
-  double spacing = 0.0;                 ///< lattice spacing l [m]; mass per particle ρ0 l³
-  double hRatio = 1.5;                  ///< smoothing length h / l [-]
+  double spacing = 0.0;  ///< lattice spacing l [m]; mass per particle ρ0 l³
+  double hRatio = 1.5;   ///< smoothing length h / l [-]
   std::optional<ArtificialViscosityDef> artificialViscosity;  ///< model viscosity "artificial_liggghts"
   BoxRegion region;
   InitialVelocity initialVelocity = UniformVelocity{};  ///< default: at rest
@@ -286,12 +287,13 @@ struct FluidDef {
 // ---- domain, time, output ---------------------------------------------------------------------------------
 
 struct DomainDef {
-  Vec3 lo = Vec3::Zero();                         ///< [m]
-  Vec3 hi = Vec3::Ones();                         ///< [m]
+  Vec3 lo = Vec3::Zero();                             ///< [m]
+  Vec3 hi = Vec3::Ones();                             ///< [m]
   std::array<bool, 3> periodic{false, false, false};  ///< per axis x, y, z
-  /// "mean_pressure_gradient": "weight": a uniform mean pressure gradient −ρ_mix g over the whole periodic box
-  /// carries the weight of the fluid and the free bodies (periodic sedimentation: the mixture does not fall;
-  /// ρ_mix = total mass / box volume). The fluid gets −ρ_mix g / ρ0 per unit mass, each free body −ρ_mix g V.
+  /// "mean_pressure_gradient": "weight": a uniform mean pressure gradient −ρ_mix g over the whole periodic
+  /// box carries the weight of the fluid and the free bodies (periodic sedimentation: the mixture does not
+  /// fall; ρ_mix = total mass / box volume). The fluid gets −ρ_mix g / ρ0 per unit mass, each free body
+  /// −ρ_mix g V.
   bool meanPressureGradientCarriesWeight = false;
 };
 
@@ -321,10 +323,11 @@ struct DensityRangeMonitor {
 struct MaxMachMonitor {
   static constexpr const char* kType = "max_mach";  ///< max |v| / c [-]
 };
-/// The slabs a profile monitor averages over: `bins` equal slabs of `range` (default: the domain) along `axis`.
+/// The slabs a profile monitor averages over: `bins` equal slabs of `range` (default: the domain) along
+/// `axis`.
 struct ProfileBins {
-  Axis axis = 1;  ///< [-]
-  int bins = 10;  ///< [-]
+  Axis axis = 1;                               ///< [-]
+  int bins = 10;                               ///< [-]
   std::optional<std::array<double, 2>> range;  ///< [lo, hi) along axis [m]; absent: the domain's extent
 
   /// The lower edge and the bin width along the axis, given the domain's extent [lo, hi) [m].
@@ -371,10 +374,10 @@ struct WallForceMonitor {
 struct ContactCountMonitor {
   static constexpr const char* kType = "contact_count";  ///< contacts of the last force evaluation [-]
 };
-using MonitorKind =
-    std::variant<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor, MaxMachMonitor,
-                 VelocityProfileMonitor, PressureProfileMonitor, BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
-                 BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor, WallForceMonitor>;
+using MonitorKind = std::variant<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor,
+                                 MaxMachMonitor, VelocityProfileMonitor, PressureProfileMonitor,
+                                 BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
+                                 BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor, WallForceMonitor>;
 
 /// An independent value a monitor's window mean is compared with (printed at the end of `run`, written to
 /// summary.json): one number per column, in the monitor's unit, and where it comes from.
@@ -384,11 +387,11 @@ struct MonitorReference {
 };
 
 struct MonitorDef {
-  std::string name;     ///< the key in "monitors": letters, digits, '_'
+  std::string name;  ///< the key in "monitors": letters, digits, '_'
   MonitorKind kind;
   double window = 0.2;  ///< fraction of the run, at its end, that "mean" averages over, in (0, 1] [-]
   std::optional<MonitorReference> reference;  ///< absent: none
-  std::string path;     ///< JSON pointer of the monitor (for messages)
+  std::string path;                           ///< JSON pointer of the monitor (for messages)
 };
 
 struct CaseDef {
@@ -398,7 +401,7 @@ struct CaseDef {
   std::vector<BodyDef> bodies;  ///< in file order (contacts name the earlier body A); empty when absent
   ModelDef model;
   DemDef dem;
-  std::optional<FluidDef> fluid;    ///< present: `domain` and `time` are too
+  std::optional<FluidDef> fluid;  ///< present: `domain` and `time` are too
   std::optional<DomainDef> domain;
   Vec3 gravity = Vec3::Zero();  ///< body force per unit mass, on the fluid and the free bodies [m/s²]
   std::optional<TimeDef> time;

@@ -1,8 +1,6 @@
 // Parsing a case file into its aggregates (case_def.hpp): one reader per section, shape type and body key,
-// each checking what one value must be; the checks across fields are case_checks.cpp's, called by parseCase as
-// it reads the sections they relate, and the monitors are read from their table (monitor_table.cpp).
-#include "cases/case_reader.hpp"
-
+// each checking what one value must be; the checks across fields are case_checks.cpp's, called by parseCase
+// as it reads the sections they relate, and the monitors are read from their table (monitor_table.cpp).
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -14,6 +12,7 @@
 #include <utility>
 
 #include "cases/case_checks.hpp"
+#include "cases/case_reader.hpp"
 #include "cases/monitor_table.hpp"
 #include "cases/parse_helpers.hpp"
 #include "io/number_format.hpp"
@@ -60,8 +59,8 @@ BoxRegion parseBox(const JsonView& box) {
     }
     // The extent x1 − x0 must be a finite number of metres (±1e308 corners overflow it).
     if (!std::isfinite(region.hi[k] - region.lo[k])) {
-      box.fail(std::string("expected a box of finite extent, found ") + describeJson(box.json()) + " (along " +
-               kAxisNames[k] + " x1 − x0 overflows a double)");
+      box.fail(std::string("expected a box of finite extent, found ") + describeJson(box.json()) +
+               " (along " + kAxisNames[k] + " x1 − x0 overflows a double)");
     }
   }
   return region;
@@ -212,8 +211,9 @@ double optionalNonNegative(const JsonView& v, std::string_view key, double fallb
 
 kernels::Material parseMaterial(const JsonView& v) {
   if (!v.json().is_object())
-    v.expected("a material object {\"E\": [Pa], \"nu\": [-], \"damping\": [s/m], \"restitution\": [-], "
-               "\"friction\": [-]}");
+    v.expected(
+        "a material object {\"E\": [Pa], \"nu\": [-], \"damping\": [s/m], \"restitution\": [-], "
+        "\"friction\": [-]}");
   v.checkObject({"E", "nu", "damping", "restitution", "friction"});
   kernels::Material m;
   m.E = v.requirePositive("E");
@@ -323,8 +323,8 @@ kernels::Choice<List> parseChoice(const JsonView& v) {
 }
 
 ModelDef parseModel(const JsonView& v) {
-  v.checkObject({"kernel", "eos", "viscosity", "scalar", "detector", "normal_law", "friction", "wall_coupling",
-                 "coupling_torque"});
+  v.checkObject({"kernel", "eos", "viscosity", "scalar", "detector", "normal_law", "friction",
+                 "wall_coupling", "coupling_torque"});
   ModelDef model;
   if (const auto k = v.find("kernel")) model.kernel = parseChoice<kernels::SmoothingKernels>(*k);
   if (const auto e = v.find("eos")) model.eos = parseChoice<kernels::EquationsOfState>(*e);
@@ -346,7 +346,8 @@ ModelDef parseModel(const JsonView& v) {
         found = true;
       }
     }
-    if (!found) t->fail(std::string("expected one of ").append(allowed).append(", found \"").append(name).append("\""));
+    if (!found)
+      t->fail(std::string("expected one of ").append(allowed).append(", found \"").append(name).append("\""));
   }
   return model;
 }
@@ -377,7 +378,8 @@ DomainDef parseDomain(const JsonView& v) {
   }
   if (const auto g = v.find("mean_pressure_gradient")) {
     if (!(g->json().is_string() && g->asString() == "weight"))
-      g->expected("\"weight\" (a mean pressure gradient that carries the weight of the fluid and the free bodies)");
+      g->expected(
+          "\"weight\" (a mean pressure gradient that carries the weight of the fluid and the free bodies)");
     domain.meanPressureGradientCarriesWeight = true;
   }
   return domain;
@@ -524,7 +526,8 @@ FluidDef parseFluid(const JsonView& v, const DomainDef& domain) {
   fluid.eos = parseEos(v.at("eos"), fluid.density);
   fluid.spacing = v.requirePositive("spacing");
   fluid.hRatio = v.optionalPositive("h_ratio", 1.5);
-  if (const auto av = v.find("artificial_viscosity")) fluid.artificialViscosity = parseArtificialViscosity(*av);
+  if (const auto av = v.find("artificial_viscosity"))
+    fluid.artificialViscosity = parseArtificialViscosity(*av);
   fluid.region = parseRegion(v.at("region"));
   if (const auto iv = v.find("initial_velocity")) fluid.initialVelocity = parseInitialVelocity(*iv, domain);
   if (const auto id = v.find("initial_density")) fluid.initialDensity = parseInitialDensity(*id);
@@ -566,7 +569,8 @@ CaseDef parseCase(const nlohmann::json& document, const std::string& fileName, c
       BodyDef body = parseBody(b, baseDir);
       const auto [it, inserted] = firstPath.emplace(body.name, b.path());
       if (!inserted) {
-        b.at("name").fail("duplicate body name \"" + body.name + "\" (already the name of " + it->second + ")");
+        b.at("name").fail("duplicate body name \"" + body.name + "\" (already the name of " + it->second +
+                          ")");
       }
       def.bodies.push_back(std::move(body));
     }

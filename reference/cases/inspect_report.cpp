@@ -70,9 +70,9 @@ NormalForce normalForce(const ModelDef& model, const geometry::ConvexPolyhedron&
       [&](auto detectorTag, auto lawTag) {
         using Detector = typename decltype(detectorTag)::type;
         using Law = typename decltype(lawTag)::type;
-        const kernels::ContactGeometry g = sa.sphere && sb.sphere
-                                               ? kernels::sphereLens(sa.centroid, sa.radius, sb.centroid, sb.radius)
-                                               : Detector::detect(a, b);
+        const kernels::ContactGeometry g =
+            sa.sphere && sb.sphere ? kernels::sphereLens(sa.centroid, sa.radius, sb.centroid, sb.radius)
+                                   : Detector::detect(a, b);
         if (!g.touching) return NormalForce{};
         const double rate = (sa.velocityAt(g.point) - sb.velocityAt(g.point)).dot(g.normal);
         const kernels::PairScale scale{sa.radius, sb.radius, sa.contactMass, sb.contactMass};
@@ -134,9 +134,9 @@ nlohmann::ordered_json inspectReport(const CaseDef& def) {
     bodies.push_back(std::move(b));
   }
 
-  // The pairs whose bounding spheres overlap (a polyhedron lies in the sphere of its farthest vertex about its
-  // centroid), from the DEM's broad phase, in case order: every pair of far-apart bodies is not tested (500
-  // far-apart geodesic spheres took 56 s). Every body counts as mobile: a fixed pair is reported too.
+  // The pairs whose bounding spheres overlap (a polyhedron lies in the sphere of its farthest vertex about
+  // its centroid), from the DEM's broad phase, in case order: every pair of far-apart bodies is not tested
+  // (500 far-apart geodesic spheres took 56 s). Every body counts as mobile: a fixed pair is reported too.
   std::vector<dem::BoundingSphere> spheres;
   spheres.reserve(states.size());
   for (const BodyState& s : states) spheres.push_back(dem::BoundingSphere{s.centroid, s.radius, true});

@@ -37,7 +37,9 @@ void describeImpl(const nlohmann::json& value, std::size_t budget, int depth, st
   if (text.size() > budget) return;
   if (value.is_number_float()) {
     const double x = value.get<double>();
-    text += std::isnan(x) ? std::string("nan") : std::isinf(x) ? std::string(x > 0 ? "inf" : "-inf") : value.dump();
+    text += std::isnan(x)   ? std::string("nan")
+            : std::isinf(x) ? std::string(x > 0 ? "inf" : "-inf")
+                            : value.dump();
   } else if (value.is_array() || value.is_object()) {
     if (depth >= kMaxDescribedDepth) {
       text += "...";
@@ -99,9 +101,12 @@ void preScan(const std::string& text, const std::string& name) {
                       ": invalid JSON: a NUL byte (JSON text cannot hold one; is this a JSON file?)");
     }
     if (inString) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') inString = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
       continue;
     }
     if (c == '"') {
@@ -109,7 +114,8 @@ void preScan(const std::string& text, const std::string& name) {
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxJsonDepth) {
         throw CaseError(name + ": " + lineAndColumn(text, i + 1) + ": invalid JSON: nested deeper than " +
-                        std::to_string(kMaxJsonDepth) + " levels of arrays and objects (a case needs fewer than 10)");
+                        std::to_string(kMaxJsonDepth) +
+                        " levels of arrays and objects (a case needs fewer than 10)");
       }
     } else if ((c == ']' || c == '}') && depth > 0) {
       --depth;
@@ -133,7 +139,8 @@ class StrictDomBuilder {
   bool number_integer(Json::number_integer_t x) { return add(Json(x)); }
   bool number_unsigned(Json::number_unsigned_t x) { return add(Json(x)); }
   bool number_float(Json::number_float_t x, const Json::string_t& literal) {
-    if (x == 0.0 && literal.substr(0, literal.find_first_of("eE")).find_first_of("123456789") != std::string::npos) {
+    if (x == 0.0 &&
+        literal.substr(0, literal.find_first_of("eE")).find_first_of("123456789") != std::string::npos) {
       throw CaseError(name_ + ": " + childPath() + ": the number " + shortenForMessage(literal) +
                       " underflows a double (it would read as 0; the smallest is 4.9e-324)");
     }
@@ -175,11 +182,13 @@ class StrictDomBuilder {
     static const std::regex kWhere(R"(at line (\d+), column (\d+): (.*))");
     std::smatch m;
     if (std::regex_search(what, m, kWhere)) {
-      throw CaseError(name_ + ": line " + m[1].str() + ", column " + m[2].str() + ": invalid JSON: " +
-                      shortenForMessage(m[3].str(), 300));
+      throw CaseError(name_ + ": line " + m[1].str() + ", column " + m[2].str() +
+                      ": invalid JSON: " + shortenForMessage(m[3].str(), 300));
     }
-    const std::size_t first = position >= token.size() ? position - token.size() + 1 : position;  // its first byte
-    throw CaseError(name_ + ": " + lineAndColumn(text_, first) + ": invalid JSON: " + shortenForMessage(what, 300) +
+    const std::size_t first =
+        position >= token.size() ? position - token.size() + 1 : position;  // its first byte
+    throw CaseError(name_ + ": " + lineAndColumn(text_, first) +
+                    ": invalid JSON: " + shortenForMessage(what, 300) +
                     (e.id == 406 ? " (beyond the largest double, 1.8e308)" : ""));
   }
 
@@ -230,7 +239,8 @@ class StrictDomBuilder {
 std::string shortenForMessage(std::string_view text, std::size_t max) {
   if (text.size() <= max) return std::string(text);
   std::size_t cut = max;
-  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
+    --cut;  // not inside a UTF-8 character
   return std::string(text.substr(0, cut)) + "...(" + std::to_string(text.size()) + " characters)";
 }
 
@@ -265,7 +275,7 @@ nlohmann::json loadJsonFile(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(status)) {
     // A FIFO would block the reader and a device (/dev/zero) never end.
     throw CaseError(name + ": cannot open: not a regular file (" +
-                    (std::filesystem::is_fifo(status)              ? std::string("a FIFO")
+                    (std::filesystem::is_fifo(status)             ? std::string("a FIFO")
                      : std::filesystem::is_character_file(status) ? std::string("a character device")
                      : std::filesystem::is_block_file(status)     ? std::string("a block device")
                      : std::filesystem::is_socket(status)         ? std::string("a socket")
@@ -274,8 +284,9 @@ nlohmann::json loadJsonFile(const std::filesystem::path& file) {
   }
   const auto size = std::filesystem::file_size(file, ec);
   if (!ec && size > kMaxJsonFileBytes) {
-    throw CaseError(name + ": cannot open: the file holds " + std::to_string(size) + " bytes, more than the " +
-                    std::to_string(kMaxJsonFileBytes >> 20) + " MiB a case, study or shape file may hold");
+    throw CaseError(name + ": cannot open: the file holds " + std::to_string(size) +
+                    " bytes, more than the " + std::to_string(kMaxJsonFileBytes >> 20) +
+                    " MiB a case, study or shape file may hold");
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw CaseError(name + ": cannot open for reading");
@@ -291,8 +302,8 @@ nlohmann::json loadJsonFile(const std::filesystem::path& file) {
     text.append(rest, 0, static_cast<std::size_t>(in.gcount()));
   }
   if (text.size() > kMaxJsonFileBytes) {
-    throw CaseError(name + ": cannot open: the file holds more than the " + std::to_string(kMaxJsonFileBytes >> 20) +
-                    " MiB a case, study or shape file may hold");
+    throw CaseError(name + ": cannot open: the file holds more than the " +
+                    std::to_string(kMaxJsonFileBytes >> 20) + " MiB a case, study or shape file may hold");
   }
 
   preScan(text, name);

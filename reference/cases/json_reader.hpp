@@ -47,9 +47,9 @@ inline constexpr std::size_t kMaxJsonDepth = 64;
 /// is not a regular file (a FIFO, a device) and one of more than kMaxJsonFileBytes; "<file>: line L,
 /// column C: invalid JSON: ..." for a syntax error, a number beyond a double (1e999), a NUL byte (nlohmann's
 /// parser would take it for the end and ignore what follows) or arrays and objects nested deeper than
-/// kMaxJsonDepth; "<file>: <path>: duplicate key ..." for an object that repeats a key (nlohmann would silently
-/// keep the last one) and "<file>: <path>: the number ... underflows a double" for a non-zero number that
-/// would read as 0 (1e-400).
+/// kMaxJsonDepth; "<file>: <path>: duplicate key ..." for an object that repeats a key (nlohmann would
+/// silently keep the last one) and "<file>: <path>: the number ... underflows a double" for a non-zero number
+/// that would read as 0 (1e-400).
 nlohmann::json loadJsonFile(const std::filesystem::path& file);
 
 /// `key` escaped for a JSON pointer ('~' → "~0", '/' → "~1"), cut to a length fit for a message (the paths

@@ -20,9 +20,13 @@ constexpr const char* kAxisName[3] = {"x", "y", "z"};
 constexpr const char* kDeckName = "in.liggghts";
 
 /// A number as the deck writes it: the shortest text that reads back to the same double.
-std::string num(double x) { return io::formatNumber(x); }
+std::string num(double x) {
+  return io::formatNumber(x);
+}
 /// A number in a message: 4 significant digits.
-std::string message(double x) { return io::formatNumber(x, 4); }
+std::string message(double x) {
+  return io::formatNumber(x, 4);
+}
 
 [[noreturn]] void refuse(const CaseDef& def, const std::string& path, const std::string& what) {
   throw CaseError(def.file + ": " + path + ": " + what);
@@ -39,7 +43,8 @@ std::string kernelName(const CaseDef& def) {
   if (name == "cubic_spline") return "cubicspline";
   if (name == "wendland_c2") return "wendland";
   std::ostringstream what;
-  what << '"' << name << "\" is not representable in LIGGGHTS: LIGGGHTS 3.8 has no quintic spline kernel (its "
+  what << '"' << name
+       << "\" is not representable in LIGGGHTS: LIGGGHTS 3.8 has no quintic spline kernel (its "
        << "3D SPH kernels cubicspline and wendland are demsph's \"cubic_spline\" and \"wendland_c2\")";
   refuse(def, "/model/kernel", what.str());
 }
@@ -72,10 +77,11 @@ ArtificialViscosityDef artificialViscosity(const CaseDef& def, const FluidDef& f
 
 void checkRepresentable(const CaseDef& def) {
   if (!def.bodies.empty()) {
-    refuse(def, "/bodies",
-           "a case with a fluid and bodies is not representable in LIGGGHTS: LIGGGHTS has no convex polyhedra "
-           "(its particles are spheres and multispheres) and no SPH-body coupling; export a fluid-only case "
-           "or a case of \"sphere\" bodies without a fluid");
+    refuse(
+        def, "/bodies",
+        "a case with a fluid and bodies is not representable in LIGGGHTS: LIGGGHTS has no convex polyhedra "
+        "(its particles are spheres and multispheres) and no SPH-body coupling; export a fluid-only case "
+        "or a case of \"sphere\" bodies without a fluid");
   }
   if (!def.fluid || !def.domain || !def.time) {
     refuse(def, "(root)", "the LIGGGHTS export needs a fluid case (\"fluid\", \"domain\" and \"time\")");
@@ -138,13 +144,14 @@ double timeStep(const CaseDef& def, double c0, double alpha) {
   const double acoustic = 0.25 * h / (c0 + initialMaxSpeed(f));
   const double nu = alpha * h * c0 / 20.0;  // kernels/viscosity/artificial_liggghts.hpp
   const double viscous = nu > 0.0 ? 0.125 * h * h / nu : acoustic;
-  refuse(def, "/time",
-         "the LIGGGHTS export needs a fixed \"dt\": LIGGGHTS runs one timestep, demsph's automatic step is "
-         "recomputed before every step from max|v| and max|a|; at t = 0 the acoustic limit 0.25 h/(c + "
-         "max|v|) is " + message(acoustic) + " s and the viscous limit 0.125 h²/ν (ν = α h c/20) is " +
-             message(viscous) + " s, so safety_factor × their minimum = " +
-             message(t.safetyFactor * std::min(acoustic, viscous)) +
-             " s is a starting point (the force limit is not known before a run)");
+  refuse(
+      def, "/time",
+      "the LIGGGHTS export needs a fixed \"dt\": LIGGGHTS runs one timestep, demsph's automatic step is "
+      "recomputed before every step from max|v| and max|a|; at t = 0 the acoustic limit 0.25 h/(c + "
+      "max|v|) is " +
+          message(acoustic) + " s and the viscous limit 0.125 h²/ν (ν = α h c/20) is " + message(viscous) +
+          " s, so safety_factor × their minimum = " + message(t.safetyFactor * std::min(acoustic, viscous)) +
+          " s is a starting point (the force limit is not known before a run)");
 }
 
 /// LIGGGHTS' largest step count of `run N` and of an output period (a 32-bit int: its run.cpp refuses more,
@@ -157,7 +164,8 @@ long long stepsOf(const CaseDef& def, const std::string& key, double x, double d
   const double n = std::round(x / dt);
   if (!(n <= kMaxLiggghtsSteps)) {
     refuse(def, key,
-           message(x) + " s / dt " + message(dt) + " s = " + (std::isfinite(n) ? message(n) : "more than 1.8e308") +
+           message(x) + " s / dt " + message(dt) +
+               " s = " + (std::isfinite(n) ? message(n) : "more than 1.8e308") +
                " steps, more than LIGGGHTS' run and output periods can count (2^31 − 1)");
   }
   return std::max(1LL, static_cast<long long>(n));
@@ -232,15 +240,18 @@ void writeHeader(std::ostream& o, const DeckInputs& in, const LiggghtsDeck& deck
   o << "# LIGGGHTS 3.8 deck of the demsph case \"" << def.name << "\" (" << def.file
     << "), written by `demsph export liggghts`.\n"
     << "# Run: liggghts -in " << kDeckName << "   (MPI: mpirun -np 4 liggghts -in " << kDeckName << ")\n"
-    << "# SI units. Mapping and refusals: docs/liggghts.md. demsph model: kernel " << choiceName(def.model.kernel)
-    << ", eos " << choiceName(def.model.eos) << ", viscosity " << choiceName(def.model.viscosity) << ", scalar "
-    << choiceName(def.model.scalar) << " (LIGGGHTS computes in double).\n"
+    << "# SI units. Mapping and refusals: docs/liggghts.md. demsph model: kernel "
+    << choiceName(def.model.kernel) << ", eos " << choiceName(def.model.eos) << ", viscosity "
+    << choiceName(def.model.viscosity) << ", scalar " << choiceName(def.model.scalar)
+    << " (LIGGGHTS computes in double).\n"
     << "# Output files (every " << deck.outputEvery << " steps = output.interval " << num(def.output.interval)
     << " s / dt):\n"
-    << "#   log.liggghts: thermo columns step, v_time [s], atoms, ke [J], c_rho_min, c_rho_max [kg/m^3] of the "
+    << "#   log.liggghts: thermo columns step, v_time [s], atoms, ke [J], c_rho_min, c_rho_max [kg/m^3] of "
+       "the "
        "fluid, then per wall f_sf_<wall>[1..3] [N]\n";
   for (const FluidWallDef& w : in.f.walls) {
-    o << "#   wall_force_" << w.name << ".txt: '# TimeStep f_sf_" << w.name << "[1] [2] [3]' then one row per "
+    o << "#   wall_force_" << w.name << ".txt: '# TimeStep f_sf_" << w.name
+      << "[1] [2] [3]' then one row per "
       << "output: step, Fx, Fy, Fz [N], the pair force on wall \"" << w.name
       << "\" (setforce records it before zeroing it), averaged over every step of the interval\n";
   }
@@ -294,7 +305,8 @@ void writeModel(std::ostream& o, const DeckInputs& in) {
     << "set           group all meso_rho " << num(in.f.density) << "   # initial density rho0\n"
     << "fix           pressure all sph/pressure Tait " << num(in.tait.B) << ' ' << num(in.f.density) << ' '
     << num(in.tait.gamma) << "   # p = B((rho/rho0)^gamma - 1)";
-  if (choiceName(in.def.model.eos) == "linear") o << ": demsph linear p = c^2 (rho - rho0) is gamma 1, B = chi B";
+  if (choiceName(in.def.model.eos) == "linear")
+    o << ": demsph linear p = c^2 (rho - rho0) is gamma 1, B = chi B";
   o << "\n\n";
 }
 
@@ -302,7 +314,8 @@ void writeModel(std::ostream& o, const DeckInputs& in) {
 void writeFluidVelocity(std::ostream& o, const DeckInputs& in) {
   const DomainDef& d = *in.def.domain;
   auto setComponent = [&](int component, const std::string& expression, const std::string& comment) {
-    o << "variable      v_init atom " << expression << "   # " << comment << '\n' << "velocity      fluid set";
+    o << "variable      v_init atom " << expression << "   # " << comment << '\n'
+      << "velocity      fluid set";
     for (int k = 0; k < 3; ++k) o << (k == component ? " v_v_init" : " 0");
     o << " units box\n";
   };
@@ -320,8 +333,7 @@ void writeFluidVelocity(std::ostream& o, const DeckInputs& in) {
                            "))/" + num(lambda) + ")",
                        "shear_wave: U sin(2 pi (x_axis - lo_axis)/lambda)");
         } else {
-          setComponent(iv.component,
-                       num(iv.rate) + "*(" + kAxisName[iv.axis] + "-(" + num(iv.origin) + "))",
+          setComponent(iv.component, num(iv.rate) + "*(" + kAxisName[iv.axis] + "-(" + num(iv.origin) + "))",
                        "linear_shear: rate (x_axis - origin)");
         }
       },
@@ -344,8 +356,8 @@ void writeIntegration(std::ostream& o, const DeckInputs& in, const LiggghtsDeck&
   }
   o << "fix           integr all nve/sph   # velocity Verlet of positions, velocities and densities\n";
   for (const FluidWallDef& w : in.f.walls) {
-    o << "fix           sf_" << w.name << " wall_" << w.name
-      << " setforce 0 0 0   # constant velocity; f_sf_" << w.name << " = force before zeroing [N]\n";
+    o << "fix           sf_" << w.name << " wall_" << w.name << " setforce 0 0 0   # constant velocity; f_sf_"
+      << w.name << " = force before zeroing [N]\n";
   }
   o << '\n';
 }
@@ -357,13 +369,12 @@ void writeOutputs(std::ostream& o, const DeckInputs& in, const LiggghtsDeck& dec
     << "compute       rho_min fluid reduce min rho\n"
     << "compute       rho_max fluid reduce max rho\n"
     << "thermo_style  custom step v_time atoms ke c_rho_min c_rho_max";
-  for (const FluidWallDef& w : in.f.walls) o << " f_sf_" << w.name << "[1] f_sf_" << w.name << "[2] f_sf_" << w.name << "[3]";
-  o << '\n'
-    << "thermo        " << n << '\n'
-    << "thermo_modify lost warn norm no flush yes\n";
+  for (const FluidWallDef& w : in.f.walls)
+    o << " f_sf_" << w.name << "[1] f_sf_" << w.name << "[2] f_sf_" << w.name << "[3]";
+  o << '\n' << "thermo        " << n << '\n' << "thermo_modify lost warn norm no flush yes\n";
   for (const FluidWallDef& w : in.f.walls) {
-    o << "fix           fav_" << w.name << " all ave/time 1 " << n << ' ' << n << " f_sf_" << w.name << "[1] f_sf_"
-      << w.name << "[2] f_sf_" << w.name << "[3] file wall_force_" << w.name << ".txt\n";
+    o << "fix           fav_" << w.name << " all ave/time 1 " << n << ' ' << n << " f_sf_" << w.name
+      << "[1] f_sf_" << w.name << "[2] f_sf_" << w.name << "[3] file wall_force_" << w.name << ".txt\n";
   }
   for (const MonitorDef& m : in.def.monitors) {
     const auto* p = std::get_if<VelocityProfileMonitor>(&m.kind);
@@ -377,19 +388,20 @@ void writeOutputs(std::ostream& o, const DeckInputs& in, const LiggghtsDeck& dec
     const auto [lo, width] = p->loAndWidth(d.lo[a], d.hi[a]);
     const double origin = p->range ? (lo - d.lo[a]) / length : 0.0;
     const double delta = p->range ? width / length : 1.0 / double(p->bins);
-    o << "fix           vp_" << m.name << " fluid ave/spatial 1 " << n << ' ' << n << ' ' << kAxisName[a] << ' '
-      << num(origin) << ' ' << num(delta) << " v" << kAxisName[p->component]
-      << " units reduced file velocity_profile_" << m.name << ".txt   # monitor \"" << m.name << "\": " << p->bins
-      << " bins along " << kAxisName[p->axis] << '\n';
+    o << "fix           vp_" << m.name << " fluid ave/spatial 1 " << n << ' ' << n << ' ' << kAxisName[a]
+      << ' ' << num(origin) << ' ' << num(delta) << " v" << kAxisName[p->component]
+      << " units reduced file velocity_profile_" << m.name << ".txt   # monitor \"" << m.name
+      << "\": " << p->bins << " bins along " << kAxisName[p->axis] << '\n';
   }
   o << '\n';
 }
 
 void writeRun(std::ostream& o, const DeckInputs& in, const LiggghtsDeck& deck) {
   const double reached = double(deck.steps) * deck.dt;
-  o << "run           " << deck.steps << "   # round(time.end / dt) = round(" << num(in.def.time->end) << " / "
-    << num(deck.dt) << ")";
-  if (std::abs(reached - in.def.time->end) > 1e-9 * in.def.time->end) o << "; ends at " << num(reached) << " s";
+  o << "run           " << deck.steps << "   # round(time.end / dt) = round(" << num(in.def.time->end)
+    << " / " << num(deck.dt) << ")";
+  if (std::abs(reached - in.def.time->end) > 1e-9 * in.def.time->end)
+    o << "; ends at " << num(reached) << " s";
   o << '\n';
 }
 
@@ -397,7 +409,7 @@ void writeRun(std::ostream& o, const DeckInputs& in, const LiggghtsDeck& deck) {
 
 /// The LIGGGHTS atom type of each body: one per distinct contact material (E, ν, e), 1-based.
 struct SphereTypes {
-  std::vector<int> typeOf;                 ///< per body
+  std::vector<int> typeOf;                   ///< per body
   std::vector<kernels::Material> materials;  ///< per type
 };
 
@@ -405,7 +417,9 @@ SphereTypes sphereTypes(const CaseDef& def) {
   SphereTypes t;
   for (const BodyDef& b : def.bodies) {
     const kernels::Material& m = *b.material;
-    auto same = [&](const kernels::Material& o) { return o.E == m.E && o.nu == m.nu && o.restitution == m.restitution; };
+    auto same = [&](const kernels::Material& o) {
+      return o.E == m.E && o.nu == m.nu && o.restitution == m.restitution;
+    };
     const auto it = std::find_if(t.materials.begin(), t.materials.end(), same);
     t.typeOf.push_back(int(it - t.materials.begin()) + 1);
     if (it == t.materials.end()) t.materials.push_back(m);
@@ -417,13 +431,16 @@ void checkSpheresRepresentable(const CaseDef& def) {
   const std::string law(choiceName(def.model.normalLaw));
   if (law != kernels::HertzLiggghts::name) {
     refuse(def, "/model/normal_law",
-           "\"" + law + "\" is not representable in LIGGGHTS: LIGGGHTS' `pair gran model hertz` is demsph's "
-           "\"hertz_liggghts\" (Hertz with its restitution damping); the paper's laws act on the overlap volume");
+           "\"" + law +
+               "\" is not representable in LIGGGHTS: LIGGGHTS' `pair gran model hertz` is demsph's "
+               "\"hertz_liggghts\" (Hertz with its restitution damping); the paper's laws act on the overlap "
+               "volume");
   }
   if (!def.time) refuse(def, "(root)", "the LIGGGHTS export of a DEM case needs a \"time\" section");
   if (!def.time->dt) {
     refuse(def, "/time",
-           "the LIGGGHTS export needs a fixed \"dt\": LIGGGHTS runs one timestep, demsph's automatic DEM step is "
+           "the LIGGGHTS export needs a fixed \"dt\": LIGGGHTS runs one timestep, demsph's automatic DEM "
+           "step is "
            "t_c/50 at the impact speed (`demsph run` reports it in summary.json)");
   }
   for (std::size_t i = 0; i < def.bodies.size(); ++i) {
@@ -443,10 +460,12 @@ void checkSpheresRepresentable(const CaseDef& def) {
     }
     if (b.tile) refuse(def, at + "/tile", "a tiled body is not exported (one atom per body)");
     if (b.angularVelocity.norm() > 0.0) {
-      refuse(def, at + "/angular_velocity", "an initial spin is not exported (LIGGGHTS' omega is not mapped yet)");
+      refuse(def, at + "/angular_velocity",
+             "an initial spin is not exported (LIGGGHTS' omega is not mapped yet)");
     }
-    const bool frictionless = std::holds_alternative<boost::mp11::mp_identity<kernels::NoFriction>>(def.model.friction) ||
-                              b.material->friction == 0.0;
+    const bool frictionless =
+        std::holds_alternative<boost::mp11::mp_identity<kernels::NoFriction>>(def.model.friction) ||
+        b.material->friction == 0.0;
     if (!frictionless) {
       refuse(def, at + "/material/friction",
              "friction is not representable: LIGGGHTS' tangential history model is not demsph's history-free "
@@ -472,8 +491,10 @@ const char* atomQuantity(const MonitorKind& kind) {
 std::string bodyOf(const MonitorKind& kind) {
   return std::visit(
       [](const auto& k) -> std::string {
-        if constexpr (requires { k.body; }) return k.body;
-        else return {};
+        if constexpr (requires { k.body; })
+          return k.body;
+        else
+          return {};
       },
       kind);
 }
@@ -482,7 +503,9 @@ LiggghtsDeck exportSpheres(const CaseDef& def) {
   checkSpheresRepresentable(def);
   for (const MonitorDef& m : def.monitors) {
     if (atomQuantity(m.kind) && !isLiggghtsId(m.name)) {
-      refuse(def, m.path, "monitor name \"" + m.name + "\" cannot name a LIGGGHTS variable (letters, digits and '_' only)");
+      refuse(
+          def, m.path,
+          "monitor name \"" + m.name + "\" cannot name a LIGGGHTS variable (letters, digits and '_' only)");
     }
   }
   LiggghtsDeck deck;
@@ -491,7 +514,8 @@ LiggghtsDeck exportSpheres(const CaseDef& def) {
   const SphereTypes types = sphereTypes(def);
   const int nt = int(types.materials.size());
 
-  // The box: the domain, or the bodies' reach over the run (|v| end + |g| end²/2 beyond each sphere) plus 10 %.
+  // The box: the domain, or the bodies' reach over the run (|v| end + |g| end²/2 beyond each sphere) plus 10
+  // %.
   Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
   double rMax = 0.0;
   const double end = def.time->end;
@@ -511,7 +535,8 @@ LiggghtsDeck exportSpheres(const CaseDef& def) {
                                   : "/bodies/" + std::to_string(i) + "/shape/radius";
       refuse(def, key,
              "the box of the deck, the reach of body \"" + b.name + "\" over the run (radius " + num(r) +
-                 " m, |v| end and |g| end²/2) from its position, overflows a double; give a \"domain\" or smaller values");
+                 " m, |v| end and |g| end²/2) from its position, overflows a double; give a \"domain\" or "
+                 "smaller values");
     }
     lo = lo.cwiseMin(bodyLo);
     hi = hi.cwiseMax(bodyHi);
@@ -546,7 +571,10 @@ LiggghtsDeck exportSpheres(const CaseDef& def) {
     deck.files.push_back("monitor_" + m.name + ".txt");
     o << "#   monitor_" << m.name << ".txt: '# Fix print output for fix p_" << m.name
       << "', then one row per output: t [s], then x, y, z of body \"" << bodyOf(m.kind) << "\"'s "
-      << (std::string(q) == "f" ? "force [N]" : std::string(q) == "v" ? "velocity [m/s]" : "position [m]") << '\n';
+      << (std::string(q) == "f"   ? "force [N]"
+          : std::string(q) == "v" ? "velocity [m/s]"
+                                  : "position [m]")
+      << '\n';
   }
   o << "#   log.liggghts: thermo columns step, v_time [s], atoms, ke [J]\n\n";
 
@@ -576,13 +604,19 @@ LiggghtsDeck exportSpheres(const CaseDef& def) {
       for (const kernels::Material& b : types.materials) o << ' ' << num(value(a, b));
     o << "   # " << comment << '\n';
   };
-  perType("m1", "youngsModulus", [](const kernels::Material& m) { return m.E; }, "material E [Pa]");
-  perType("m2", "poissonsRatio", [](const kernels::Material& m) { return m.nu; }, "material nu [-]");
-  perPair("m3", "coefficientRestitution",
-          [](const kernels::Material& a, const kernels::Material& b) { return kernels::pairMean(a.restitution, b.restitution); },
-          "the pair's mean restitution, as demsph mixes it");
-  perPair("m4", "coefficientFriction", [](const kernels::Material&, const kernels::Material&) { return 0.0; },
-          "no friction");
+  perType(
+      "m1", "youngsModulus", [](const kernels::Material& m) { return m.E; }, "material E [Pa]");
+  perType(
+      "m2", "poissonsRatio", [](const kernels::Material& m) { return m.nu; }, "material nu [-]");
+  perPair(
+      "m3", "coefficientRestitution",
+      [](const kernels::Material& a, const kernels::Material& b) {
+        return kernels::pairMean(a.restitution, b.restitution);
+      },
+      "the pair's mean restitution, as demsph mixes it");
+  perPair(
+      "m4", "coefficientFriction", [](const kernels::Material&, const kernels::Material&) { return 0.0; },
+      "no friction");
   o << "pair_style    gran model hertz tangential history   # Fn = kn d + gamma_n d' (not clipped), "
        "kernels/contact/hertz_liggghts.hpp\n"
     << "pair_coeff    * *\n\n";
@@ -591,8 +625,8 @@ LiggghtsDeck exportSpheres(const CaseDef& def) {
     const BodyDef& b = def.bodies[i];
     const std::size_t id = i + 1;
     const double r = std::get<SphereShape>(b.shape.kind).radius;
-    o << "create_atoms  " << types.typeOf[i] << " single " << num(b.position[0]) << ' ' << num(b.position[1]) << ' '
-      << num(b.position[2]) << " units box   # body \"" << b.name << "\"\n"
+    o << "create_atoms  " << types.typeOf[i] << " single " << num(b.position[0]) << ' ' << num(b.position[1])
+      << ' ' << num(b.position[2]) << " units box   # body \"" << b.name << "\"\n"
       << "set           atom " << id << " diameter " << num(2.0 * r) << " density " << num(b.density) << '\n'
       << "group         b" << id << " id " << id << '\n'
       << "velocity      b" << id << " set " << num(b.velocity[0]) << ' ' << num(b.velocity[1]) << ' '
@@ -611,20 +645,21 @@ LiggghtsDeck exportSpheres(const CaseDef& def) {
     const char* q = atomQuantity(m.kind);
     if (!q) continue;
     const std::string body = bodyOf(m.kind);
-    const auto it = std::find_if(def.bodies.begin(), def.bodies.end(), [&](const BodyDef& b) { return b.name == body; });
+    const auto it =
+        std::find_if(def.bodies.begin(), def.bodies.end(), [&](const BodyDef& b) { return b.name == body; });
     const std::size_t id = std::size_t(it - def.bodies.begin()) + 1;
     o << "variable      " << m.name << "_x equal " << q << "x[" << id << "]\n"
       << "variable      " << m.name << "_y equal " << q << "y[" << id << "]\n"
       << "variable      " << m.name << "_z equal " << q << "z[" << id << "]\n"
-      << "fix           p_" << m.name << " all print " << deck.outputEvery << " \"${time} ${" << m.name << "_x} ${"
-      << m.name << "_y} ${" << m.name << "_z}\" file monitor_" << m.name << ".txt screen no\n";
+      << "fix           p_" << m.name << " all print " << deck.outputEvery << " \"${time} ${" << m.name
+      << "_x} ${" << m.name << "_y} ${" << m.name << "_z}\" file monitor_" << m.name << ".txt screen no\n";
   }
   o << "thermo_style  custom step v_time atoms ke\n"
     << "thermo        " << deck.outputEvery << '\n'
     << "thermo_modify lost warn norm no flush yes\n\n";
   const double reached = double(deck.steps) * deck.dt;
-  o << "run           " << deck.steps << "   # round(time.end / dt) = round(" << num(end) << " / " << num(deck.dt)
-    << ")";
+  o << "run           " << deck.steps << "   # round(time.end / dt) = round(" << num(end) << " / "
+    << num(deck.dt) << ")";
   if (std::abs(reached - end) > 1e-9 * end) o << "; ends at " << num(reached) << " s";
   o << '\n';
   deck.text = o.str();
@@ -664,7 +699,8 @@ LiggghtsDeck exportLiggghts(const CaseDef& def) {
     deck.files.push_back("wall_force_" + f.walls[w].name + ".txt");
   }
   for (const MonitorDef& m : def.monitors)
-    if (std::holds_alternative<VelocityProfileMonitor>(m.kind)) deck.files.push_back("velocity_profile_" + m.name + ".txt");
+    if (std::holds_alternative<VelocityProfileMonitor>(m.kind))
+      deck.files.push_back("velocity_profile_" + m.name + ".txt");
 
   std::ostringstream o;
   writeHeader(o, in, deck);

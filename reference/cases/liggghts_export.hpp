@@ -1,6 +1,6 @@
 // `demsph export liggghts`: a demsph fluid case as a LIGGGHTS 3.8 input deck (atom_style sph, pair style
-// sph/artVisc/tensCorr, fix sph/density/continuity, fix sph/pressure Tait, fix nve/sph), for the cross-check of
-// issue 6. The mapping, key by key, and what is refused and why, are in docs/liggghts.md; the deck's own
+// sph/artVisc/tensCorr, fix sph/density/continuity, fix sph/pressure Tait, fix nve/sph), for the cross-check
+// of issue 6. The mapping, key by key, and what is refused and why, are in docs/liggghts.md; the deck's own
 // comments say where each number comes from and the format of each file it writes.
 //
 // Also a DEM case of free true spheres (shape "sphere") under normal_law hertz_liggghts without friction:
@@ -32,21 +32,21 @@ namespace demsph::cases {
 /// One group of atoms the deck creates: on a lattice, the fluid (type 1) or a wall (types 2, 3, ...); or one
 /// sphere (layers 1 x 1 x 1, its material's type).
 struct LiggghtsGroup {
-  std::string name;                     ///< LIGGGHTS group ID: "fluid", "wall_<wall name>", or "b<atom id>" (a sphere)
-  int type = 1;                         ///< LIGGGHTS atom type [-]
+  std::string name;  ///< LIGGGHTS group ID: "fluid", "wall_<wall name>", or "b<atom id>" (a sphere)
+  int type = 1;      ///< LIGGGHTS atom type [-]
   std::array<std::size_t, 3> layers{};  ///< lattice layers along x, y, z [-]
   std::size_t atoms() const { return layers[0] * layers[1] * layers[2]; }
 };
 
 /// The deck and the numbers it was built from (for messages and tests).
 struct LiggghtsDeck {
-  std::string text;                  ///< the contents of in.liggghts
+  std::string text;                   ///< the contents of in.liggghts
   std::vector<LiggghtsGroup> groups;  ///< fluid first, then the walls in case order
-  double dt = 0.0;                   ///< timestep [s]
-  long long steps = 0;               ///< run N: round(time.end / dt) [-]
-  long long outputEvery = 0;         ///< steps per output interval: thermo and averaging windows [-]
-  double soundSpeed = 0.0;           ///< c0 = sqrt(χ B / ρ0) [m/s]
-  std::vector<std::string> files;    ///< the files the deck writes, besides LIGGGHTS' log
+  double dt = 0.0;                    ///< timestep [s]
+  long long steps = 0;                ///< run N: round(time.end / dt) [-]
+  long long outputEvery = 0;          ///< steps per output interval: thermo and averaging windows [-]
+  double soundSpeed = 0.0;            ///< c0 = sqrt(χ B / ρ0) [m/s]
+  std::vector<std::string> files;     ///< the files the deck writes, besides LIGGGHTS' log
 };
 
 /// The LIGGGHTS deck of a case. Throws CaseError for a case LIGGGHTS cannot represent.

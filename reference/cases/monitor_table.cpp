@@ -39,7 +39,8 @@ MonitorKind parseBodyMonitor(const JsonView& v, const MonitorContext& context) {
 }
 
 MonitorKind parseWallForce(const JsonView& v, const MonitorContext& context) {
-  return WallForceMonitor{parseName(v.at("wall"), context.wallNames, "the name of a wall of fluid.walls, one of ",
+  return WallForceMonitor{parseName(v.at("wall"), context.wallNames,
+                                    "the name of a wall of fluid.walls, one of ",
                                     "the name of a wall, but the fluid has no \"walls\"")};
 }
 
@@ -70,7 +71,8 @@ MonitorKind parsePressureProfile(const JsonView& v, const MonitorContext&) {
 
 constexpr MonitorKey kBodyKeys[] = {{"body", true}};
 constexpr MonitorKey kWallKeys[] = {{"wall", true}};
-constexpr MonitorKey kVelocityProfileKeys[] = {{"axis", true}, {"component", true}, {"bins", true}, {"range", false}};
+constexpr MonitorKey kVelocityProfileKeys[] = {
+    {"axis", true}, {"component", true}, {"bins", true}, {"range", false}};
 constexpr MonitorKey kPressureProfileKeys[] = {{"axis", true}, {"bins", true}, {"range", false}};
 
 template <class Kind, std::size_t I = 0>
@@ -84,7 +86,8 @@ constexpr std::size_t kindIndexOf() {
 
 template <class Kind>
 constexpr MonitorType row(MonitorSide side, std::span<const MonitorKey> keys, MonitorColumns columns,
-                          std::string_view unit, MonitorKind (*parse)(const JsonView&, const MonitorContext&)) {
+                          std::string_view unit,
+                          MonitorKind (*parse)(const JsonView&, const MonitorContext&)) {
   return MonitorType{Kind::kType, kindIndexOf<Kind>(), side, keys, columns, unit, parse};
 }
 
@@ -100,7 +103,8 @@ constexpr MonitorType kMonitorTypes[] = {
     row<PressureProfileMonitor>(Fluid, kPressureProfileKeys, Bins, "Pa", parsePressureProfile),
     row<BodyPositionMonitor>(Bodies, kBodyKeys, Vector, "m", parseBodyMonitor<BodyPositionMonitor>),
     row<BodyVelocityMonitor>(Bodies, kBodyKeys, Vector, "m/s", parseBodyMonitor<BodyVelocityMonitor>),
-    row<BodyAngularVelocityMonitor>(Bodies, kBodyKeys, Vector, "rad/s", parseBodyMonitor<BodyAngularVelocityMonitor>),
+    row<BodyAngularVelocityMonitor>(Bodies, kBodyKeys, Vector, "rad/s",
+                                    parseBodyMonitor<BodyAngularVelocityMonitor>),
     row<BodyForceMonitor>(Bodies, kBodyKeys, Vector, "N", parseBodyMonitor<BodyForceMonitor>),
     row<BodyTorqueMonitor>(Bodies, kBodyKeys, Vector, "N m", parseBodyMonitor<BodyTorqueMonitor>),
     row<ContactCountMonitor>(Bodies, {}, Scalar, "-", parseBare<ContactCountMonitor>),
@@ -120,10 +124,14 @@ static_assert(inKindOrder(), "the rows in the order of MonitorKind");
 /// Whether a case with (`fluid`, `bodies`) lists the row in its messages.
 bool listedIn(const MonitorType& t, bool fluid, bool bodies) {
   switch (t.side) {
-    case Any: return true;
-    case Fluid: return fluid;
-    case Walls: return fluid && !bodies;  // a case with bodies has no fluid.walls (the reader refuses them)
-    case Bodies: return bodies;
+    case Any:
+      return true;
+    case Fluid:
+      return fluid;
+    case Walls:
+      return fluid && !bodies;  // a case with bodies has no fluid.walls (the reader refuses them)
+    case Bodies:
+      return bodies;
   }
   return false;
 }
@@ -149,7 +157,8 @@ MonitorDef parseMonitor(const std::string& name, const JsonView& v, const Monito
     typeView.expected("a monitor type, one of " + typeList(true, bodies));
   }
   if ((t->side == Fluid || t->side == Walls) && !context.fluid) {
-    typeView.expected("a DEM monitor type (this case has bodies and no \"fluid\"), one of " + typeList(false, true));
+    typeView.expected("a DEM monitor type (this case has bodies and no \"fluid\"), one of " +
+                      typeList(false, true));
   }
   if (t->side == Bodies && !bodies) {
     typeView.expected("a fluid monitor type (this case has no bodies), one of " + typeList(true, false));
@@ -181,7 +190,8 @@ MonitorDef parseMonitor(const std::string& name, const JsonView& v, const Monito
     }
     if (ref.value.size() != columns) {
       value.expected(columns == 1 ? std::string("one number (the monitor has one column)")
-                                  : "an array of " + std::to_string(columns) + " numbers, one per column of the monitor");
+                                  : "an array of " + std::to_string(columns) +
+                                        " numbers, one per column of the monitor");
     }
     ref.source = r->at("source").asNonEmptyString();
     monitor.reference = std::move(ref);
@@ -208,9 +218,12 @@ const MonitorType& monitorType(const MonitorKind& kind) {
 std::vector<std::string> monitorColumns(const MonitorDef& monitor) {
   const std::string& n = monitor.name;
   switch (monitorType(monitor.kind).columns) {
-    case Scalar: return {n};
-    case Vector: return {n + "_x", n + "_y", n + "_z"};
-    case Range: return {n + "_min", n + "_max"};
+    case Scalar:
+      return {n};
+    case Vector:
+      return {n + "_x", n + "_y", n + "_z"};
+    case Range:
+      return {n + "_min", n + "_max"};
     case Bins: {
       const int bins = std::visit(
           []<class Kind>(const Kind& k) {

@@ -18,10 +18,10 @@ namespace demsph::cases {
 
 /// What a monitor measures, and so which cases take it.
 enum class MonitorSide {
-  Any,     ///< the fluid or the bodies, whichever the case has (kinetic_energy): every case
-  Fluid,   ///< the fluid: fluid and coupled cases
-  Walls,   ///< fluid.walls, which only a fluid case (no bodies) can have: taken where there is a fluid, listed
-           ///< in the messages of fluid cases only
+  Any,    ///< the fluid or the bodies, whichever the case has (kinetic_energy): every case
+  Fluid,  ///< the fluid: fluid and coupled cases
+  Walls,  ///< fluid.walls, which only a fluid case (no bodies) can have: taken where there is a fluid, listed
+          ///< in the messages of fluid cases only
   Bodies,  ///< the bodies: DEM and coupled cases
 };
 
@@ -48,12 +48,12 @@ struct MonitorKey {
 
 /// One monitor type.
 struct MonitorType {
-  std::string_view type;             ///< the JSON "type" (the aggregate's kType)
-  std::size_t kindIndex;             ///< its alternative in MonitorKind
+  std::string_view type;  ///< the JSON "type" (the aggregate's kType)
+  std::size_t kindIndex;  ///< its alternative in MonitorKind
   MonitorSide side;
   std::span<const MonitorKey> keys;  ///< in the order the "allowed keys" message lists them
   MonitorColumns columns;
-  std::string_view unit;             ///< as summary.json writes it
+  std::string_view unit;  ///< as summary.json writes it
   /// The monitor's kind from its object: called with every required key present and no unknown key.
   MonitorKind (*parse)(const JsonView& monitor, const MonitorContext& context);
 };

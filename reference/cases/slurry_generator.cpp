@@ -24,9 +24,13 @@ namespace {
 constexpr double kMaxVolumeFraction = 0.3;
 
 /// [0, 1) from the top 53 bits, the mapping geometry/shapes.cpp uses (platform independent).
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
-std::string num(double v) { return io::formatNumber(v, 6); }
+std::string num(double v) {
+  return io::formatNumber(v, 6);
+}
 
 /// `length` as a whole number of spacings (within 1e-9 relative), else a CaseError at `where`.
 int wholeSpacings(const JsonView& where, double length, double spacing, const char* what) {
@@ -34,8 +38,8 @@ int wholeSpacings(const JsonView& where, double length, double spacing, const ch
   const double rounded = std::round(n);
   if (rounded < 1.0 || std::abs(n - rounded) > 1e-9 * rounded)
     where.fail(std::string("expected ") + what + " a whole number of fluid spacings l = " + num(spacing) +
-               " m, found " + num(length) + " m = " + num(n) + " l: make it " + num(std::max(1.0, rounded) * spacing) +
-               " m or change the spacing");
+               " m, found " + num(length) + " m = " + num(n) + " l: make it " +
+               num(std::max(1.0, rounded) * spacing) + " m or change the spacing");
   return static_cast<int>(rounded);
 }
 
@@ -68,7 +72,8 @@ SlurrySpec parseSlurrySpec(const nlohmann::json& document, const std::string& fi
   s.lengthX = length[0];
   s.lengthZ = length[1];
   s.plateSpeed = gap.requireDouble("plate_speed");
-  if (std::abs(s.plateSpeed) >= kSpeedOfLight) gap.at("plate_speed").expected("a speed below the speed of light");
+  if (std::abs(s.plateSpeed) >= kSpeedOfLight)
+    gap.at("plate_speed").expected("a speed below the speed of light");
   s.plateLayers = gap.optionalInt("plate_layers", 0, 1, 1000);
 
   const JsonView grains = root.at("grains");
@@ -77,7 +82,8 @@ SlurrySpec parseSlurrySpec(const nlohmann::json& document, const std::string& fi
   s.volumeFraction = grains.requirePositive("volume_fraction");
   if (s.volumeFraction > kMaxVolumeFraction)
     grains.at("volume_fraction")
-        .fail("expected a volume fraction in (0, " + num(kMaxVolumeFraction) + "], found " + num(s.volumeFraction) +
+        .fail("expected a volume fraction in (0, " + num(kMaxVolumeFraction) + "], found " +
+              num(s.volumeFraction) +
               ": random sequential addition jams near 0.38 for spheres and the grains' bounding spheres hold "
               "more than the grains; lower volume_fraction");
   s.planes = grains.optionalInt("planes", 18, 4, 200);
@@ -93,7 +99,8 @@ SlurrySpec parseSlurrySpec(const nlohmann::json& document, const std::string& fi
     s.radiusMin = s.radiusMax = radius.asPositive();
   }
   s.grainDensity = grains.optionalPositive("density", 3210.0);
-  s.material = grains.has("material") ? grains.at("material").json() : nlohmann::json{{"E", 4e11}, {"nu", 0.2}};
+  s.material =
+      grains.has("material") ? grains.at("material").json() : nlohmann::json{{"E", 4e11}, {"nu", 0.2}};
   s.seed = grains.has("seed") ? grains.requireUInt64("seed") : 1;
   s.maxAttempts = grains.optionalInt("max_attempts", 100000, 1, 100000000);
 
@@ -102,7 +109,8 @@ SlurrySpec parseSlurrySpec(const nlohmann::json& document, const std::string& fi
   s.spacing = fluid.requirePositive("spacing");
   s.hRatio = fluid.optionalPositive("h_ratio", 1.5);
   s.clearance = grains.optionalPositive("clearance", 0.25 * s.spacing);
-  s.fluid = {{"density", 1130.0}, {"viscosity", 0.09}, {"eos", {{"B", 1e7}, {"chi", 1}}}};  // PEG300 (paper §5)
+  s.fluid = {
+      {"density", 1130.0}, {"viscosity", 0.09}, {"eos", {{"B", 1e7}, {"chi", 1}}}};  // PEG300 (paper §5)
   for (const char* key : {"density", "viscosity", "eos"})
     if (fluid.has(key)) s.fluid[key] = fluid.at(key).json();
   if (fluid.has("viscosity")) fluid.requirePositive("viscosity");
@@ -111,7 +119,8 @@ SlurrySpec parseSlurrySpec(const nlohmann::json& document, const std::string& fi
   if (!s.model.is_object()) root.at("model").expected("an object (the case's model section)");
   if (!s.model.contains("wall_coupling")) s.model["wall_coupling"] = "dummy_particles";
   s.time = root.has("time") ? root.at("time").json() : nlohmann::json{{"end", 1e-5}};
-  s.output = root.has("output") ? root.at("output").json() : nlohmann::json{{"interval", 1e-7}, {"vtk", false}};
+  s.output =
+      root.has("output") ? root.at("output").json() : nlohmann::json{{"interval", 1e-7}, {"vtk", false}};
 
   // What the geometry allows, before any grain is drawn.
   const double support = kernelSupport(JsonView(s.model, fileName, "/model")) * s.hRatio * s.spacing;
@@ -127,8 +136,9 @@ SlurrySpec parseSlurrySpec(const nlohmann::json& document, const std::string& fi
   const double grainSpan = 2.0 * s.radiusMax + 2.0 * s.clearance;
   if (s.gap < grainSpan)
     gap.at("height").fail("expected a gap wider than the largest grain (2 x radius max " + num(s.radiusMax) +
-                          " m) plus twice the clearance " + num(s.clearance) + " m, at least " + num(grainSpan) +
-                          " m, found " + num(s.gap) + " m: widen the gap or draw smaller grains");
+                          " m) plus twice the clearance " + num(s.clearance) + " m, at least " +
+                          num(grainSpan) + " m, found " + num(s.gap) +
+                          " m: widen the gap or draw smaller grains");
   return s;
 }
 
@@ -147,14 +157,15 @@ nlohmann::json generateSlurryCase(const SlurrySpec& s, const std::string& fileNa
   const double shearRate = s.plateSpeed / s.gap;
 
   // A grain is kept where its polyhedron, dilated by half the clearance (every face plane moved out by c/2,
-  // which holds the grain's Minkowski sum with a ball of radius c/2), overlaps no other grain's dilation at any
-  // periodic image (the exact overlap of geometry::overlap; the bounding spheres only skip the far pairs), and
-  // its vertices stay c from both plates. So every placed pair is at least c apart, and a grain is not
-  // rejected for its bounding sphere (which holds 4 to 5 times its volume).
+  // which holds the grain's Minkowski sum with a ball of radius c/2), overlaps no other grain's dilation at
+  // any periodic image (the exact overlap of geometry::overlap; the bounding spheres only skip the far
+  // pairs), and its vertices stay c from both plates. So every placed pair is at least c apart, and a grain
+  // is not rejected for its bounding sphere (which holds 4 to 5 times its volume).
   struct Grain {
     std::uint64_t seed;
-    double radius, reach, volume;  // largest plane distance, bounding radius about the origin [m], volume [m^3]
-    double centroidRadius;         // bounding radius about the centroid [m]
+    double radius, reach,
+        volume;             // largest plane distance, bounding radius about the origin [m], volume [m^3]
+    double centroidRadius;  // bounding radius about the centroid [m]
     geometry::ConvexPolyhedron dilated;  // body frame (origin = the planes' centre)
     Vec3 centre;
   };
@@ -165,7 +176,8 @@ nlohmann::json generateSlurryCase(const SlurrySpec& s, const std::string& fileNa
     Grain g;
     g.seed = rng();
     g.radius = s.radiusMin + (s.radiusMax - s.radiusMin) * uniform01(rng);
-    std::vector<geometry::Plane> planes = geometry::shapes::randomGrainPlanes({s.planes, g.seed, g.radius, s.minRatio});
+    std::vector<geometry::Plane> planes =
+        geometry::shapes::randomGrainPlanes({s.planes, g.seed, g.radius, s.minRatio});
     const auto shape = geometry::ConvexPolyhedron::fromPlanes(planes, "grain");
     for (geometry::Plane& p : planes) p.offset += 0.5 * s.clearance;
     g.dilated = geometry::ConvexPolyhedron::fromPlanes(planes, "grain");
@@ -182,14 +194,15 @@ nlohmann::json generateSlurryCase(const SlurrySpec& s, const std::string& fileNa
     if (volume + 0.5 * g.volume > target) break;
     const double yLow = s.clearance - yMin, yHigh = s.gap - s.clearance - yMax;
     if (yHigh < yLow || 2.0 * g.reach > std::min(s.lengthX, s.lengthZ))
-      where.fail("grain " + std::to_string(placed.size()) + " (plane distance " + num(g.radius) + " m) spans " +
-                 num(yMax - yMin) + " m across the gap and reaches " + num(g.reach) +
+      where.fail("grain " + std::to_string(placed.size()) + " (plane distance " + num(g.radius) +
+                 " m) spans " + num(yMax - yMin) + " m across the gap and reaches " + num(g.reach) +
                  " m from its centre: it does not fit a gap of " + num(s.gap) + " m and a box of " +
                  num(s.lengthX) + " x " + num(s.lengthZ) +
                  " m with the clearance: widen the gap or the box, or draw smaller grains");
     bool ok = false;
     for (int attempt = 0; attempt < s.maxAttempts && !ok; ++attempt) {
-      g.centre = Vec3(s.lengthX * uniform01(rng), yLow + (yHigh - yLow) * uniform01(rng), s.lengthZ * uniform01(rng));
+      g.centre = Vec3(s.lengthX * uniform01(rng), yLow + (yHigh - yLow) * uniform01(rng),
+                      s.lengthZ * uniform01(rng));
       ok = true;
       const auto mine = g.dilated.transformed(geometry::Pose{g.centre});
       for (std::size_t j = 0; j < placed.size() && ok; ++j) {
@@ -204,15 +217,16 @@ nlohmann::json generateSlurryCase(const SlurrySpec& s, const std::string& fileNa
       }
     }
     if (!ok)
-      where.fail("could not place grain " + std::to_string(placed.size() + 1) + " in " +
-                 std::to_string(s.maxAttempts) + " draws, with " + std::to_string(placed.size()) +
-                 " grains placed (volume fraction " + num(volume / gapVolume) +
-                 "): lower volume_fraction or the clearance, widen the gap or the box, or raise max_attempts");
+      where.fail(
+          "could not place grain " + std::to_string(placed.size() + 1) + " in " +
+          std::to_string(s.maxAttempts) + " draws, with " + std::to_string(placed.size()) +
+          " grains placed (volume fraction " + num(volume / gapVolume) +
+          "): lower volume_fraction or the clearance, widen the gap or the box, or raise max_attempts");
     volume += g.volume;
     placed.push_back(std::move(g));
   }
-  // The DEM's minimum-image contact search (run/scene.cpp) asks each periodic length to be at least the largest
-  // sum of two bounding diameters about the centroids, a body with its own image included: 4 r_max.
+  // The DEM's minimum-image contact search (run/scene.cpp) asks each periodic length to be at least the
+  // largest sum of two bounding diameters about the centroids, a body with its own image included: 4 r_max.
   double rMax = 0.0;
   std::size_t widest = 0;
   for (std::size_t i = 0; i < placed.size(); ++i)
@@ -222,16 +236,18 @@ nlohmann::json generateSlurryCase(const SlurrySpec& s, const std::string& fileNa
     }
   if (std::min(s.lengthX, s.lengthZ) < 4.0 * rMax)
     JsonView(none, fileName, "/gap/length")
-        .fail("expected periodic lengths of at least 4 x the largest grain's bounding radius (the DEM's "
-              "minimum-image search: the sum of two bounding diameters), found " +
-              num(std::min(s.lengthX, s.lengthZ)) + " m < 4 x " + num(rMax) + " m = " + num(4.0 * rMax) +
-              " m (grain_" + std::to_string(widest) + "): lengthen the box or draw smaller grains");
+        .fail(
+            "expected periodic lengths of at least 4 x the largest grain's bounding radius (the DEM's "
+            "minimum-image search: the sum of two bounding diameters), found " +
+            num(std::min(s.lengthX, s.lengthZ)) + " m < 4 x " + num(rMax) + " m = " + num(4.0 * rMax) +
+            " m (grain_" + std::to_string(widest) + "): lengthen the box or draw smaller grains");
   if (placed.empty())
     JsonView(none, fileName, "/grains/volume_fraction")
         .fail("expected a volume fraction that holds at least one grain: phi V = " + num(target) +
               " m^3 is less than half a grain; raise volume_fraction or enlarge the box");
 
-  const int nx = static_cast<int>(std::round(s.lengthX / l)), nz = static_cast<int>(std::round(s.lengthZ / l));
+  const int nx = static_cast<int>(std::round(s.lengthX / l)),
+            nz = static_cast<int>(std::round(s.lengthZ / l));
   auto plate = [&](const char* name, double yFirst, nlohmann::json motion) {
     return nlohmann::json{{"name", name},
                           {"shape", {{"type", "cube"}, {"edge", l}}},
@@ -251,7 +267,10 @@ nlohmann::json generateSlurryCase(const SlurrySpec& s, const std::string& fileNa
     // its rotation, -γ̇/2 about z (the free spin of a sphere in shear), so the start-up transient is short.
     bodies.push_back({{"name", "grain_" + std::to_string(i)},
                       {"shape",
-                       {{"type", "random"}, {"planes", s.planes}, {"seed", g.seed}, {"radius", g.radius},
+                       {{"type", "random"},
+                        {"planes", s.planes},
+                        {"seed", g.seed},
+                        {"radius", g.radius},
                         {"min_ratio", s.minRatio}}},
                       {"position", {g.centre.x(), g.centre.y(), g.centre.z()}},
                       {"density", s.grainDensity},
@@ -270,36 +289,39 @@ nlohmann::json generateSlurryCase(const SlurrySpec& s, const std::string& fileNa
   fluid["initial_velocity"] = {
       {"type", "linear_shear"}, {"rate", shearRate}, {"component", "x"}, {"axis", "y"}, {"origin", 0.0}};
 
-  const std::string source = "eta A V / s of the fluid alone (plane Couette), A = Lx Lz; the slurry's ratio to it "
-                             "is its relative viscosity";
-  nlohmann::json monitors = {
-      {"workpiece_force",
-       {{"type", "body_force"}, {"body", "workpiece"}, {"window", 0.5},
-        {"reference", {{"value", {plateForce, 0.0, 0.0}}, {"source", source}}}}},
-      {"lapping_plate_force",
-       {{"type", "body_force"}, {"body", "lapping_plate"}, {"window", 0.5},
-        {"reference", {{"value", {-plateForce, 0.0, 0.0}}, {"source", source}}}}},
-      {"velocity_profile",
-       {{"type", "velocity_profile"}, {"axis", "y"}, {"component", "x"},
-        {"bins", static_cast<int>(std::round(s.gap / l))}, {"window", 0.5}}},
-      {"density", {{"type", "density_range"}}}};
+  const std::string source =
+      "eta A V / s of the fluid alone (plane Couette), A = Lx Lz; the slurry's ratio to it "
+      "is its relative viscosity";
+  nlohmann::json monitors = {{"workpiece_force",
+                              {{"type", "body_force"},
+                               {"body", "workpiece"},
+                               {"window", 0.5},
+                               {"reference", {{"value", {plateForce, 0.0, 0.0}}, {"source", source}}}}},
+                             {"lapping_plate_force",
+                              {{"type", "body_force"},
+                               {"body", "lapping_plate"},
+                               {"window", 0.5},
+                               {"reference", {{"value", {-plateForce, 0.0, 0.0}}, {"source", source}}}}},
+                             {"velocity_profile",
+                              {{"type", "velocity_profile"},
+                               {"axis", "y"},
+                               {"component", "x"},
+                               {"bins", static_cast<int>(std::round(s.gap / l))},
+                               {"window", 0.5}}},
+                             {"density", {{"type", "density_range"}}}};
 
-  std::string description =
-      s.description.empty() ? std::string() : s.description + " ";
-  description += "Generated by demsph generate slurry (seed " + std::to_string(s.seed) + "): " +
-                 std::to_string(placed.size()) + " random " + std::to_string(s.planes) +
-                 "-plane grains, volume fraction " + num(volume / gapVolume) + " (asked " + num(s.volumeFraction) +
-                 "), in a gap s = " + num(s.gap) + " m between a fixed workpiece (y < 0) and a lapping plate at V = " +
-                 num(s.plateSpeed) + " m/s along +x (y > s), periodic " + num(s.lengthX) + " x " + num(s.lengthZ) +
+  std::string description = s.description.empty() ? std::string() : s.description + " ";
+  description += "Generated by demsph generate slurry (seed " + std::to_string(s.seed) +
+                 "): " + std::to_string(placed.size()) + " random " + std::to_string(s.planes) +
+                 "-plane grains, volume fraction " + num(volume / gapVolume) + " (asked " +
+                 num(s.volumeFraction) + "), in a gap s = " + num(s.gap) +
+                 " m between a fixed workpiece (y < 0) and a lapping plate at V = " + num(s.plateSpeed) +
+                 " m/s along +x (y > s), periodic " + num(s.lengthX) + " x " + num(s.lengthZ) +
                  " m in x and z; pure-fluid plate force eta A V / s = " + num(plateForce) + " N.";
-  nlohmann::json doc = {{"name", s.name},
-                        {"description", description},
-                        {"bodies", bodies},
-                        {"model", s.model},
-                        {"fluid", fluid},
-                        {"domain", {{"box", box}, {"periodic", {"x", "z"}}}},
-                        {"time", s.time},
-                        {"output", s.output},
+  nlohmann::json doc = {{"name", s.name},      {"description", description},
+                        {"bodies", bodies},    {"model", s.model},
+                        {"fluid", fluid},      {"domain", {{"box", box}, {"periodic", {"x", "z"}}}},
+                        {"time", s.time},      {"output", s.output},
                         {"monitors", monitors}};
   // The case must read back: a model, time or output section the spec passed through is checked here, at the
   // same JSON path as in the spec.
@@ -307,6 +329,8 @@ nlohmann::json generateSlurryCase(const SlurrySpec& s, const std::string& fileNa
   return doc;
 }
 
-std::string slurryCaseText(const nlohmann::json& caseDocument) { return caseDocument.dump(2) + "\n"; }
+std::string slurryCaseText(const nlohmann::json& caseDocument) {
+  return caseDocument.dump(2) + "\n";
+}
 
 }  // namespace demsph::cases

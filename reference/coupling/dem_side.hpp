@@ -42,7 +42,8 @@ class DemSide {
 template <class Detector, class Law, class Friction>
 class DemSideOf final : public DemSide {
  public:
-  DemSideOf(std::vector<dem::DemBody> bodies, const dem::DemParams& params) : solver_(std::move(bodies), params) {}
+  DemSideOf(std::vector<dem::DemBody> bodies, const dem::DemParams& params)
+      : solver_(std::move(bodies), params) {}
   void kickDrift(double dt) override { solver_.kickDrift(dt); }
   void computeForces() override { solver_.computeForces(); }
   void kick(double dt) override { solver_.kick(dt); }

@@ -3,7 +3,8 @@
 // FluidBodyCoupling (apply, addReactions, the reactions and counts), so the coupled step loop runs either.
 //
 // Per apply (the fluid's rate evaluation at t + dt, bodies at t + dt):
-//   place     every body's shell particles: x_w = x + R r_w (wrapped into the periodic box), the wall's velocity
+//   place     every body's shell particles: x_w = x + R r_w (wrapped into the periodic box), the wall's
+//   velocity
 //             v + ω × r and acceleration a + α × r + ω × (ω × r) at each (a, α of a free body from its last
 //             force evaluation; zero for fixed and prescribed bodies, but the centripetal term);
 //   pairs     for each fluid particle, its dummy neighbours closer than the support, in a fixed order (CSR by
@@ -11,14 +12,16 @@
 //             particles within the support plus a skin (0.3 h), listed through a cell grid of the dummy
 //             particles and listed again when fluid and dummy particles have moved more than half the skin;
 //   state     each dummy particle's pressure, density and no-slip velocity from its fluid neighbours;
-//   fluid     each fluid particle's pressure, viscous and continuity terms from its dummy neighbours (a gather:
-//             every sum runs in the fixed pair order, so the result does not depend on how the loop is split);
+//   fluid     each fluid particle's pressure, viscous and continuity terms from its dummy neighbours (a
+//   gather:
+//             every sum runs in the fixed pair order, so the result does not depend on how the loop is
+//             split);
 //   bodies    the force on each dummy particle, minus the sum of its pair forces on the fluid (a gather over
 //             its pairs), then the force and torque about the centroid of each body (in particle order).
-// With CouplingTorque::SymmetricStress, −2 η V ω is added to each body with a fluid neighbour (kernels/coupling/
-// coupling_torque.hpp; docs/coupling.md says why it applies here as to the other couplings).
-// Fluid particles inside a body (its planes, by minimum image) are counted (insideCount), not pushed: the
-// dummy particles' pressure keeps the fluid out.
+// With CouplingTorque::SymmetricStress, −2 η V ω is added to each body with a fluid neighbour
+// (kernels/coupling/ coupling_torque.hpp; docs/coupling.md says why it applies here as to the other
+// couplings). Fluid particles inside a body (its planes, by minimum image) are counted (insideCount), not
+// pushed: the dummy particles' pressure keeps the fluid out.
 #pragma once
 
 #include <algorithm>
@@ -167,7 +170,8 @@ class DummyParticleCoupling {
     return c;
   }
   std::size_t cellIndex(const std::array<int, 3>& c) const {
-    return (std::size_t(c[2]) * std::size_t(dims_[1]) + std::size_t(c[1])) * std::size_t(dims_[0]) + std::size_t(c[0]);
+    return (std::size_t(c[2]) * std::size_t(dims_[1]) + std::size_t(c[1])) * std::size_t(dims_[0]) +
+           std::size_t(c[0]);
   }
 
   /// Whether a fluid particle or a dummy particle moved more than half the skin since the candidates were
@@ -178,15 +182,17 @@ class DummyParticleCoupling {
     const std::ptrdiff_t n = std::ptrdiff_t(x.size()), nw = std::ptrdiff_t(xw_.size());
 #pragma omp parallel for schedule(static) reduction(max : fluid)
     for (std::ptrdiff_t a = 0; a < n; ++a)
-      fluid = std::max(fluid, domain_.minimumImage<double>(Vec3(x[a].template cast<double>() - xRef_[a])).squaredNorm());
+      fluid = std::max(
+          fluid, domain_.minimumImage<double>(Vec3(x[a].template cast<double>() - xRef_[a])).squaredNorm());
     for (std::ptrdiff_t w = 0; w < nw; ++w)
       dummy = std::max(dummy, domain_.minimumImage<double>(Vec3(xw_[w] - xwRef_[w])).squaredNorm());
     return std::sqrt(fluid) + std::sqrt(dummy) > 0.5 * skin_;
   }
 
   /// The candidate pairs, the dummy particles within the cutoff plus the skin of each fluid particle, through
-  /// a cell grid of the dummy particles of width ≥ that reach; along an open axis the grid spans the domain and
-  /// the dummy particles beyond it (the walls outside the fluid's box), so that they spread over their cells.
+  /// a cell grid of the dummy particles of width ≥ that reach; along an open axis the grid spans the domain
+  /// and the dummy particles beyond it (the walls outside the fluid's box), so that they spread over their
+  /// cells.
   void listCandidates(const std::vector<Vec>& x) {
     const double reach = cutoff_ + skin_;
     for (int k = 0; k < 3; ++k) {
@@ -200,8 +206,8 @@ class DummyParticleCoupling {
       dims_[k] = std::max(1, static_cast<int>(std::floor((hi - lo) / reach)));
       width_[k] = (hi - lo) / dims_[k];
       if (!(width_[k] > 0.0)) width_[k] = reach;
-      // The neighbour cells along the axis: −1, 0, +1, wrapped on a periodic axis (each cell once when the axis
-      // has fewer than three), cut at the ends of an open one.
+      // The neighbour cells along the axis: −1, 0, +1, wrapped on a periodic axis (each cell once when the
+      // axis has fewer than three), cut at the ends of an open one.
       offsets_[k] = dims_[k] >= 3 ? 3 : dims_[k];
     }
     const std::size_t cells = std::size_t(dims_[0]) * std::size_t(dims_[1]) * std::size_t(dims_[2]);
@@ -262,8 +268,8 @@ class DummyParticleCoupling {
     if (xw_.empty()) return;
     if (stale(x)) listCandidates(x);
     const double c2 = cutoff_ * cutoff_;
-    // Two passes over the fluid particles, each split over the threads: the pairs of each, then their places in
-    // the CSR arrays (a prefix sum) and the pairs themselves, in candidate order.
+    // Two passes over the fluid particles, each split over the threads: the pairs of each, then their places
+    // in the CSR arrays (a prefix sum) and the pairs themselves, in candidate order.
     auto inRange = [&](std::size_t a, std::uint32_t w, Vec3& d) {
       d = domain_.minimumImage<double>(Vec3(x[a].template cast<double>() - xw_[w]));
       const double r2 = d.squaredNorm();
@@ -274,7 +280,8 @@ class DummyParticleCoupling {
     for (std::ptrdiff_t a = 0; a < na; ++a) {
       std::uint32_t count = 0;
       Vec3 d;
-      for (std::uint32_t t = candStart_[a]; t < candStart_[a + 1]; ++t) count += inRange(std::size_t(a), candW_[t], d);
+      for (std::uint32_t t = candStart_[a]; t < candStart_[a + 1]; ++t)
+        count += inRange(std::size_t(a), candW_[t], d);
       pairStart_[std::size_t(a) + 1] = count;
     }
     for (std::size_t a = 0; a < n; ++a) pairStart_[a + 1] += pairStart_[a];
@@ -352,7 +359,8 @@ class DummyParticleCoupling {
         const Vec3 gradW = (dWdr / r) * d;
         const double mw = rhoW_[w] * volume_[w];
         const Vec3 aP = kernels::pressureAcceleration(mw, pa, rhoA, pW_[w], rhoW_[w], gradW);
-        const kernels::MorrisViscosity::Pair<double> pv{mw, rhoA, rhoW_[w], d, Vec3(va - vNoSlip_[w]), r, dWdr, h, 0.0};
+        const kernels::MorrisViscosity::Pair<double> pv{mw, rhoA, rhoW_[w], d,  Vec3(va - vNoSlip_[w]),
+                                                        r,  dWdr, h,        0.0};
         const Vec3 ak = aP + kernels::MorrisViscosity::acceleration(visc, pv);
         pairAcc_[k] = ak;
         acc += ak;

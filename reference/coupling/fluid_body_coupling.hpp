@@ -7,12 +7,12 @@
 //                 grid is built with a skin and rebuilt only when a body has moved more than half of it, so
 //                 fixed bodies cost nothing after the first step;
 //   contact       per particle: the bodies of its cell in that order, until the bound exceeds q_s h; a body
-//                 whose bound, centre distance − bounding radius, or largest face-plane distance (each a lower
-//                 bound of its surface distance) is already no closer than the assembly's best so far, or
-//                 beyond q_s h, is passed over; else geometry::closestPoint on the body's world shape. Bodies
-//                 are grouped in assemblies (a tiled wall, cases::TileDef): a particle gets one contact per
-//                 assembly, the closest point over its members (on a tie, the one met first); a free grain
-//                 is an assembly of one;
+//                 whose bound, centre distance − bounding radius, or largest face-plane distance (each a
+//                 lower bound of its surface distance) is already no closer than the assembly's best so far,
+//                 or beyond q_s h, is passed over; else geometry::closestPoint on the body's world shape.
+//                 Bodies are grouped in assemblies (a tiled wall, cases::TileDef): a particle gets one
+//                 contact per assembly, the closest point over its members (on a tie, the one met first); a
+//                 free grain is an assembly of one;
 //   law           WallCoupling::acceleration on the WallContact (distance clamped at kMinDistanceOverL · l,
 //                 normal from the surface to the particle, velocity relative to the surface point v + ω × r),
 //                 the assemblies in order;
@@ -80,7 +80,8 @@ class BodyGrid {
     }
     for (int code = 0; code < kImages; ++code) {
       const int n[3] = {code % 5 - 2, (code / 5) % 5 - 2, code / 25 - 2};
-      for (int k = 0; k < 3; ++k) shift_[code][k] = domain.periodic[k] ? n[k] * (domain.hi[k] - domain.lo[k]) : 0.0;
+      for (int k = 0; k < 3; ++k)
+        shift_[code][k] = domain.periodic[k] ? n[k] * (domain.hi[k] - domain.lo[k]) : 0.0;
     }
   }
 
@@ -104,8 +105,9 @@ class BodyGrid {
   }
 
   /// Build for the members at their centres (their offsets become zero).
-  void build(std::span<const Vec3> centres, std::span<const double> radii, std::span<const std::uint32_t> assemblyOf,
-             std::span<const std::uint32_t> members, std::span<Vec3> offset) {
+  void build(std::span<const Vec3> centres, std::span<const double> radii,
+             std::span<const std::uint32_t> assemblyOf, std::span<const std::uint32_t> members,
+             std::span<Vec3> offset) {
     if (centres.size() > kBodyMask) throw std::length_error("BodyGrid: more than 2^25 - 1 bodies");
     builtCentres_.clear();
     for (std::uint32_t b : members) {
@@ -130,7 +132,8 @@ class BodyGrid {
         nLo[k] = 2;
         nHi[k] = -2;
         for (int i = -2; i <= 2; ++i)
-          if (centres[b][k] + i * len + grow >= domain_.lo[k] && centres[b][k] + i * len - grow < domain_.hi[k]) {
+          if (centres[b][k] + i * len + grow >= domain_.lo[k] &&
+              centres[b][k] + i * len - grow < domain_.hi[k]) {
             nLo[k] = std::min(nLo[k], i);
             nHi[k] = std::max(nHi[k], i);
           }
@@ -142,8 +145,8 @@ class BodyGrid {
             const Vec3 c = centres[b] + shift_[code];
             int first[3], last[3];
             for (int k = 0; k < 3; ++k) {
-              first[k] = std::clamp(static_cast<int>(std::floor((c[k] - grow - domain_.lo[k]) / width_[k])), 0,
-                                    dims_[k] - 1);
+              first[k] = std::clamp(static_cast<int>(std::floor((c[k] - grow - domain_.lo[k]) / width_[k])),
+                                    0, dims_[k] - 1);
               last[k] = std::clamp(static_cast<int>(std::floor((c[k] + grow - domain_.lo[k]) / width_[k])), 0,
                                    dims_[k] - 1);
             }
@@ -155,8 +158,8 @@ class BodyGrid {
                   if (d > grow) continue;
                   const std::size_t cell = (std::size_t(iz) * dims_[1] + iy) * dims_[0] + ix;
                   keyed.push_back((std::uint64_t(cell) << 32) | found.size());
-                  found.push_back(
-                      Entry{d - radii[b] - 0.5 * skin_, b | (std::uint32_t(code) << kCodeBits), assemblyOf[b]});
+                  found.push_back(Entry{d - radii[b] - 0.5 * skin_, b | (std::uint32_t(code) << kCodeBits),
+                                        assemblyOf[b]});
                 }
           }
     }
@@ -188,7 +191,8 @@ class BodyGrid {
   std::size_t cellOf(const Vec3& q) const {
     std::size_t cell = 0;
     for (int k = 2; k >= 0; --k) {
-      const int i = std::clamp(static_cast<int>(std::floor((q[k] - domain_.lo[k]) / width_[k])), 0, dims_[k] - 1);
+      const int i =
+          std::clamp(static_cast<int>(std::floor((q[k] - domain_.lo[k]) / width_[k])), 0, dims_[k] - 1);
       cell = cell * std::size_t(dims_[k]) + std::size_t(i);
     }
     return cell;
@@ -242,8 +246,8 @@ class FluidBodyCoupling {
   static constexpr double kCellOverCutoff = 1.0 / 3.0, kFreeSkinOverH = 0.5, kRigidSkinOverH = 1e-3;
 
   /// `assemblyOf[i]`: the assembly of body i (consecutive integers from 0); `torque`: model.coupling_torque.
-  FluidBodyCoupling(const kernels::WallFluid& fluid, const sph::Domain& domain, std::vector<std::uint32_t> assemblyOf,
-                    kernels::CouplingTorque torque)
+  FluidBodyCoupling(const kernels::WallFluid& fluid, const sph::Domain& domain,
+                    std::vector<std::uint32_t> assemblyOf, kernels::CouplingTorque torque)
       : fluid_(fluid),
         torqueModel_(torque),
         params_(Wall::template make<Kernel>(fluid)),
@@ -275,11 +279,13 @@ class FluidBodyCoupling {
     offset_.resize(nb);
     if (groupedBodies_ != nb) makeGroups(bodies);
     for (Group& g : groups_)
-      if (g.grid.stale(centre_, g.members, offset_)) g.grid.build(centre_, radius_, assemblyOf_, g.members, offset_);
+      if (g.grid.stale(centre_, g.members, offset_))
+        g.grid.build(centre_, radius_, assemblyOf_, g.members, offset_);
     // What the search and the law read of a body, in one record.
     ref_.resize(nb);
     for (std::size_t i = 0; i < nb; ++i)
-      ref_[i] = BodyRef{Vec3(centre_[i] + offset_[i]), offset_[i], radius_[i], shape_[i], bodies[i].body.omega()};
+      ref_[i] =
+          BodyRef{Vec3(centre_[i] + offset_[i]), offset_[i], radius_[i], shape_[i], bodies[i].body.omega()};
 
     const std::size_t n = state.size();
     const std::size_t blocks = (n + kBlock - 1) / kBlock;
@@ -314,7 +320,8 @@ class FluidBodyCoupling {
     if (torqueModel_ == kernels::CouplingTorque::SymmetricStress)
       for (std::size_t i = 0; i < nb; ++i)
         if (wetted_[i])
-          torque_[i] += kernels::symmetricStressTorque(fluid_.eta, bodies[i].local.volume(), bodies[i].body.omega());
+          torque_[i] +=
+              kernels::symmetricStressTorque(fluid_.eta, bodies[i].local.volume(), bodies[i].body.omega());
   }
 
   /// Hand the reactions of the last apply to the DEM (after its computeForces).
@@ -323,13 +330,23 @@ class FluidBodyCoupling {
   }
 
   /// Fluid force [N] and torque about the centroid [N m] on body i in the last apply.
-  const Vec3& fluidForce(std::size_t i) const { return force_[i]; }
-  const Vec3& fluidTorque(std::size_t i) const { return torque_[i]; }
+  const Vec3& fluidForce(std::size_t i) const {
+    return force_[i];
+  }
+  const Vec3& fluidTorque(std::size_t i) const {
+    return torque_[i];
+  }
   /// Particle–assembly contacts of the last apply [-].
-  std::size_t contactCount() const { return contacts_; }
+  std::size_t contactCount() const {
+    return contacts_;
+  }
   /// Particles on or inside a solid in the last apply (one per particle and assembly) [-].
-  std::size_t insideCount() const { return inside_; }
-  double cutoff() const { return cutoff_; }
+  std::size_t insideCount() const {
+    return inside_;
+  }
+  double cutoff() const {
+    return cutoff_;
+  }
   /// Builds of the body grids so far (one per grid for bodies that do not move or move rigidly) [-].
   std::size_t gridBuilds() const {
     std::size_t n = 0;
@@ -342,8 +359,8 @@ class FluidBodyCoupling {
     std::uint32_t assembly = 0;
     std::uint32_t body = 0;
     double signedDistance = 0.0;
-    Vec3 point = Vec3::Zero();     ///< surface point, in the frame of the body's world shape [m]
-    Vec3 particle = Vec3::Zero();  ///< the particle's image next to the body [m]
+    Vec3 point = Vec3::Zero();       ///< surface point, in the frame of the body's world shape [m]
+    Vec3 particle = Vec3::Zero();    ///< the particle's image next to the body [m]
     Vec3 faceNormal = Vec3::Zero();  ///< outward unit normal of the face the point lies on (0: edge, vertex)
   };
   struct Reaction {
@@ -374,8 +391,12 @@ class FluidBodyCoupling {
     std::vector<std::vector<std::uint32_t>> prescribed;
     for (std::uint32_t i = 0; i < bodies.size(); ++i) {
       switch (bodies[i].body.motion) {
-        case dem::Motion::Fixed: fixed.push_back(i); break;
-        case dem::Motion::Free: free.push_back(i); break;
+        case dem::Motion::Fixed:
+          fixed.push_back(i);
+          break;
+        case dem::Motion::Free:
+          free.push_back(i);
+          break;
         case dem::Motion::Prescribed:
           if (prescribed.size() <= assemblyOf_[i]) prescribed.resize(assemblyOf_[i] + 1);
           prescribed[assemblyOf_[i]].push_back(i);
@@ -422,7 +443,8 @@ class FluidBodyCoupling {
           if (seen && d2 >= limit * limit) continue;
           const Vec3 xp = (xg - image) - ref.offset;  // the particle's image next to the body
           const geometry::ConvexPolyhedron& shape = *ref.shape;
-          double planes = -INFINITY;  // the largest face-plane distance: a lower bound of the surface distance
+          double planes =
+              -INFINITY;  // the largest face-plane distance: a lower bound of the surface distance
           for (const geometry::Face& f : shape.faces()) planes = std::max(planes, f.plane.signedDistance(xp));
           if (planes > cutoff_ || (seen && planes >= found.signedDistance)) continue;
           const geometry::SurfacePoint sp = geometry::closestPoint(shape, xp);
@@ -439,7 +461,8 @@ class FluidBodyCoupling {
     }
     // Assemblies in order across the groups (each group's come in order).
     if (groups_.size() > 1)
-      std::sort(best.begin(), best.end(), [](const Best& a, const Best& b) { return a.assembly < b.assembly; });
+      std::sort(best.begin(), best.end(),
+                [](const Best& a, const Best& b) { return a.assembly < b.assembly; });
   }
 
   /// The wall law on particle p for its contact b; the reaction into the block.
@@ -494,7 +517,7 @@ class FluidBodyCoupling {
     Vec3 offset;      ///< BodyGrid::stale [m]
     double radius;    ///< bounding radius [m]
     const geometry::ConvexPolyhedron* shape;
-    Vec3 omega;       ///< world angular velocity [rad/s]
+    Vec3 omega;  ///< world angular velocity [rad/s]
   };
   std::vector<BodyRef> ref_;
   std::vector<char> wetted_;  ///< per body: a contact in the last apply

@@ -1,12 +1,12 @@
 // Packing the fluid's lattice against the bodies' dummy particles before a run (the dummy-particle coupling,
-// kernels/coupling/dummy_particles.hpp). The case builder keeps the lattice sites that fill the outside of the
-// bodies in volume (scene.cpp), but near a surface that cuts the lattice at a slant, or runs through its sites,
-// the kept sites stand closer to the dummy particles than l in places and farther in others. Left so, the fluid
-// rearranges itself in a slow creeping flow that takes several viscous times to die out, and a run starts with
-// forces that are not the physics'. The packing moves the particles near the bodies to an even arrangement
-// first, with the particle-shifting step of SPH relaxation (Lind, Xu, Stansby & Rogers, J. Comput. Phys. 231
-// (2012) 1499, doi 10.1016/j.jcp.2011.10.027, Eq. 9; used as a pre-processing relaxation by Zhu, Zhang &
-// Adams, J. Comput. Phys. 433 (2021) 110170):
+// kernels/coupling/dummy_particles.hpp). The case builder keeps the lattice sites that fill the outside of
+// the bodies in volume (scene.cpp), but near a surface that cuts the lattice at a slant, or runs through its
+// sites, the kept sites stand closer to the dummy particles than l in places and farther in others. Left so,
+// the fluid rearranges itself in a slow creeping flow that takes several viscous times to die out, and a run
+// starts with forces that are not the physics'. The packing moves the particles near the bodies to an even
+// arrangement first, with the particle-shifting step of SPH relaxation (Lind, Xu, Stansby & Rogers, J.
+// Comput. Phys. 231 (2012) 1499, doi 10.1016/j.jcp.2011.10.027, Eq. 9; used as a pre-processing relaxation by
+// Zhu, Zhang & Adams, J. Comput. Phys. 433 (2021) 110170):
 //   δx_a = −C h² Σ_b V_b ∇_a W_ab,   b over the fluid (V = l³) and the dummy particles (their V_w),
 // which moves a particle down the gradient of the particles' concentration Σ_b V_b W_ab, toward the holes.
 // On the unbroken lattice the sum is zero, so a lattice the bodies do not cut stays as it was. A move that
@@ -33,8 +33,8 @@ struct PackingResult {
   std::size_t iterations = 0;  ///< shift steps made [-]
   std::size_t moved = 0;       ///< particles that may move (near a body, kernel filled) [-]
   double lastShift = 0.0;      ///< the largest shift of the last step [m]
-  /// Particles near a body whose kernel was not filled at the first step (Σ V W < kOpenFraction: a free surface,
-  /// an open boundary, or a wall thinner than the kernel support) [-].
+  /// Particles near a body whose kernel was not filled at the first step (Σ V W < kOpenFraction: a free
+  /// surface, an open boundary, or a wall thinner than the kernel support) [-].
   std::size_t open = 0;
   /// The smallest Σ_b V_b W_ab of the particles near a body that the packing moves, at its last step [-]: 1
   /// where the fluid and the dummy particles fill every kernel; less next to a wall thinner than the support.
@@ -43,9 +43,9 @@ struct PackingResult {
   std::size_t nudged = 0;
 };
 
-/// Shift coefficient C [-], the largest shift of one step [l], the stop criterion [l], the most steps [-], the
-/// open fraction [-]. The largest shift falls from 0.07 l to 0.003 l in the first 50 steps of a grain at R/l = 2
-/// and then drifts (0.004 l after 200): the arrangement is settled, the steps after it shuffle it.
+/// Shift coefficient C [-], the largest shift of one step [l], the stop criterion [l], the most steps [-],
+/// the open fraction [-]. The largest shift falls from 0.07 l to 0.003 l in the first 50 steps of a grain at
+/// R/l = 2 and then drifts (0.004 l after 200): the arrangement is settled, the steps after it shuffle it.
 inline constexpr double kPackingCoefficient = 0.2;
 inline constexpr double kPackingMaxShiftOverL = 0.1;
 inline constexpr double kPackingToleranceOverL = 1e-3;
@@ -53,18 +53,20 @@ inline constexpr std::size_t kPackingSteps = 50;
 /// The least distance of a packed particle from a body's surface [l].
 inline constexpr double kMinStandOffOverL = 0.1;
 inline constexpr double kOpenFraction = 0.9;
-/// A run warns when the least Σ V W near a body is below this [-]: the lattice with its dummy particles gives 1,
-/// a plate one lattice layer thick 0.92 (its fluid misses the second layer of the wall).
+/// A run warns when the least Σ V W near a body is below this [-]: the lattice with its dummy particles gives
+/// 1, a plate one lattice layer thick 0.92 (its fluid misses the second layer of the wall).
 inline constexpr double kFilledFraction = 0.97;
 
 /// Pack the fluid particles `x` [m] (moved in place) against the fixed particles `fixedX` of volumes
-/// `fixedVolume` [m³], for the kernel `Kernel` at smoothing length h [m] and lattice spacing l [m], in `domain`
-/// (periodic images by minimum image), keeping them out of `bodies` (world frame; a body across a periodic
-/// boundary is tested against the particle's image nearest its centroid). At most `maxIterations` steps.
+/// `fixedVolume` [m³], for the kernel `Kernel` at smoothing length h [m] and lattice spacing l [m], in
+/// `domain` (periodic images by minimum image), keeping them out of `bodies` (world frame; a body across a
+/// periodic boundary is tested against the particle's image nearest its centroid). At most `maxIterations`
+/// steps.
 template <kernels::SmoothingKernel Kernel>
 PackingResult packFluid(std::vector<Eigen::Vector3d>& x, std::span<const Eigen::Vector3d> fixedX,
-                        std::span<const double> fixedVolume, std::span<const geometry::ConvexPolyhedron> bodies,
-                        const sph::Domain& domain, double h, double l, std::size_t maxIterations = kPackingSteps) {
+                        std::span<const double> fixedVolume,
+                        std::span<const geometry::ConvexPolyhedron> bodies, const sph::Domain& domain,
+                        double h, double l, std::size_t maxIterations = kPackingSteps) {
   using Vec = Eigen::Vector3d;
   PackingResult result;
   const double cutoff = Kernel::support * h;
@@ -109,7 +111,8 @@ PackingResult packFluid(std::vector<Eigen::Vector3d>& x, std::span<const Eigen::
     return c;
   };
   auto index = [&](const std::array<int, 3>& c) {
-    return (std::size_t(c[2]) * std::size_t(dims[1]) + std::size_t(c[1])) * std::size_t(dims[0]) + std::size_t(c[0]);
+    return (std::size_t(c[2]) * std::size_t(dims[1]) + std::size_t(c[1])) * std::size_t(dims[0]) +
+           std::size_t(c[0]);
   };
   const std::size_t cells = std::size_t(dims[0]) * std::size_t(dims[1]) * std::size_t(dims[2]);
   std::vector<std::uint32_t> start(cells + 1), items(n + nf), fill;

@@ -45,13 +45,15 @@ bool testPair(std::span<const BoundingSphere> s, const PeriodicBox& box, std::ui
 }
 
 void sortPairs(std::vector<CandidatePair>& pairs) {
-  std::sort(pairs.begin(), pairs.end(),
-            [](const CandidatePair& x, const CandidatePair& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  std::sort(pairs.begin(), pairs.end(), [](const CandidatePair& x, const CandidatePair& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
 }
 
 }  // namespace
 
-std::vector<CandidatePair> candidatePairsBruteForce(std::span<const BoundingSphere> spheres, const PeriodicBox& box) {
+std::vector<CandidatePair> candidatePairsBruteForce(std::span<const BoundingSphere> spheres,
+                                                    const PeriodicBox& box) {
   std::vector<CandidatePair> out;
   const auto n = static_cast<std::uint32_t>(spheres.size());
   for (std::uint32_t i = 0; i < n; ++i)
@@ -67,8 +69,8 @@ std::vector<CandidatePair> candidatePairs(std::span<const BoundingSphere> sphere
   return out;
 }
 
-void candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box, std::vector<CandidatePair>& out,
-                    BroadPhaseScratch& scratch) {
+void candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box,
+                    std::vector<CandidatePair>& out, BroadPhaseScratch& scratch) {
   out.clear();
   const auto n = static_cast<std::uint32_t>(spheres.size());
   std::vector<std::uint32_t>& mobile = scratch.mobile;
@@ -133,7 +135,9 @@ void candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& 
   auto cellOf = [&](const Vec3& c) {
     std::array<long, 3> ix{};
     for (int k = 0; k < 3; ++k)
-      ix[k] = dims[k] == 1 ? 0 : std::clamp(static_cast<long>(std::floor((c[k] - lo[k]) / width[k])), 0L, dims[k] - 1);
+      ix[k] = dims[k] == 1
+                  ? 0
+                  : std::clamp(static_cast<long>(std::floor((c[k] - lo[k]) / width[k])), 0L, dims[k] - 1);
     return ix;
   };
   auto key = [&](const std::array<long, 3>& ix) { return (ix[2] * dims[1] + ix[1]) * dims[0] + ix[0]; };
@@ -167,8 +171,10 @@ void candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& 
           std::array<long, 3> cj{ci[0] + dx, ci[1] + dy, ci[2] + dz};
           bool inside = true;
           for (int k = 0; k < 3; ++k) {
-            if (box.periodic[k] && dims[k] > 1) cj[k] = (cj[k] + dims[k]) % dims[k];
-            else if (cj[k] < 0 || cj[k] >= dims[k]) inside = false;
+            if (box.periodic[k] && dims[k] > 1)
+              cj[k] = (cj[k] + dims[k]) % dims[k];
+            else if (cj[k] < 0 || cj[k] >= dims[k])
+              inside = false;
           }
           if (!inside) continue;
           const long c = key(cj);

@@ -1,16 +1,16 @@
-// DEM broad phase: which pairs of bodies may touch, from their bounding spheres (the paper's spherical dummies,
-// Nassauer, Liedke & Kuna 2016, §2), in a uniform cell grid, periodic in any subset of axes (minimum image:
-// a body meets one image of each other body, so a periodic length must exceed the largest sum of two bounding
-// diameters; the scene checks it). candidatePairsBruteForce is the all-pairs oracle: both return the same
-// sorted list (verification/dem/broad_phase_test.cpp).
+// DEM broad phase: which pairs of bodies may touch, from their bounding spheres (the paper's spherical
+// dummies, Nassauer, Liedke & Kuna 2016, §2), in a uniform cell grid, periodic in any subset of axes (minimum
+// image: a body meets one image of each other body, so a periodic length must exceed the largest sum of two
+// bounding diameters; the scene checks it). candidatePairsBruteForce is the all-pairs oracle: both return the
+// same sorted list (verification/dem/broad_phase_test.cpp).
 //
 // Cell size: twice the largest radius among the "regular" bodies; a body whose radius exceeds
 // kLargeBodyFactor × the median radius (a wall, a plate) is "large" and tested against every body directly,
 // so one big body does not turn the grid into a single cell. Pairs of two immobile bodies (fixed or
-// prescribed) are never candidates: only the mobile bodies search (none: no search at all; up to kDirectMobile
-// of them: against every body directly), so immobile walls of many tiles cost a grid entry each, not a search.
-// The grid's queries run in parallel (OpenMP), each into its own list; the sorted result does not depend on the
-// thread count.
+// prescribed) are never candidates: only the mobile bodies search (none: no search at all; up to
+// kDirectMobile of them: against every body directly), so immobile walls of many tiles cost a grid entry
+// each, not a search. The grid's queries run in parallel (OpenMP), each into its own list; the sorted result
+// does not depend on the thread count.
 #pragma once
 
 #include <array>
@@ -33,8 +33,8 @@ struct BoundingSphere {
 
 /// The periodic box; axes that are not periodic are unbounded for the broad phase.
 struct PeriodicBox {
-  Vec3 lo = Vec3::Zero();                     ///< [m]
-  Vec3 hi = Vec3::Zero();                     ///< [m]
+  Vec3 lo = Vec3::Zero();  ///< [m]
+  Vec3 hi = Vec3::Zero();  ///< [m]
   std::array<bool, 3> periodic{false, false, false};
 
   /// The minimum-image displacement from a to b [m].
@@ -59,7 +59,8 @@ inline constexpr std::size_t kDirectMobile = 8;
 /// Pairs with |c_b + shift − c_a| < r_a + r_b and at least one mobile body, sorted by (a, b).
 std::vector<CandidatePair> candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box);
 
-/// The broad phase's scratch lists, kept between calls (their contents mean nothing from one call to the next).
+/// The broad phase's scratch lists, kept between calls (their contents mean nothing from one call to the
+/// next).
 struct BroadPhaseScratch {
   std::vector<std::uint32_t> mobile, regular, large, queries;
   std::vector<double> radii;
@@ -69,10 +70,11 @@ struct BroadPhaseScratch {
 
 /// The same list into `out` (replaced), with the caller's scratch: no allocation once both have grown to the
 /// scene's sizes (the DEM searches every step).
-void candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box, std::vector<CandidatePair>& out,
-                    BroadPhaseScratch& scratch);
+void candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box,
+                    std::vector<CandidatePair>& out, BroadPhaseScratch& scratch);
 
 /// The same by testing every pair (the oracle).
-std::vector<CandidatePair> candidatePairsBruteForce(std::span<const BoundingSphere> spheres, const PeriodicBox& box);
+std::vector<CandidatePair> candidatePairsBruteForce(std::span<const BoundingSphere> spheres,
+                                                    const PeriodicBox& box);
 
 }  // namespace demsph::dem

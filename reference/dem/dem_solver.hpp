@@ -11,7 +11,8 @@
 //
 // Time integration (rigid_body.hpp): Velocity Verlet for translation, the symmetric free-rotor splitting for
 // rotation, as kick–drift–kick so that it shares one step with the SPH solver:
-//   kickDrift(dt): v += ½dt F/m, L += ½dt T; x += dt v, rotate;    computeForces();    kick(dt): the second half.
+//   kickDrift(dt): v += ½dt F/m, L += ½dt T; x += dt v, rotate;    computeForces();    kick(dt): the second
+//   half.
 // Pair parameters (Law::Params, Friction::Params) are mixed from the two bodies' materials for every contact
 // (a few flops; no per-pair state: the laws are history-free).
 //
@@ -20,8 +21,8 @@
 // broad phase at all (broad_phase.hpp: only pairs with a free body are candidates).
 //
 // Threads (OpenMP): the bodies are placed in parallel, the broad phase queries in parallel (its list sorted
-// after), and the candidate pairs' contacts are evaluated in parallel into one record per pair; the forces are
-// then added to the bodies serially in pair order, so the result is the same bit for bit on any number of
+// after), and the candidate pairs' contacts are evaluated in parallel into one record per pair; the forces
+// are then added to the bodies serially in pair order, so the result is the same bit for bit on any number of
 // threads.
 #pragma once
 
@@ -67,13 +68,13 @@ struct DemParams {
 
 /// One contact of the last force evaluation.
 struct Contact {
-  std::uint32_t a = 0, b = 0;      ///< body indices, a < b
-  Vec3 point = Vec3::Zero();       ///< Co [m], next to body a (b's periodic image is met there)
-  Vec3 normal = Vec3::Zero();      ///< unit, from a into b [-]
-  double volume = 0.0;             ///< Vo [m³]
-  double depth = 0.0;              ///< d [m]
-  double approachRate = 0.0;       ///< ḋ [m/s]
-  double normalForce = 0.0;        ///< Fn [N] (on b along +normal)
+  std::uint32_t a = 0, b = 0;           ///< body indices, a < b
+  Vec3 point = Vec3::Zero();            ///< Co [m], next to body a (b's periodic image is met there)
+  Vec3 normal = Vec3::Zero();           ///< unit, from a into b [-]
+  double volume = 0.0;                  ///< Vo [m³]
+  double depth = 0.0;                   ///< d [m]
+  double approachRate = 0.0;            ///< ḋ [m/s]
+  double normalForce = 0.0;             ///< Fn [N] (on b along +normal)
   Vec3 tangentialForce = Vec3::Zero();  ///< friction force on a [N]
 };
 
@@ -196,14 +197,26 @@ class DemSolver {
     return dt;
   }
 
-  std::span<const DemBody> bodies() const { return bodies_; }
-  std::span<DemBody> bodies() { return bodies_; }
+  std::span<const DemBody> bodies() const {
+    return bodies_;
+  }
+  std::span<DemBody> bodies() {
+    return bodies_;
+  }
   /// Body i's shape placed in the world at its current pose.
-  const geometry::ConvexPolyhedron& worldShape(std::size_t i) const { return world_[i]; }
-  const std::vector<Contact>& contacts() const { return contacts_; }
+  const geometry::ConvexPolyhedron& worldShape(std::size_t i) const {
+    return world_[i];
+  }
+  const std::vector<Contact>& contacts() const {
+    return contacts_;
+  }
   /// Broad-phase candidate pairs of the last force evaluation.
-  std::size_t candidateCount() const { return pairs_.size(); }
-  const DemParams& params() const { return params_; }
+  std::size_t candidateCount() const {
+    return pairs_.size();
+  }
+  const DemParams& params() const {
+    return params_;
+  }
 
   /// Total kinetic energy of the free bodies, translational and rotational [J].
   double kineticEnergy() const {
@@ -233,9 +246,10 @@ class DemSolver {
       const bool turned = !placed_[i] || pose.orientation.coeffs() != placedPose_[i].orientation.coeffs();
       if (!turned && b.body.motion != Motion::Free) {
         // A prescribed body that moved without turning (its known motion, a translation): shift the shape
-        // (no copy of its faces; the shift of every step rounds in the vertices, ~1e-16 of their coordinates).
-        world_[i].assignTransformed(world_[i],
-                                    geometry::Pose{Vec3(pose.position - placedPose_[i].position), geometry::Quat::Identity()});
+        // (no copy of its faces; the shift of every step rounds in the vertices, ~1e-16 of their
+        // coordinates).
+        world_[i].assignTransformed(world_[i], geometry::Pose{Vec3(pose.position - placedPose_[i].position),
+                                                              geometry::Quat::Identity()});
       } else {
         world_[i].assignTransformed(b.local, pose);
       }
@@ -254,7 +268,8 @@ class DemSolver {
       return kernels::sphereLens(A.body.x, A.sphereRadius, B.body.x + pair.shift, B.sphereRadius);
     const bool shifted = pair.shift.squaredNorm() > 0.0;
     geometry::ConvexPolyhedron& image = images[pair.b];
-    if (shifted) image.assignTransformed(world_[pair.b], geometry::Pose{pair.shift, geometry::Quat::Identity()});
+    if (shifted)
+      image.assignTransformed(world_[pair.b], geometry::Pose{pair.shift, geometry::Quat::Identity()});
     return Detector::detect(world_[pair.a], shifted ? image : world_[pair.b]);
   }
 
@@ -287,12 +302,12 @@ class DemSolver {
   std::vector<dem::BoundingSphere> spheres_;
   std::vector<CandidatePair> pairs_;
   dem::BroadPhaseScratch broadScratch_;  ///< the broad phase's lists, kept from step to step
-  std::vector<Contact> results_;   ///< per candidate pair: its contact (valid where touching_)
-  std::vector<char> touching_;     ///< per candidate pair
+  std::vector<Contact> results_;         ///< per candidate pair: its contact (valid where touching_)
+  std::vector<char> touching_;           ///< per candidate pair
   std::vector<Contact> contacts_;
-  std::vector<Vec3> omega_;  ///< world angular velocities at the force evaluation [rad/s]
-  std::vector<char> placed_;               ///< per body: its world shape placed at placedPose_
-  std::vector<std::uint32_t> moved_;       ///< updateWorldShapes: the bodies it places
+  std::vector<Vec3> omega_;           ///< world angular velocities at the force evaluation [rad/s]
+  std::vector<char> placed_;          ///< per body: its world shape placed at placedPose_
+  std::vector<std::uint32_t> moved_;  ///< updateWorldShapes: the bodies it places
   std::vector<geometry::Pose> placedPose_;
 };
 

@@ -14,8 +14,8 @@ void ClipMesh::assign(const ConvexPolyhedron& p) {
   faces.clear();
   loops.clear();
   for (const Face& f : p.faces()) {
-    faces.push_back(MeshFace{f.plane, static_cast<int>(loops.size()), static_cast<int>(f.loop.size()), f.owner,
-                             f.source});
+    faces.push_back(MeshFace{f.plane, static_cast<int>(loops.size()), static_cast<int>(f.loop.size()),
+                             f.owner, f.source});
     loops.insert(loops.end(), f.loop.begin(), f.loop.end());
   }
 }
@@ -46,8 +46,8 @@ ClipOutcome ClipWorkspace::clip(const ClipMesh& in, ClipMesh& out, const Plane& 
   if (smax <= eps) return ClipOutcome::Unchanged;  // the plane cuts nothing: redundant (or touching)
   if (smin >= -eps) return ClipOutcome::Empty;     // everything outside or on the plane: no volume left
 
-  // Bounds: a cut vertex per undirected edge at most (fewer than the loop entries), up to two loop entries per
-  // loop entry (the vertex and a cut), one face more (the cap).
+  // Bounds: a cut vertex per undirected edge at most (fewer than the loop entries), up to two loop entries
+  // per loop entry (the vertex and a cut), one face more (the cap).
   const std::size_t nl = in.loops.size();
   const std::size_t maxVerts = nv + nl;
   Vec3* verts = atLeast(verts_, maxVerts);

@@ -10,9 +10,12 @@ namespace demsph::geometry {
 
 const char* featureName(Feature f) {
   switch (f) {
-    case Feature::Face: return "face";
-    case Feature::Edge: return "edge";
-    case Feature::Vertex: return "vertex";
+    case Feature::Face:
+      return "face";
+    case Feature::Edge:
+      return "edge";
+    case Feature::Vertex:
+      return "vertex";
   }
   return "unknown";
 }
@@ -60,8 +63,10 @@ SurfacePoint closestPoint(const ConvexPolyhedron& poly, const Vec3& x) {
     for (int i = 0; i < nf; ++i)
       if (std::abs(s[i]) <= eps) {
         ++active;
-        if (first < 0) first = i;
-        else if (second < 0) second = i;
+        if (first < 0)
+          first = i;
+        else if (second < 0)
+          second = i;
       }
     if (active == 0) {  // strictly inside: foot point on the nearest face plane lies on that face
       r.feature = Feature::Face;

@@ -19,7 +19,7 @@ enum class Feature { Face, Edge, Vertex };
 const char* featureName(Feature f);
 
 struct SurfacePoint {
-  Vec3 point = Vec3::Zero();    ///< nearest point on the surface [m]
+  Vec3 point = Vec3::Zero();  ///< nearest point on the surface [m]
   Feature feature = Feature::Face;
   int index = -1;               ///< index into faces(), edges() or vertices() by feature
   double distance = 0.0;        ///< |x − point| [m]

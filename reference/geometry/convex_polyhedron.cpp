@@ -15,7 +15,9 @@ namespace demsph::geometry {
 
 namespace {
 
-std::string shapeLabel(std::string_view name) { return "shape \"" + std::string(name) + "\""; }
+std::string shapeLabel(std::string_view name) {
+  return "shape \"" + std::string(name) + "\"";
+}
 
 Vec3 vertexMean(const std::vector<Vec3>& v) {
   Vec3 m = Vec3::Zero();
@@ -37,24 +39,24 @@ double sizeOf(const std::vector<Vec3>& v) {
 struct Clipper {
   /// An axis-aligned box centred on `c` with half-sizes `h`, faces CCW about their outward normals.
   static ConvexPolyhedron box(const Vec3& c, const Vec3& h, double lengthScale) {
-  std::vector<Vec3> v;
-  for (int i = 0; i < 8; ++i)
-    v.push_back(c + h.cwiseProduct(Vec3((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? 1 : -1)));
-  // Loops CCW seen from outside.
-  const std::array<std::pair<Vec3, std::array<int, 4>>, 6> spec{{
-      {Vec3(-1, 0, 0), {0, 4, 6, 2}},
-      {Vec3(1, 0, 0), {1, 3, 7, 5}},
-      {Vec3(0, -1, 0), {0, 1, 5, 4}},
-      {Vec3(0, 1, 0), {2, 6, 7, 3}},
-      {Vec3(0, 0, -1), {0, 2, 3, 1}},
-      {Vec3(0, 0, 1), {4, 5, 7, 6}},
-  }};
-  std::vector<Face> faces;
-  for (const auto& [n, loop] : spec)
-    faces.push_back(Face{Plane{n, n.dot(c) + n.cwiseAbs().dot(h)}, std::vector<int>(loop.begin(), loop.end()), 0, -1});
-  return ConvexPolyhedron(std::move(v), std::move(faces), lengthScale);
-}
-
+    std::vector<Vec3> v;
+    for (int i = 0; i < 8; ++i)
+      v.push_back(c + h.cwiseProduct(Vec3((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? 1 : -1)));
+    // Loops CCW seen from outside.
+    const std::array<std::pair<Vec3, std::array<int, 4>>, 6> spec{{
+        {Vec3(-1, 0, 0), {0, 4, 6, 2}},
+        {Vec3(1, 0, 0), {1, 3, 7, 5}},
+        {Vec3(0, -1, 0), {0, 1, 5, 4}},
+        {Vec3(0, 1, 0), {2, 6, 7, 3}},
+        {Vec3(0, 0, -1), {0, 2, 3, 1}},
+        {Vec3(0, 0, 1), {4, 5, 7, 6}},
+    }};
+    std::vector<Face> faces;
+    for (const auto& [n, loop] : spec)
+      faces.push_back(
+          Face{Plane{n, n.dot(c) + n.cwiseAbs().dot(h)}, std::vector<int>(loop.begin(), loop.end()), 0, -1});
+    return ConvexPolyhedron(std::move(v), std::move(faces), lengthScale);
+  }
 
   /// *this = the polyhedron of `mesh` (no merge, no edges, caches not refreshed), reusing p's storage.
   static void assign(ConvexPolyhedron& p, const ClipMesh& mesh) {
@@ -73,15 +75,19 @@ struct Clipper {
   }
 
   /// Returns false when nothing of positive volume is left. `eps`: on-plane tolerance [m]. The clip of
-  /// ClipWorkspace (clip_mesh.hpp) on this thread's meshes: one algorithm for the construction and the overlap.
+  /// ClipWorkspace (clip_mesh.hpp) on this thread's meshes: one algorithm for the construction and the
+  /// overlap.
   static bool clip(ConvexPolyhedron& p, const Plane& plane, int owner, int source, double eps) {
     thread_local ClipMesh in, out;
     thread_local ClipWorkspace workspace;
     in.assign(p);
     switch (workspace.clip(in, out, plane, owner, source, eps)) {
-      case ClipOutcome::Unchanged: return true;
-      case ClipOutcome::Empty: return false;
-      case ClipOutcome::Clipped: break;
+      case ClipOutcome::Unchanged:
+        return true;
+      case ClipOutcome::Empty:
+        return false;
+      case ClipOutcome::Clipped:
+        break;
     }
     assign(p, out);
     return true;
@@ -153,7 +159,8 @@ ConvexPolyhedron ConvexPolyhedron::fromPlanes(std::span<const Plane> input, std:
     }
   }
   for (const Face& f : poly.faces_) {
-    if (f.source < 0) throw GeometryError(shapeLabel(name) + ": internal error: construction box face survived");
+    if (f.source < 0)
+      throw GeometryError(shapeLabel(name) + ": internal error: construction box face survived");
   }
   poly.finalize(name);
   return poly;
@@ -221,7 +228,8 @@ void ConvexPolyhedron::finalize(std::string_view name) {
     std::sort(sorted.begin(), sorted.end());
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end() || loop.size() < 3) {
       if (std::unique(sorted.begin(), sorted.end()) - sorted.begin() < 3) continue;  // degenerate: dropped
-      throw GeometryError(shapeLabel(name) + ": a face folds onto itself after merging vertices closer than " +
+      throw GeometryError(shapeLabel(name) +
+                          ": a face folds onto itself after merging vertices closer than " +
                           std::to_string(tol) + " (features below the merge tolerance)");
     }
     f.loop = std::move(loop);
@@ -287,7 +295,8 @@ void ConvexPolyhedron::finalize(std::string_view name) {
     for (std::size_t k = 0; k < loop.size(); ++k) {
       const int a = loop[k], b = loop[(k + 1) % loop.size()];
       const auto key = std::minmax(a, b);
-      auto [it, inserted] = edges.try_emplace({key.first, key.second}, Edge{{key.first, key.second}, {-1, -1}});
+      auto [it, inserted] =
+          edges.try_emplace({key.first, key.second}, Edge{{key.first, key.second}, {-1, -1}});
       int& slot = it->second.faces[a < b ? 0 : 1];
       if (slot >= 0) {
         throw GeometryError(shapeLabel(name) + ": the surface is not a closed convex polyhedron (edge " +
@@ -301,8 +310,8 @@ void ConvexPolyhedron::finalize(std::string_view name) {
   edges_.reserve(edges.size());
   for (const auto& [key, e] : edges) {
     if (e.faces[0] < 0 || e.faces[1] < 0) {
-      throw GeometryError(shapeLabel(name) + ": the surface is not closed (edge " + std::to_string(key.first) +
-                          "-" + std::to_string(key.second) + " has one face)");
+      throw GeometryError(shapeLabel(name) + ": the surface is not closed (edge " +
+                          std::to_string(key.first) + "-" + std::to_string(key.second) + " has one face)");
     }
     edges_.push_back(e);
   }

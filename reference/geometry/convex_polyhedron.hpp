@@ -5,10 +5,11 @@
 // x with (x − a_α)·a_α <= 0 for every plane vector a_α, i.e. n_α·x <= d_α with n_α = a_α/|a_α|, d_α = |a_α|.
 //
 // Construction clips a box by every plane (Sutherland–Hodgman in 3D on the face loops), twice: a probe pass
-// from a cube of half-size kProbeBoxFactor × D (D = largest |plane distance|, on-plane tolerance kProbeRelTol·D)
-// finds the extent and detects empty and unbounded sets (a face of the probe cube survives); the exact pass
-// clips a cube of twice that extent, so no intermediate vertex is far from the result. Tolerances, relative
-// to the body's length scale L = 2 × (largest distance of a vertex from the vertex mean):
+// from a cube of half-size kProbeBoxFactor × D (D = largest |plane distance|, on-plane tolerance
+// kProbeRelTol·D) finds the extent and detects empty and unbounded sets (a face of the probe cube survives);
+// the exact pass clips a cube of twice that extent, so no intermediate vertex is far from the result.
+// Tolerances, relative to the body's length scale L = 2 × (largest distance of a vertex from the vertex
+// mean):
 //   kClipRelTol  = 1e-11: a vertex within kClipRelTol·L of a clipping plane counts as on the plane;
 //   kMergeRelTol = 1e-9 : vertices closer than kMergeRelTol·L are merged into one (their mean).
 // Planes that end up with no face (fewer than three distinct vertices on them) are redundant and dropped.
@@ -52,11 +53,13 @@ class ConvexPolyhedron {
   ConvexPolyhedron() = default;
 
   /// From general half-spaces n·x <= d (n need not be unit; it is normalised). Throws GeometryError naming
-  /// `name` when the set is empty, unbounded, of zero volume, has fewer than 4 faces, or an input is not finite.
+  /// `name` when the set is empty, unbounded, of zero volume, has fewer than 4 faces, or an input is not
+  /// finite.
   static ConvexPolyhedron fromPlanes(std::span<const Plane> planes, std::string_view name = "polyhedron");
 
   /// From the paper's plane vectors a_α (Eq. 1): (x − a_α)·a_α <= 0. Each a_α must be non-zero.
-  static ConvexPolyhedron fromPlaneVectors(std::span<const Vec3> vectors, std::string_view name = "polyhedron");
+  static ConvexPolyhedron fromPlaneVectors(std::span<const Vec3> vectors,
+                                           std::string_view name = "polyhedron");
 
   const std::vector<Vec3>& vertices() const { return vertices_; }
   const std::vector<Face>& faces() const { return faces_; }
@@ -87,8 +90,8 @@ class ConvexPolyhedron {
   /// Returns false when no volume is left; *this is then unspecified.
   bool clipInPlace(const Plane& plane, int owner, int source, double eps);
 
-  /// Merge vertices within kMergeRelTol, drop degenerate faces, build edges, check closure, cache the centroid,
-  /// volume and bounding radius. Throws GeometryError naming `name` if the surface is not closed.
+  /// Merge vertices within kMergeRelTol, drop degenerate faces, build edges, check closure, cache the
+  /// centroid, volume and bounding radius. Throws GeometryError naming `name` if the surface is not closed.
   void finalize(std::string_view name);
 
   /// The polyhedron of a clip mesh, finalized (throws GeometryError naming `name` like finalize()).

@@ -1,10 +1,9 @@
 // Exact mass properties by tetrahedral decomposition; see mass_properties.hpp for the formulas.
 #include "geometry/mass_properties.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <numbers>
 #include <vector>
-
-#include <Eigen/Eigenvalues>
 
 namespace demsph::geometry {
 
@@ -15,7 +14,9 @@ Vec3 apexOf(const std::vector<Vec3>& vertices) {
   for (const Vec3& v : vertices) g += v;
   return vertices.empty() ? g : Vec3(g / static_cast<double>(vertices.size()));
 }
-Vec3 apexOf(const ConvexPolyhedron& poly) { return apexOf(poly.vertices()); }
+Vec3 apexOf(const ConvexPolyhedron& poly) {
+  return apexOf(poly.vertices());
+}
 
 /// Calls f(a, b, c) with the three vertices of every fan triangle of every face, relative to `apex`.
 template <class F>
@@ -50,7 +51,7 @@ void forEachTetrahedron(const ClipMesh& mesh, const Vec3& apex, F&& f) {
 template <class Mesh>
 VolumeCentroid volumeAndCentroidOf(const Mesh& mesh, const std::vector<Vec3>& vertices) {
   const Vec3 apex = apexOf(vertices);
-  double vol6 = 0.0;     // 6 × volume
+  double vol6 = 0.0;          // 6 × volume
   Vec3 first = Vec3::Zero();  // 24 × ∫(x − apex) dV
   forEachTetrahedron(mesh, apex, [&](const Vec3& a, const Vec3& b, const Vec3& c) {
     const double d = a.dot(b.cross(c));
@@ -65,9 +66,13 @@ VolumeCentroid volumeAndCentroidOf(const Mesh& mesh, const std::vector<Vec3>& ve
 
 }  // namespace
 
-VolumeCentroid volumeAndCentroid(const ConvexPolyhedron& poly) { return volumeAndCentroidOf(poly, poly.vertices()); }
+VolumeCentroid volumeAndCentroid(const ConvexPolyhedron& poly) {
+  return volumeAndCentroidOf(poly, poly.vertices());
+}
 
-VolumeCentroid volumeAndCentroid(const ClipMesh& mesh) { return volumeAndCentroidOf(mesh, mesh.vertices); }
+VolumeCentroid volumeAndCentroid(const ClipMesh& mesh) {
+  return volumeAndCentroidOf(mesh, mesh.vertices);
+}
 
 double surfaceArea(const ConvexPolyhedron& poly) {
   double area = 0.0;
@@ -100,7 +105,8 @@ MassProperties massProperties(const ConvexPolyhedron& poly, double density) {
   Eigen::SelfAdjointEigenSolver<Mat3> eig(m.inertia);
   m.principalMoments = eig.eigenvalues();
   m.principalAxes = eig.eigenvectors();
-  for (const Vec3& v : poly.vertices()) m.boundingRadius = std::max(m.boundingRadius, (v - m.centroid).norm());
+  for (const Vec3& v : poly.vertices())
+    m.boundingRadius = std::max(m.boundingRadius, (v - m.centroid).norm());
   return m;
 }
 

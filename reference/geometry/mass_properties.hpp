@@ -12,14 +12,14 @@
 namespace demsph::geometry {
 
 struct MassProperties {
-  double volume = 0.0;                 ///< [m³]
-  double area = 0.0;                   ///< surface area [m²]
-  double mass = 0.0;                   ///< density × volume [kg]
-  Vec3 centroid = Vec3::Zero();        ///< [m]
-  Mat3 inertia = Mat3::Zero();         ///< about the centroid, frame axes [kg m²]
-  Vec3 principalMoments = Vec3::Zero();///< eigenvalues of `inertia`, ascending [kg m²]
-  Mat3 principalAxes = Mat3::Identity();///< columns: unit principal axes matching principalMoments
-  double boundingRadius = 0.0;         ///< farthest vertex from the centroid [m]
+  double volume = 0.0;                    ///< [m³]
+  double area = 0.0;                      ///< surface area [m²]
+  double mass = 0.0;                      ///< density × volume [kg]
+  Vec3 centroid = Vec3::Zero();           ///< [m]
+  Mat3 inertia = Mat3::Zero();            ///< about the centroid, frame axes [kg m²]
+  Vec3 principalMoments = Vec3::Zero();   ///< eigenvalues of `inertia`, ascending [kg m²]
+  Mat3 principalAxes = Mat3::Identity();  ///< columns: unit principal axes matching principalMoments
+  double boundingRadius = 0.0;            ///< farthest vertex from the centroid [m]
 };
 
 /// Mass properties for a uniform `density` [kg/m³] (1 gives the geometric moments).

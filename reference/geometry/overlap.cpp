@@ -30,7 +30,8 @@ bool separatedByFaceOf(const ConvexPolyhedron& p, const ConvexPolyhedron& q, dou
 
 /// A ∩ B as a clipped face mesh (faces tagged, no merge, no edges) in one of the workspace's meshes, or
 /// nullptr.
-const ClipMesh* clippedIntersection(const ConvexPolyhedron& a, const ConvexPolyhedron& b, OverlapWorkspace& ws) {
+const ClipMesh* clippedIntersection(const ConvexPolyhedron& a, const ConvexPolyhedron& b,
+                                    OverlapWorkspace& ws) {
   if (a.empty() || b.empty()) return nullptr;
   if ((a.centroid() - b.centroid()).norm() >= a.boundingRadius() + b.boundingRadius()) return nullptr;
   const double eps = kClipRelTol * std::max(a.lengthScale(), b.lengthScale());
@@ -40,22 +41,28 @@ const ClipMesh* clippedIntersection(const ConvexPolyhedron& a, const ConvexPolyh
   const Vec3 towardA = a.centroid() - b.centroid();
   const int nb = static_cast<int>(b.faces().size());
   ws.order.resize(std::size_t(nb));
-  for (int i = 0; i < nb; ++i) ws.order[std::size_t(i)] = {-b.faces()[std::size_t(i)].plane.normal.dot(towardA), i};
+  for (int i = 0; i < nb; ++i)
+    ws.order[std::size_t(i)] = {-b.faces()[std::size_t(i)].plane.normal.dot(towardA), i};
   std::sort(ws.order.begin(), ws.order.end());
-  // Every mesh on the way is a part of A, inside A's bounding sphere: a plane of B that the sphere lies within
-  // (by a margin far above the rounding of the vertices' plane distances, 1e-12 of the coordinates' size)
-  // leaves the mesh unchanged, as the clip would find vertex by vertex.
+  // Every mesh on the way is a part of A, inside A's bounding sphere: a plane of B that the sphere lies
+  // within (by a margin far above the rounding of the vertices' plane distances, 1e-12 of the coordinates'
+  // size) leaves the mesh unchanged, as the clip would find vertex by vertex.
   const double margin = 1e-12 * (a.centroid().norm() + a.boundingRadius());
   int current = 0;
   ws.mesh[current].assign(a);
   for (const auto& [key, i] : ws.order) {
     const Plane& plane = b.faces()[std::size_t(i)].plane;
-    if (plane.signedDistance(a.centroid()) + a.boundingRadius() + margin + 1e-12 * std::abs(plane.offset) <= eps)
+    if (plane.signedDistance(a.centroid()) + a.boundingRadius() + margin + 1e-12 * std::abs(plane.offset) <=
+        eps)
       continue;
     switch (ws.clip.clip(ws.mesh[current], ws.mesh[1 - current], plane, 1, i, eps)) {
-      case ClipOutcome::Unchanged: break;
-      case ClipOutcome::Clipped: current = 1 - current; break;
-      case ClipOutcome::Empty: return nullptr;
+      case ClipOutcome::Unchanged:
+        break;
+      case ClipOutcome::Clipped:
+        current = 1 - current;
+        break;
+      case ClipOutcome::Empty:
+        return nullptr;
     }
   }
   return &ws.mesh[current];

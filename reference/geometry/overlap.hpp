@@ -27,11 +27,11 @@ namespace demsph::geometry {
 
 struct OverlapResult {
   bool overlapping = false;
-  double volume = 0.0;            ///< Vo [m³]
-  Vec3 centroid = Vec3::Zero();   ///< Co [m]
-  Vec3 normal = Vec3::Zero();     ///< n_f, unit, from A into B [-]
-  double depth = 0.0;             ///< d [m]
-  bool normalFromFaces = true;    ///< false when n_f came from the centroid fallback
+  double volume = 0.0;           ///< Vo [m³]
+  Vec3 centroid = Vec3::Zero();  ///< Co [m]
+  Vec3 normal = Vec3::Zero();    ///< n_f, unit, from A into B [-]
+  double depth = 0.0;            ///< d [m]
+  bool normalFromFaces = true;   ///< false when n_f came from the centroid fallback
 };
 
 /// Scratch storage of overlap(): the two meshes the clip alternates between, the clip's own scratch and the

@@ -18,8 +18,8 @@ const double kIcoDodecaInOverCircum = std::sqrt((5.0 + 2.0 * std::sqrt(5.0)) / 1
 
 void requirePositive(double value, const char* what, const char* shape) {
   if (!(value > 0.0) || !std::isfinite(value)) {
-    throw GeometryError(std::string("shape \"") + shape + "\": " + what + " must be a positive finite number, got " +
-                        std::to_string(value));
+    throw GeometryError(std::string("shape \"") + shape + "\": " + what +
+                        " must be a positive finite number, got " + std::to_string(value));
   }
 }
 
@@ -56,7 +56,9 @@ std::vector<Vec3> dodecahedronVertices() {
 }
 
 /// Uniform double in [0, 1) from the top 53 bits: the same numbers on every platform.
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 Vec3 uniformDirection(std::mt19937_64& rng) {
   const double z = 2.0 * uniform01(rng) - 1.0;
@@ -92,8 +94,8 @@ ConvexPolyhedron cube(double edge) {
 
 ConvexPolyhedron tetrahedron(double circumradius) {
   requirePositive(circumradius, "circumradius", "tetrahedron");
-  return fromDirections({Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1)}, circumradius / 3.0,
-                        "tetrahedron");
+  return fromDirections({Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1)},
+                        circumradius / 3.0, "tetrahedron");
 }
 
 ConvexPolyhedron octahedron(double circumradius) {
@@ -125,14 +127,16 @@ ConvexPolyhedron geodesicSphere(double inradius, int level) {
   for (std::size_t i = 0; i < ico.size(); ++i)
     for (std::size_t j = i + 1; j < ico.size(); ++j)
       for (std::size_t k = j + 1; k < ico.size(); ++k)
-        if (std::abs((ico[i] - ico[j]).norm() - 2.0) < 1e-9 && std::abs((ico[j] - ico[k]).norm() - 2.0) < 1e-9 &&
+        if (std::abs((ico[i] - ico[j]).norm() - 2.0) < 1e-9 &&
+            std::abs((ico[j] - ico[k]).norm() - 2.0) < 1e-9 &&
             std::abs((ico[i] - ico[k]).norm() - 2.0) < 1e-9)
           tris.push_back({ico[i].normalized(), ico[j].normalized(), ico[k].normalized()});
   for (int l = 0; l < level; ++l) {
     std::vector<Tri> next;
     next.reserve(4 * tris.size());
     for (const Tri& t : tris) {
-      const Vec3 ab = (t[0] + t[1]).normalized(), bc = (t[1] + t[2]).normalized(), ca = (t[2] + t[0]).normalized();
+      const Vec3 ab = (t[0] + t[1]).normalized(), bc = (t[1] + t[2]).normalized(),
+                 ca = (t[2] + t[0]).normalized();
       next.push_back({t[0], ab, ca});
       next.push_back({ab, t[1], bc});
       next.push_back({ca, bc, t[2]});

@@ -8,12 +8,12 @@
 
 namespace demsph::geometry::shapes {
 
-ConvexPolyhedron box(const Vec3& size);            ///< edge lengths along x, y, z [m]
-ConvexPolyhedron cube(double edge);                ///< [m]
-ConvexPolyhedron tetrahedron(double circumradius); ///< regular; [m]
-ConvexPolyhedron octahedron(double circumradius);  ///< regular; [m]
-ConvexPolyhedron icosahedron(double circumradius); ///< regular; [m]
-ConvexPolyhedron dodecahedron(double circumradius);///< regular; [m]
+ConvexPolyhedron box(const Vec3& size);              ///< edge lengths along x, y, z [m]
+ConvexPolyhedron cube(double edge);                  ///< [m]
+ConvexPolyhedron tetrahedron(double circumradius);   ///< regular; [m]
+ConvexPolyhedron octahedron(double circumradius);    ///< regular; [m]
+ConvexPolyhedron icosahedron(double circumradius);   ///< regular; [m]
+ConvexPolyhedron dodecahedron(double circumradius);  ///< regular; [m]
 
 /// Circumscribed "geodesic sphere": planes tangent to the sphere of radius `inradius` at the directions of
 /// the face centres of an icosahedron subdivided `level` times (20·4^level faces: 20, 80, 320, ...).
@@ -26,10 +26,10 @@ ConvexPolyhedron geodesicSphere(double inradius, int level);
 /// Reproducible: a std::mt19937_64 stream from `seed` with the library's own uniform mapping (no
 /// implementation-defined distributions), identical on every platform.
 struct RandomGrainParams {
-  int planes = 18;            ///< number of planes, 4 … 200
+  int planes = 18;  ///< number of planes, 4 … 200
   std::uint64_t seed = 1;
-  double radius = 1.0;        ///< largest plane distance [m]
-  double minRatio = 0.7;      ///< smallest plane distance / radius, in (0, 1]
+  double radius = 1.0;    ///< largest plane distance [m]
+  double minRatio = 0.7;  ///< smallest plane distance / radius, in (0, 1]
 };
 std::vector<Plane> randomGrainPlanes(const RandomGrainParams& params);
 ConvexPolyhedron randomGrain(const RandomGrainParams& params);

@@ -18,14 +18,16 @@ double cubeVolumeInside(const ConvexPolyhedron& body, const Vec3& centre, double
   for (const Face& f : body.faces()) depth = std::min(depth, -f.plane.signedDistance(centre));
   if (depth >= reach) return edge * edge * edge;
   if (depth <= -reach) return 0.0;
-  const std::array<Plane, 6> planes{Plane{Vec3::UnitX(), centre.x() + half}, Plane{-Vec3::UnitX(), half - centre.x()},
-                                    Plane{Vec3::UnitY(), centre.y() + half}, Plane{-Vec3::UnitY(), half - centre.y()},
-                                    Plane{Vec3::UnitZ(), centre.z() + half}, Plane{-Vec3::UnitZ(), half - centre.z()}};
+  const std::array<Plane, 6> planes{
+      Plane{Vec3::UnitX(), centre.x() + half}, Plane{-Vec3::UnitX(), half - centre.x()},
+      Plane{Vec3::UnitY(), centre.y() + half}, Plane{-Vec3::UnitY(), half - centre.y()},
+      Plane{Vec3::UnitZ(), centre.z() + half}, Plane{-Vec3::UnitZ(), half - centre.z()}};
   ConvexPolyhedron cell = ConvexPolyhedron::fromPlanes(planes, "lattice cell");
   const double eps = kClipRelTol * std::max(edge, body.lengthScale());
   for (std::size_t f = 0; f < body.faces().size(); ++f) {
     const Plane& p = body.faces()[f].plane;
-    if (p.signedDistance(centre) + half * p.normal.cwiseAbs().sum() <= 0.0) continue;  // the cube is inside it
+    if (p.signedDistance(centre) + half * p.normal.cwiseAbs().sum() <= 0.0)
+      continue;  // the cube is inside it
     if (!cell.clipInPlace(p, 0, int(f), eps)) return 0.0;
   }
   return volumeAndCentroid(cell).volume;
@@ -59,8 +61,10 @@ ShellLattice shellLattice(const ConvexPolyhedron& body) {
 std::vector<ShellParticle> shellParticles(const ConvexPolyhedron& body, double spacing, double depth,
                                           std::size_t maxParticles) {
   if (!(spacing > 0.0) || !std::isfinite(spacing))
-    throw std::invalid_argument("shellParticles: spacing must be positive and finite, got " + std::to_string(spacing));
-  if (!(depth > 0.0)) throw std::invalid_argument("shellParticles: depth must be positive, got " + std::to_string(depth));
+    throw std::invalid_argument("shellParticles: spacing must be positive and finite, got " +
+                                std::to_string(spacing));
+  if (!(depth > 0.0))
+    throw std::invalid_argument("shellParticles: depth must be positive, got " + std::to_string(depth));
   const double l = spacing;
   const ShellLattice lattice = shellLattice(body);
   const Mat3& A = lattice.axes;
@@ -98,9 +102,9 @@ std::vector<ShellParticle> shellParticles(const ConvexPolyhedron& body, double s
   const double tol = 1e-9 * l;
   const double eps = kClipRelTol * std::max(l, body.lengthScale());
   const Vec3 half = Vec3::Constant(0.5 * l);
-  const std::array<Plane, 6> cellPlanes{Plane{Vec3::UnitX(), half.x()},  Plane{-Vec3::UnitX(), half.x()},
-                                        Plane{Vec3::UnitY(), half.y()},  Plane{-Vec3::UnitY(), half.y()},
-                                        Plane{Vec3::UnitZ(), half.z()},  Plane{-Vec3::UnitZ(), half.z()}};
+  const std::array<Plane, 6> cellPlanes{Plane{Vec3::UnitX(), half.x()}, Plane{-Vec3::UnitX(), half.x()},
+                                        Plane{Vec3::UnitY(), half.y()}, Plane{-Vec3::UnitY(), half.y()},
+                                        Plane{Vec3::UnitZ(), half.z()}, Plane{-Vec3::UnitZ(), half.z()}};
   const ConvexPolyhedron unitCell = ConvexPolyhedron::fromPlanes(cellPlanes, "shell cell");
   const Quat rotation = Quat(A).normalized();
   auto insideDepth = [&](const Vec3& x) {  // distance under the surface of a body-frame point (< 0: outside)

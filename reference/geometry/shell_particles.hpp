@@ -1,13 +1,14 @@
-// The particles a solid body carries for the dummy-particle wall coupling (kernels/coupling/dummy_particles.hpp;
-// Adami, Hu & Adams, J. Comput. Phys. 231 (2012) 7057, doi 10.1016/j.jcp.2012.05.005): a shell of particles
-// under the body's surface, generated once per shape in its own frame and moved rigidly with it.
+// The particles a solid body carries for the dummy-particle wall coupling
+// (kernels/coupling/dummy_particles.hpp; Adami, Hu & Adams, J. Comput. Phys. 231 (2012) 7057,
+// doi 10.1016/j.jcp.2012.05.005): a shell of particles under the body's surface, generated once per shape in
+// its own frame and moved rigidly with it.
 //
-// Construction: a cubic lattice of spacing l in the body frame (shellLattice: one axis along the normal of the
-// body's largest face, one along that face's first edge, the origin at that edge's first vertex, so that a box
-// whose edges are multiples of l, a tile of edge l among them, is cut into whole cells). Every lattice cell is
-// intersected with the body; each non-empty piece whose centroid lies less than `depth` under the surface is
-// one particle, at the piece's centroid, carrying the piece's volume. The pieces tile the body (minus its core
-// deeper than `depth`), so:
+// Construction: a cubic lattice of spacing l in the body frame (shellLattice: one axis along the normal of
+// the body's largest face, one along that face's first edge, the origin at that edge's first vertex, so that
+// a box whose edges are multiples of l, a tile of edge l among them, is cut into whole cells). Every lattice
+// cell is intersected with the body; each non-empty piece whose centroid lies less than `depth` under the
+// surface is one particle, at the piece's centroid, carrying the piece's volume. The pieces tile the body
+// (minus its core deeper than `depth`), so:
 //   Σ V_i = V (core excluded) and Σ V_i x_i = V c exactly (c the centroid; the first moment of each piece is
 //   its volume times its centroid);
 // a face that falls on a lattice plane has its first layer of particles at exactly l/2 beneath it, with
@@ -35,8 +36,8 @@ struct ShellLattice {
   Mat3 axes = Mat3::Identity();  ///< orthonormal columns, right-handed
 };
 
-/// The volume of the axis-aligned cube of edge `edge` [m] centred at `centre` [m] that lies inside `body` [m³]
-/// (both in the same frame): the cell of a fluid lattice site, for the case builder's count of the fluid
+/// The volume of the axis-aligned cube of edge `edge` [m] centred at `centre` [m] that lies inside `body`
+/// [m³] (both in the same frame): the cell of a fluid lattice site, for the case builder's count of the fluid
 /// that fits outside the bodies.
 double cubeVolumeInside(const ConvexPolyhedron& body, const Vec3& centre, double edge);
 

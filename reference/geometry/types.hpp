@@ -23,12 +23,12 @@ struct Plane {
 };
 
 /// Rigid placement of a body frame in the world: x_world = position + orientation * x_body.
-/// Write Pose{p} or Pose{p, Quat::Identity()}, never Pose{p, {}}: the `{}` value-initialises Eigen's quaternion,
-/// whose default constructor leaves it uninitialised (the Identity default below only applies to an omitted
-/// member).
+/// Write Pose{p} or Pose{p, Quat::Identity()}, never Pose{p, {}}: the `{}` value-initialises Eigen's
+/// quaternion, whose default constructor leaves it uninitialised (the Identity default below only applies to
+/// an omitted member).
 struct Pose {
-  Vec3 position = Vec3::Zero();          ///< origin of the body frame in the world [m]
-  Quat orientation = Quat::Identity();   ///< unit quaternion, body → world
+  Vec3 position = Vec3::Zero();         ///< origin of the body frame in the world [m]
+  Quat orientation = Quat::Identity();  ///< unit quaternion, body → world
 
   Vec3 toWorld(const Vec3& x) const { return position + orientation * x; }
   Vec3 rotate(const Vec3& v) const { return orientation * v; }

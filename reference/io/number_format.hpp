@@ -1,6 +1,7 @@
-// Numbers as text, the one place they are formatted. For the output files: the shortest decimal that reads back to
-// the same value (std::to_chars), so a file written twice from the same state is the same byte for byte, and a
-// reader recovers every bit. For messages: a given number of significant digits (enough to show what is wrong).
+// Numbers as text, the one place they are formatted. For the output files: the shortest decimal that reads
+// back to the same value (std::to_chars), so a file written twice from the same state is the same byte for
+// byte, and a reader recovers every bit. For messages: a given number of significant digits (enough to show
+// what is wrong).
 #pragma once
 
 #include <stdexcept>

@@ -89,8 +89,9 @@ nlohmann::ordered_json summaryJson(const RunSummary& s) {
                             {"final", values(m.final, m.scalar, "monitor " + m.name + " final")},
                             {"unit", m.unit}};
     if (!m.reference.empty()) {
-      monitors[m.name]["reference"] = Json{{"value", values(m.reference, m.scalar, "monitor " + m.name + " reference")},
-                                           {"source", m.referenceSource}};
+      monitors[m.name]["reference"] =
+          Json{{"value", values(m.reference, m.scalar, "monitor " + m.name + " reference")},
+               {"source", m.referenceSource}};
     }
   }
   j["monitors"] = std::move(monitors);

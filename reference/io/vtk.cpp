@@ -78,11 +78,20 @@ std::string xmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -197,7 +206,8 @@ std::string bodiesVtpName(std::size_t index) {
 }
 
 void PvdCollection::add(double time, const std::string& dataFile) {
-  if (!std::isfinite(time)) throw OutputError(file_.string() + ": the time is not finite; refusing to write it");
+  if (!std::isfinite(time))
+    throw OutputError(file_.string() + ": the time is not finite; refusing to write it");
   entries_.push_back(Entry{time, dataFile});
   writeFileAtomically(file_, text());
 }

@@ -55,9 +55,12 @@ std::optional<MonitorSeries::NonFinite> MonitorSeries::lastNonFinite() const {
     for (std::size_t c = offsets_[mi]; c < end && c < row.size(); ++c) {
       if (std::isfinite(row[c])) continue;
       const double x = row[c];
-      return NonFinite{monitors_[mi].path, "monitor \"" + monitors_[mi].name + "\" (column " + columns_[c] + ") is " +
-                                               (std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf") + " " +
-                                               unitOf(monitors_[mi].kind)};
+      return NonFinite{monitors_[mi].path, "monitor \"" + monitors_[mi].name + "\" (column " + columns_[c] +
+                                               ") is " +
+                                               (std::isnan(x) ? "nan"
+                                                : x > 0       ? "inf"
+                                                              : "-inf") +
+                                               " " + unitOf(monitors_[mi].kind)};
     }
   }
   return std::nullopt;
@@ -86,8 +89,10 @@ void MonitorSet::setWalls(std::size_t fluidCount, std::vector<FluidWallRange> wa
   walls_ = std::move(walls);
   for (std::size_t i = 0; i < monitors_.size(); ++i) {
     if (const auto* w = std::get_if<cases::WallForceMonitor>(&monitors_[i].kind)) {
-      const auto it = std::find_if(walls_.begin(), walls_.end(), [&](const FluidWallRange& r) { return r.name == w->wall; });
-      if (it == walls_.end()) throw std::invalid_argument("monitor \"" + monitors_[i].name + "\": no wall \"" + w->wall + "\"");
+      const auto it = std::find_if(walls_.begin(), walls_.end(),
+                                   [&](const FluidWallRange& r) { return r.name == w->wall; });
+      if (it == walls_.end())
+        throw std::invalid_argument("monitor \"" + monitors_[i].name + "\": no wall \"" + w->wall + "\"");
       wallOf_[i] = static_cast<std::size_t>(it - walls_.begin());
     }
   }
@@ -169,7 +174,8 @@ bool onBodies(const cases::MonitorKind& k) {
   const cases::MonitorSide side = cases::monitorType(k).side;
   return side == cases::MonitorSide::Bodies || side == cases::MonitorSide::Any;
 }
-std::vector<cases::MonitorDef> selectMonitors(const std::vector<cases::MonitorDef>& all, bool (*keep)(const cases::MonitorKind&)) {
+std::vector<cases::MonitorDef> selectMonitors(const std::vector<cases::MonitorDef>& all,
+                                              bool (*keep)(const cases::MonitorKind&)) {
   std::vector<cases::MonitorDef> out;
   for (const cases::MonitorDef& m : all)
     if (keep(m.kind)) out.push_back(m);
@@ -178,8 +184,9 @@ std::vector<cases::MonitorDef> selectMonitors(const std::vector<cases::MonitorDe
 
 }  // namespace
 
-CoupledMonitorSet::CoupledMonitorSet(const std::vector<cases::MonitorDef>& monitors, const sph::Domain& domain,
-                                     double soundSpeed, const std::vector<BodyGroup>& groups)
+CoupledMonitorSet::CoupledMonitorSet(const std::vector<cases::MonitorDef>& monitors,
+                                     const sph::Domain& domain, double soundSpeed,
+                                     const std::vector<BodyGroup>& groups)
     : MonitorSeries(monitors),
       fluid_(selectMonitors(monitors, onFluid), domain, soundSpeed),
       dem_(selectMonitors(monitors, onBodies), groups) {

@@ -92,15 +92,16 @@ class MonitorSet : public MonitorSeries {
   /// Evaluate every monitor on `state` at time t [s] and record the sample. `boundaryAccel`: the pair
   /// accelerations of the boundary particles, index i − (first boundary particle) (FluidSolver).
   template <class Real>
-  void sample(double t, const sph::FluidState<Real>& state, std::span<const sph::Vec3T<Real>> boundaryAccel = {});
+  void sample(double t, const sph::FluidState<Real>& state,
+              std::span<const sph::Vec3T<Real>> boundaryAccel = {});
 
   /// Bins of velocity profiles that were empty in some sample (their mean is written 0): one message each.
   const std::vector<std::string>& emptyBinMessages() const { return emptyBins_; }
 
  private:
   template <class Real>
-  void evaluate(const cases::MonitorDef& m, const sph::FluidState<Real>& s, std::span<const sph::Vec3T<Real>> ba,
-                double* out);
+  void evaluate(const cases::MonitorDef& m, const sph::FluidState<Real>& s,
+                std::span<const sph::Vec3T<Real>> ba, double* out);
 
   static constexpr std::size_t kNoWall = std::size_t(-1);
   sph::Domain domain_;
@@ -142,8 +143,8 @@ class DemMonitorSet : public MonitorSeries {
 /// kinetic_energy is the sum of the fluid's and the free bodies'.
 class CoupledMonitorSet : public MonitorSeries {
  public:
-  CoupledMonitorSet(const std::vector<cases::MonitorDef>& monitors, const sph::Domain& domain, double soundSpeed,
-                    const std::vector<BodyGroup>& groups);
+  CoupledMonitorSet(const std::vector<cases::MonitorDef>& monitors, const sph::Domain& domain,
+                    double soundSpeed, const std::vector<BodyGroup>& groups);
 
   template <class Real>
   void sample(double t, const sph::FluidState<Real>& state, std::span<const dem::DemBody> bodies,
@@ -172,7 +173,8 @@ class CoupledMonitorSet : public MonitorSeries {
 };
 
 template <class Real>
-void MonitorSet::sample(double t, const sph::FluidState<Real>& state, std::span<const sph::Vec3T<Real>> boundaryAccel) {
+void MonitorSet::sample(double t, const sph::FluidState<Real>& state,
+                        std::span<const sph::Vec3T<Real>> boundaryAccel) {
   double* row = newRow(t);
   for (std::size_t i = 0; i < monitors_.size(); ++i)
     evaluate(monitors_[i], state, boundaryAccel, row + offsets_[i]);
@@ -211,7 +213,8 @@ void MonitorSet::evaluate(const cases::MonitorDef& m, const sph::FluidState<Real
           double f[3] = {0.0, 0.0, 0.0};
           const std::size_t first = w.first - nf;  // boundary particles are indexed from the first one
           if (first + w.count > ba.size())
-            throw std::logic_error("monitor \"" + m.name + "\": the solver reported no forces for wall \"" + w.name + "\"");
+            throw std::logic_error("monitor \"" + m.name + "\": the solver reported no forces for wall \"" +
+                                   w.name + "\"");
           for (std::size_t i = first; i < first + w.count; ++i)
             for (int k = 0; k < 3; ++k) f[k] += mass * double(ba[i][k]);
           for (int k = 0; k < 3; ++k) out[k] = f[k];
@@ -223,8 +226,8 @@ void MonitorSet::evaluate(const cases::MonitorDef& m, const sph::FluidState<Real
           binCount_.assign(bins, 0);
           for (std::size_t i = 0; i < nf; ++i) {
             // Particles beyond an open boundary count in the edge bin.
-            const long b = std::clamp(static_cast<long>(std::floor((double(s.x[i][kind.axis]) - lo) / width)), 0L,
-                                      static_cast<long>(bins) - 1);
+            const long b = std::clamp(static_cast<long>(std::floor((double(s.x[i][kind.axis]) - lo) / width)),
+                                      0L, static_cast<long>(bins) - 1);
             if constexpr (std::is_same_v<Kind, cases::VelocityProfileMonitor>)
               binSum_[static_cast<std::size_t>(b)] += double(s.v[i][kind.component]);
             else

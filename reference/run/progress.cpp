@@ -7,7 +7,8 @@ namespace demsph::run {
 
 Progress::Progress(std::ostream& log, bool quiet, double after, double endTime)
     : log_(log), quiet_(quiet), end_(endTime), start_(Clock::now()), loopStart_(start_) {
-  next_ = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(0.0, after)));
+  next_ = start_ +
+          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(0.0, after)));
 }
 
 double Progress::elapsed() const {

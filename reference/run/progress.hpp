@@ -20,10 +20,11 @@ inline std::string formatSeconds(double t) {
   return out.str();
 }
 
-/// The watchdog's diagnostic of step `step` ending at `t` [s] with step `dt` [s]: "step N (t = T s, dt = D s): what",
-/// the one form the fluid, DEM and coupled loops report a stopped run in.
+/// The watchdog's diagnostic of step `step` ending at `t` [s] with step `dt` [s]: "step N (t = T s, dt = D
+/// s): what", the one form the fluid, DEM and coupled loops report a stopped run in.
 inline std::string stepDiagnostic(std::size_t step, double t, double dt, const std::string& what) {
-  return "step " + std::to_string(step) + " (t = " + formatSeconds(t) + " s, dt = " + formatSeconds(dt) + " s): " + what;
+  return "step " + std::to_string(step) + " (t = " + formatSeconds(t) + " s, dt = " + formatSeconds(dt) +
+         " s): " + what;
 }
 
 class Progress {

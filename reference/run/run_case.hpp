@@ -26,9 +26,9 @@ struct RunOptions {
 };
 
 struct RunResult {
-  io::RunSummary summary;  ///< as written to summary.json
-  bool unstable = false;   ///< the watchdog stopped the run; summary.diagnostic says why
-  std::size_t outputs = 0; ///< output times written (rows of series.csv, .vtp files when VTK is on)
+  io::RunSummary summary;   ///< as written to summary.json
+  bool unstable = false;    ///< the watchdog stopped the run; summary.diagnostic says why
+  std::size_t outputs = 0;  ///< output times written (rows of series.csv, .vtp files when VTK is on)
 };
 
 /// Run a case: a fluid alone (runModel), bodies alone (runDem) or both (runCoupled). Throws cases::CaseError

@@ -1,8 +1,8 @@
 // The coupled DEM–SPH run (declared here, defined in run_coupled_impl.hpp as a run type of stepLoop,
 // step_loop.hpp, instantiated for every smoothing kernel × EOS × wall coupling, per scalar type, in
 // run_coupled_double.cpp and run_coupled_float.cpp; the viscosity is Morris's). The DEM side is type-erased
-// (coupling::DemSide, made by makeDemSide, run_coupled_dem.hpp, from the case's three DEM axes), so the 18 DEM
-// combinations do not multiply the instantiations.
+// (coupling::DemSide, made by makeDemSide, run_coupled_dem.hpp, from the case's three DEM axes), so the 18
+// DEM combinations do not multiply the instantiations.
 #pragma once
 
 #include <ostream>
@@ -28,9 +28,10 @@ inline void warnLightBodies(const DemScene& scene, double fluidDensity, std::ost
     if (b.body.motion != dem::Motion::Free || b.isSphere()) continue;
     const double ratio = b.body.mass / b.local.volume() / fluidDensity;
     if (ratio >= kLightBodyRatio) continue;
-    log << "demsph: warning: body \"" << b.name << "\": its density is " << ratio
-        << " × the fluid's, below " << kLightBodyRatio
-        << " ×: the explicit coupling can be unstable for light bodies (added mass); check the result against "
+    log << "demsph: warning: body \"" << b.name << "\": its density is " << ratio << " × the fluid's, below "
+        << kLightBodyRatio
+        << " ×: the explicit coupling can be unstable for light bodies (added mass); check the result "
+           "against "
            "a smaller time.safety_factor\n";
   }
 }

@@ -1,5 +1,5 @@
-// runCoupled instantiated for every kernel × EOS × wall coupling of the registries (kernels/registry.hpp), one
-// table per scalar type (run_coupled_double.cpp, run_coupled_float.cpp), generated from the lists as in
+// runCoupled instantiated for every kernel × EOS × wall coupling of the registries (kernels/registry.hpp),
+// one table per scalar type (run_coupled_double.cpp, run_coupled_float.cpp), generated from the lists as in
 // run_model_instantiate.hpp: the table of the addresses of runCoupled<Kernel, Eos, Wall, Real> over
 // Combinations<SmoothingKernels, EquationsOfState, WallCouplings> instantiates each of them in this
 // translation unit and, having external linkage, keeps them in the object file. The DEM side is not
@@ -24,7 +24,8 @@ constexpr RunCoupledFn runCoupledAddress(boost::mp11::mp_list<Kernel, Eos, Wall>
 }
 /// The addresses of runCoupled<…, Real> over every coupled combination, in registry order.
 template <class Real, class... Combination>
-constexpr std::array<RunCoupledFn, sizeof...(Combination)> runCoupledTable(boost::mp11::mp_list<Combination...>) {
+constexpr std::array<RunCoupledFn, sizeof...(Combination)> runCoupledTable(
+    boost::mp11::mp_list<Combination...>) {
   return {runCoupledAddress<Real>(Combination{})...};
 }
 template <class Real>

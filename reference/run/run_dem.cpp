@@ -18,8 +18,8 @@ void checkDemTimeStep(const DemScene& scene, double limit, std::string_view law,
          << " law at the impact speed " << scene.impactSpeed << " m/s, from " << scene.impactSpeedSource
          << ", or of a body's largest face landing flat, if shorter";
   const double dt0 = scene.time.dt ? *scene.time.dt : scene.time.safetyFactor * limit;
-  checkRunLength(scene.time, scene.output, scene.caseFile, dt0, detail.str(), monitorColumnCount(scene.monitors),
-                 memoryBudget);
+  checkRunLength(scene.time, scene.output, scene.caseFile, dt0, detail.str(),
+                 monitorColumnCount(scene.monitors), memoryBudget);
   if (!(limit < std::numeric_limits<double>::infinity())) return;  // no free body: nothing to resolve
   checkStepMargin(scene.time, scene.caseFile, limit, "DEM contact limit", detail.str(), log);
 }

@@ -1,7 +1,8 @@
 // runDem instantiated for every detector × normal law × friction law of the DEM registries
-// (kernels/registry.hpp), generated from the lists as in run_model_instantiate.hpp: the table of the addresses
-// of runDem<Detector, Law, Friction> over Combinations<ContactDetectors, NormalLaws, FrictionLaws> (defined in
-// run_dem.cpp, with external linkage) instantiates each of them there and keeps them in its object file.
+// (kernels/registry.hpp), generated from the lists as in run_model_instantiate.hpp: the table of the
+// addresses of runDem<Detector, Law, Friction> over Combinations<ContactDetectors, NormalLaws, FrictionLaws>
+// (defined in run_dem.cpp, with external linkage) instantiates each of them there and keeps them in its
+// object file.
 #pragma once
 
 #include <array>

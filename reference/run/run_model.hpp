@@ -1,7 +1,7 @@
 // The fluid run (declared here, defined in run_model_impl.hpp as a run type of stepLoop, step_loop.hpp,
 // instantiated for every registry combination in run_model_double.cpp and run_model_float.cpp) and what the
-// coupled run shares with it: the check of the step at t = 0 (run_model.cpp), the Mach watch, the initial state
-// in the solver's scalar type.
+// coupled run shares with it: the check of the step at t = 0 (run_model.cpp), the Mach watch, the initial
+// state in the solver's scalar type.
 #pragma once
 
 #include <algorithm>
@@ -18,8 +18,8 @@ namespace demsph::run {
 template <class Kernel, class Eos, class Viscosity, class Real>
 RunResult runModel(const FluidScene& scene, const RunOptions& options);
 
-/// Refuse (CaseError at /time/dt or /time/safety_factor) a step above kStepMargin × the stability limit at t = 0,
-/// or, with allow_unstable_dt, warn on `log`. The message gives the step, the limit, its three parts and
+/// Refuse (CaseError at /time/dt or /time/safety_factor) a step above kStepMargin × the stability limit at t
+/// = 0, or, with allow_unstable_dt, warn on `log`. The message gives the step, the limit, its three parts and
 /// the margin.
 /// First the step at t = 0 itself (checkRunLength: a positive normal number, at most kMaxSteps to the end,
 /// the monitors' samples within `memoryBudget` [B], 0: the physical memory).

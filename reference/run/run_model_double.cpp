@@ -1,5 +1,6 @@
-// runModel for every fluid registry combination with Real = double (the float ones are in run_model_float.cpp,
-// so that the two halves compile in parallel); run_model_instantiate.hpp says how the table instantiates them.
+// runModel for every fluid registry combination with Real = double (the float ones are in
+// run_model_float.cpp, so that the two halves compile in parallel); run_model_instantiate.hpp says how the
+// table instantiates them.
 #include "run/run_model_instantiate.hpp"
 
 namespace demsph::run::detail {

@@ -34,7 +34,8 @@ using RunModelTable = decltype(runModelTable<Real>(FluidCombinations{}));
 
 // One instantiation TU per scalar type, so that they compile in parallel: a new scalar type needs its own
 // run_model_<type>.cpp and run_coupled_<type>.cpp (three lines each, like the double ones).
-static_assert(std::is_same_v<kernels::Scalars, boost::mp11::mp_list<double, float>>,
-              "kernels::Scalars changed: add run_model_<type>.cpp and run_coupled_<type>.cpp for the new type");
+static_assert(
+    std::is_same_v<kernels::Scalars, boost::mp11::mp_list<double, float>>,
+    "kernels::Scalars changed: add run_model_<type>.cpp and run_coupled_<type>.cpp for the new type");
 
 }  // namespace demsph::run::detail

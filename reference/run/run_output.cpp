@@ -29,10 +29,12 @@ fs::path RunOutput::prepare(const fs::path& dir) {
       R"(summary\.json|series\.csv|(fluid|bodies)\.pvd|(fluid|bodies)_[0-9]{6}\.vtp)");
   std::vector<fs::path> stale;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    if (e.is_regular_file() && std::regex_match(e.path().filename().string(), kOwn)) stale.push_back(e.path());
+    if (e.is_regular_file() && std::regex_match(e.path().filename().string(), kOwn))
+      stale.push_back(e.path());
   }
   for (const fs::path& p : stale) {
-    if (!fs::remove(p, ec) || ec) throw io::OutputError(p.string() + ": cannot remove the previous run's file");
+    if (!fs::remove(p, ec) || ec)
+      throw io::OutputError(p.string() + ": cannot remove the previous run's file");
   }
   return dir;
 }

@@ -81,7 +81,8 @@ class RunOutput {
   /// One output time of a coupled run: a series.csv row and, with VTK, fluid_<count>.vtp and
   /// bodies_<count>.vtp with their entries in fluid.pvd and bodies.pvd.
   template <class Real, class MakeMesh>
-  void writeBoth(double t, const sph::FluidState<Real>& s, MakeMesh&& mesh, std::span<const double> monitorValues) {
+  void writeBoth(double t, const sph::FluidState<Real>& s, MakeMesh&& mesh,
+                 std::span<const double> monitorValues) {
     if (pvd_) {
       const std::string name = io::fluidVtpName(count_);
       io::writeFluidVtp<Real>(dir_ / name, io::ParticleArrays<Real>{s.x, s.v, s.rho, s.p}, t);

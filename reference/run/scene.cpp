@@ -8,8 +8,8 @@
 
 #include "cases/case_checks.hpp"
 #include "cases/case_reader.hpp"
-#include "geometry/closest_point.hpp"
 #include "coupling/fluid_packing.hpp"
+#include "geometry/closest_point.hpp"
 #include "geometry/shell_particles.hpp"
 #include "io/number_format.hpp"
 
@@ -234,8 +234,9 @@ DemScene demPart(const cases::CaseDef& def) {
     b.body.v = v.velocity;
     b.body.setOmega(v.angularVelocity);
     if (!(surfaceSpeed(b) < cases::kSpeedOfLight)) {  // the reader checked |v|; |ω| r needs the shape
-      throw CaseError(at + (std::holds_alternative<cases::PrescribedMotion>(d.motion) ? "/motion/angular_velocity"
-                                                                                      : "/angular_velocity") +
+      throw CaseError(at +
+                      (std::holds_alternative<cases::PrescribedMotion>(d.motion) ? "/motion/angular_velocity"
+                                                                                 : "/angular_velocity") +
                       ": body \"" + d.name + "\": its surface speed |v| + |ω| r_bounding = " +
                       (std::isfinite(surfaceSpeed(b)) ? formatNumber(surfaceSpeed(b)) + " m/s"
                                                       : std::string("(overflows a double)")) +
@@ -252,9 +253,10 @@ DemScene demPart(const cases::CaseDef& def) {
         for (int j = 0; j < tile.counts[1]; ++j)
           for (int ii = 0; ii < tile.counts[0]; ++ii) {
             dem::DemBody copy = b;
-            copy.name = d.name + "[" + std::to_string(ii) + "," + std::to_string(j) + "," + std::to_string(k) + "]";
-            copy.body.x = scene.params.box.wrap(
-                Eigen::Vector3d(b.body.x + Eigen::Vector3d(ii * tile.pitch[0], j * tile.pitch[1], k * tile.pitch[2])));
+            copy.name =
+                d.name + "[" + std::to_string(ii) + "," + std::to_string(j) + "," + std::to_string(k) + "]";
+            copy.body.x = scene.params.box.wrap(Eigen::Vector3d(
+                b.body.x + Eigen::Vector3d(ii * tile.pitch[0], j * tile.pitch[1], k * tile.pitch[2])));
             group.members.push_back(scene.bodies.size());
             scene.bodies.push_back(std::move(copy));
           }
@@ -263,9 +265,9 @@ DemScene demPart(const cases::CaseDef& def) {
   }
 
   // Minimum image: a body meets one image of each other body when every periodic length is at least the sum
-  // of the two bounding diameters (broad_phase.hpp: two images of b, L apart, cannot both lie within r_a + r_b
-  // of a). The broad phase is rebuilt every step, so no margin is needed (a factor 2 was asked until 2026-12-22;
-  // it kept a slurry of 20 spiky grains out of a box of a few thousand fluid particles).
+  // of the two bounding diameters (broad_phase.hpp: two images of b, L apart, cannot both lie within r_a +
+  // r_b of a). The broad phase is rebuilt every step, so no margin is needed (a factor 2 was asked until
+  // 2026-12-22; it kept a slurry of 20 spiky grains out of a box of a few thousand fluid particles).
   if (def.domain) {
     double largest = 0.0;
     std::size_t ia = 0, ib = 0;
@@ -273,8 +275,7 @@ DemScene demPart(const cases::CaseDef& def) {
       if (scene.bodies[i].body.motion != dem::Motion::Free &&
           scene.bodies[j].body.motion != dem::Motion::Free)
         return;
-      const double sum =
-          2.0 * (scene.bodies[i].radius() + scene.bodies[j].radius());
+      const double sum = 2.0 * (scene.bodies[i].radius() + scene.bodies[j].radius());
       if (sum > largest) {
         largest = sum;
         ia = i;
@@ -294,7 +295,8 @@ DemScene demPart(const cases::CaseDef& def) {
       throw CaseError(def.file + ": /domain/box: along the periodic axis " + cases::axisName(k) +
                       " the domain is " + formatNumber(length) +
                       " m long, shorter than the largest sum of two bounding diameters (" + pair + ": " +
-                      formatNumber(largest) + " m) that the minimum-image contact search needs; make the box longer");
+                      formatNumber(largest) +
+                      " m) that the minimum-image contact search needs; make the box longer");
     }
   }
 
@@ -323,8 +325,9 @@ DemScene demPart(const cases::CaseDef& def) {
       const double v = std::sqrt(2.0 * g * (hi - lo));
       if (!(v < cases::kSpeedOfLight)) {
         throw CaseError(def.file + ": /gravity: the fastest fall within the scene, sqrt(2 |g| H) = " +
-                        (std::isfinite(v) ? formatNumber(v) + " m/s" : std::string("(overflows a double)")) + " (H = " +
-                        formatNumber(hi - lo) + " m, the extent of the bodies along g), is not below the speed of "
+                        (std::isfinite(v) ? formatNumber(v) + " m/s" : std::string("(overflows a double)")) +
+                        " (H = " + formatNumber(hi - lo) +
+                        " m, the extent of the bodies along g), is not below the speed of "
                         "light, 2.998e8 m/s (the solvers are Newtonian)");
       }
       if (v > scene.impactSpeed) {
@@ -361,8 +364,8 @@ CoupledScene buildCoupledScene(const cases::CaseDef& def) {
   scene.couplingTorque = def.model.couplingTorque;
 
   // Leave out the lattice sites inside or within the wall coupling's stand-off of a solid (l/2 for the
-  // contact laws: the equilibrium stand-off of Eq. 37 at zero pressure, 5e-7 l absorbing decimal round-off, so
-  // that a site exactly at the stand-off is kept; 0 for the dummy particles, which fill the solid from its
+  // contact laws: the equilibrium stand-off of Eq. 37 at zero pressure, 5e-7 l absorbing decimal round-off,
+  // so that a site exactly at the stand-off is kept; 0 for the dummy particles, which fill the solid from its
   // surface inward: see keepSite).
   const double l = scene.fluid.params.spacing;
   const double standOff =
@@ -382,7 +385,8 @@ CoupledScene buildCoupledScene(const cases::CaseDef& def) {
   auto keepSite = [&](const Eigen::Vector3d& x) {
     if (standOff > 0.0) {
       for (std::size_t k = 0; k < shapes.size(); ++k) {
-        const Eigen::Vector3d d = scene.fluid.domain.minimumImage<double>(Eigen::Vector3d(x - shapes[k].centroid()));
+        const Eigen::Vector3d d =
+            scene.fluid.domain.minimumImage<double>(Eigen::Vector3d(x - shapes[k].centroid()));
         if (d.norm() > shapes[k].boundingRadius() + keep) continue;
         if (geometry::closestPoint(shapes[k], shapes[k].centroid() + d).signedDistance < keep) return false;
       }
@@ -391,7 +395,8 @@ CoupledScene buildCoupledScene(const cases::CaseDef& def) {
     double inside = 0.0;  // of the cell, as a fraction of l³
     const double reach = 0.5 * std::sqrt(3.0) * l;
     for (std::size_t k = 0; k < shapes.size() && inside < 1.0; ++k) {
-      const Eigen::Vector3d d = scene.fluid.domain.minimumImage<double>(Eigen::Vector3d(x - shapes[k].centroid()));
+      const Eigen::Vector3d d =
+          scene.fluid.domain.minimumImage<double>(Eigen::Vector3d(x - shapes[k].centroid()));
       if (d.norm() > shapes[k].boundingRadius() + reach) continue;
       inside += geometry::cubeVolumeInside(shapes[k], shapes[k].centroid() + d, l) / (l * l * l);
     }
@@ -422,7 +427,8 @@ CoupledScene buildCoupledScene(const cases::CaseDef& def) {
           std::vector<Eigen::Vector3d> dummyX;
           std::vector<double> dummyV;
           for (const dem::DemBody& b : scene.dem.bodies) {
-            for (const geometry::ShellParticle& p : geometry::shellParticles(b.local, l, Kernel::support * h + 0.5 * l)) {
+            for (const geometry::ShellParticle& p :
+                 geometry::shellParticles(b.local, l, Kernel::support * h + 0.5 * l)) {
               Eigen::Vector3d xw = b.body.pose().toWorld(p.position);
               scene.fluid.domain.wrap<double>(xw);
               dummyX.push_back(xw);
@@ -436,10 +442,12 @@ CoupledScene buildCoupledScene(const cases::CaseDef& def) {
   }
   if (kept == 0) {
     throw CaseError(def.file + ": /fluid/region: every one of the " + std::to_string(scene.removedParticles) +
-                    " lattice sites lies inside or within the wall coupling's stand-off of a body: there is no fluid left");
+                    " lattice sites lies inside or within the wall coupling's stand-off of a body: there is "
+                    "no fluid left");
   }
   checkProfileBins(def, scene.fluid);
-  if (def.domain->meanPressureGradientCarriesWeight) {  // the reader checked: periodic along g, every body free
+  if (def.domain
+          ->meanPressureGradientCarriesWeight) {  // the reader checked: periodic along g, every body free
     const double m = scene.fluid.params.mass(), rho0 = scene.fluid.params.eos.rho0;
     double mass = double(kept) * m, volume = double(kept) * m / rho0;
     for (const dem::DemBody& b : scene.dem.bodies) {

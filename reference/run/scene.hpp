@@ -25,9 +25,9 @@ struct FluidScene {
   cases::TimeDef time;
   cases::OutputDef output;
   std::vector<cases::MonitorDef> monitors;
-  sph::FluidParams params;            ///< spacing, h/l, EOS (ρ0, B, χ), gravity
+  sph::FluidParams params;  ///< spacing, h/l, EOS (ρ0, B, χ), gravity
   sph::Domain domain;
-  sph::FluidState<double> initial;    ///< positions, velocities, densities; index = (iz·ny + iy)·nx + ix
+  sph::FluidState<double> initial;      ///< positions, velocities, densities; index = (iz·ny + iy)·nx + ix
   std::array<std::size_t, 3> layers{};  ///< lattice layers along x, y, z [-]
   /// The fluid particles are initial[0, fluidCount); the walls' (fluid.walls) follow, wall by wall, each on
   /// the lattice of its region, moving at its velocity.
@@ -50,10 +50,11 @@ struct DemScene {
   cases::TimeDef time;
   cases::OutputDef output;
   std::vector<cases::MonitorDef> monitors;
-  std::vector<dem::DemBody> bodies;  ///< in case order, a tiled body's copies in a row (body_id of the VTK output)
-  std::vector<BodyGroup> groups;     ///< one per case body: its name and its copies (one unless tiled)
-  dem::DemParams params;             ///< gravity, periodic box, friction regularisation
-  double impactSpeed = 0.0;          ///< the speed the automatic step resolves an impact at [m/s]
+  std::vector<dem::DemBody>
+      bodies;  ///< in case order, a tiled body's copies in a row (body_id of the VTK output)
+  std::vector<BodyGroup> groups;  ///< one per case body: its name and its copies (one unless tiled)
+  dem::DemParams params;          ///< gravity, periodic box, friction regularisation
+  double impactSpeed = 0.0;       ///< the speed the automatic step resolves an impact at [m/s]
   std::string impactSpeedSource;  ///< where it comes from, for messages ("dem.impact_speed", "body ...", ...)
 
   /// The group (case body) of every body [-].
@@ -71,10 +72,12 @@ struct CoupledScene {
   FluidScene fluid;
   DemScene dem;
   std::size_t removedParticles = 0;  ///< lattice sites inside or within l/2 of a body at t = 0 [-]
-  kernels::CouplingTorque couplingTorque = kernels::CouplingTorque::SymmetricStress;  ///< model.coupling_torque
+  kernels::CouplingTorque couplingTorque =
+      kernels::CouplingTorque::SymmetricStress;  ///< model.coupling_torque
   /// domain.mean_pressure_gradient "weight": the force per unit volume G = ρ_mix g of the mean pressure
-  /// gradient (zero without it) [N/m³]. fluid.params.gravity is then g − G/ρ0; each free body gets −G V on top
-  /// of its weight. ρ_mix = (N m + Σ M_body) / (N m/ρ0 + Σ V_body), so that the two cancel the weights exactly.
+  /// gradient (zero without it) [N/m³]. fluid.params.gravity is then g − G/ρ0; each free body gets −G V on
+  /// top of its weight. ρ_mix = (N m + Σ M_body) / (N m/ρ0 + Σ V_body), so that the two cancel the weights
+  /// exactly.
   Eigen::Vector3d meanPressureGradient = Eigen::Vector3d::Zero();
   /// The packing of the fluid against the dummy particles (wall coupling "dummy_particles" only).
   coupling::PackingResult packing;

@@ -209,13 +209,13 @@ void checkRunLength(const cases::TimeDef& time, const cases::OutputDef& output, 
   const std::string where = caseFile + (fixed                      ? ": /time/dt: "
                                         : time.safetyFactor != 1.0 ? ": /time/safety_factor: "
                                                                    : ": /time: ");
-  const std::string step =
-      fixed ? "dt = " + io::formatNumber(dt, 4) + " s"
-            : "the automatic step " + std::string(time.safetyFactor != 1.0 ? "safety_factor × limit " : "") + "= " +
-                  io::formatNumber(dt, 4) + " s (" + limitDetail + ")";
+  const std::string step = fixed ? "dt = " + io::formatNumber(dt, 4) + " s"
+                                 : "the automatic step " +
+                                       std::string(time.safetyFactor != 1.0 ? "safety_factor × limit " : "") +
+                                       "= " + io::formatNumber(dt, 4) + " s (" + limitDetail + ")";
   if (!(std::isfinite(dt) && dt >= std::numeric_limits<double>::min())) {
-    throw CaseError(where + step +
-                    " is not a positive normal number (at least 2.2e-308 s): the run cannot " + "advance" +
+    throw CaseError(where + step + " is not a positive normal number (at least 2.2e-308 s): the run cannot " +
+                    "advance" +
                     (fixed ? "" : "; give \"dt\" [s] or change what sets the limit (its terms above)"));
   }
   const double outputs = std::floor(time.end / output.interval) + 2.0;  // 0, interval, ..., end

@@ -40,7 +40,9 @@ std::string parsePointer(const JsonView& where, const std::string& pointer) {
   return pointer;
 }
 
-std::string labelOf(const json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
+std::string labelOf(const json& value) {
+  return value.is_string() ? value.get<std::string>() : value.dump();
+}
 
 StudyAxis parseAxis(const JsonView& v) {
   if (!v.json().is_object()) v.expected("an axis {\"name\": ..., \"pointer\": ..., \"values\": [...]}");
@@ -57,8 +59,9 @@ StudyAxis parseAxis(const JsonView& v) {
       s.set.emplace_back(ptr, value.json());
     } else {
       if (!value.json().is_object())
-        value.expected("a setting {\"label\": ..., \"set\": {\"/json/pointer\": value, ...}} (or give the axis a "
-                       "\"pointer\" and plain values)");
+        value.expected(
+            "a setting {\"label\": ..., \"set\": {\"/json/pointer\": value, ...}} (or give the axis a "
+            "\"pointer\" and plain values)");
       value.checkObject({"label", "set"});
       s.label = value.at("label").asNonEmptyString();
       const JsonView set = value.at("set");
@@ -74,18 +77,21 @@ StudyAxis parseAxis(const JsonView& v) {
   std::set<std::string> labels;
   for (const StudySetting& s : axis.settings)
     if (!labels.insert(s.label).second)
-      v.at("values").fail("two values of axis \"" + cases::shortenForMessage(axis.name) + "\" have the label \"" +
-                          cases::shortenForMessage(s.label) + "\"");
+      v.at("values").fail("two values of axis \"" + cases::shortenForMessage(axis.name) +
+                          "\" have the label \"" + cases::shortenForMessage(s.label) + "\"");
   return axis;
 }
 
-std::string number(double x) { return io::formatNumber(x); }
+std::string number(double x) {
+  return io::formatNumber(x);
+}
 
 /// The labels of a run, "axis=label, axis=label" (each cut for a message).
 std::string describe(const StudyDef& s, const std::vector<std::string>& labels) {
   std::string out;
   for (std::size_t a = 0; a < labels.size(); ++a)
-    out += (a ? ", " : "") + cases::shortenForMessage(s.axes[a].name) + "=" + cases::shortenForMessage(labels[a]);
+    out += (a ? ", " : "") + cases::shortenForMessage(s.axes[a].name) + "=" +
+           cases::shortenForMessage(labels[a]);
   return out;
 }
 
@@ -98,9 +104,12 @@ std::string csvField(const std::string& text) {
 
 const char* statisticName(StudyStatistic st) {
   switch (st) {
-    case StudyStatistic::Mean: return "mean";
-    case StudyStatistic::Final: return "final";
-    case StudyStatistic::Slope: return "slope";
+    case StudyStatistic::Mean:
+      return "mean";
+    case StudyStatistic::Final:
+      return "final";
+    case StudyStatistic::Slope:
+      return "slope";
   }
   return "";
 }
@@ -160,9 +169,10 @@ void writeTables(const StudyDef& s, const std::vector<StudyRun>& runs, const fs:
     // The cost per simulated second; none (null) when it overflows (a simulated time near 5e-324 s).
     const double cost = r.simTime > 0.0 ? r.wallSeconds / r.simTime : 0.0;
     const bool costFinite = std::isfinite(cost);
-    csv << ',' << r.status << ',' << r.steps << ',' << number(r.simTime) << ',' << number(r.wallSeconds) << ','
-        << (costFinite ? number(cost) : std::string()) << ',' << number(r.particleStepsPerSecond) << ',' << (std::isfinite(r.value) ? number(r.value) : std::string()) << ','
-        << number(r.reference) << ',' << (r.relError ? number(*r.relError) : std::string()) << '\n';
+    csv << ',' << r.status << ',' << r.steps << ',' << number(r.simTime) << ',' << number(r.wallSeconds)
+        << ',' << (costFinite ? number(cost) : std::string()) << ',' << number(r.particleStepsPerSecond)
+        << ',' << (std::isfinite(r.value) ? number(r.value) : std::string()) << ',' << number(r.reference)
+        << ',' << (r.relError ? number(*r.relError) : std::string()) << '\n';
     json row;
     row["run"] = i;
     json labels = json::object();
@@ -199,8 +209,8 @@ double referenceOf(const StudyDef& s, const cases::CaseDef& def, const std::stri
   if (it == def.monitors.end()) {
     std::string names;
     for (const cases::MonitorDef& m : def.monitors) names += (names.empty() ? "\"" : ", \"") + m.name + "\"";
-    throw CaseError(s.file + ": /monitor: " + run + ": the case has no monitor \"" + s.monitor + "\" (its monitors: " +
-                    (names.empty() ? std::string("none") : names) + ")");
+    throw CaseError(s.file + ": /monitor: " + run + ": the case has no monitor \"" + s.monitor +
+                    "\" (its monitors: " + (names.empty() ? std::string("none") : names) + ")");
   }
   const std::size_t columns = cases::monitorColumns(*it).size();
   if (std::size_t(s.component) >= columns) {
@@ -211,26 +221,30 @@ double referenceOf(const StudyDef& s, const cases::CaseDef& def, const std::stri
     // The fit needs two output times in the window [(1 − window) end, end]: the outputs are k × interval.
     const double end = def.time->end, from = (1.0 - it->window) * end, interval = def.output.interval;
     int outputs = 1;  // the end
-    for (double k = std::ceil(from / interval - 1e-9); k * interval < end * (1.0 - 1e-9) && outputs < 2; k += 1.0)
+    for (double k = std::ceil(from / interval - 1e-9); k * interval < end * (1.0 - 1e-9) && outputs < 2;
+         k += 1.0)
       ++outputs;
     if (outputs < 2) {
-      throw CaseError(s.file + ": /statistic: " + run + ": \"slope\" needs at least 2 output times in monitor \"" +
-                      s.monitor + "\"'s window (the last " + number(it->window * end) + " s of the run), found " +
+      throw CaseError(s.file + ": /statistic: " + run +
+                      ": \"slope\" needs at least 2 output times in monitor \"" + s.monitor +
+                      "\"'s window (the last " + number(it->window * end) + " s of the run), found " +
                       std::to_string(outputs) + "; lower output.interval or widen the window");
     }
     if (!s.reference) {
-      throw CaseError(s.file + ": /reference: missing: the statistic \"slope\" needs the study's own reference "
+      throw CaseError(s.file +
+                      ": /reference: missing: the statistic \"slope\" needs the study's own reference "
                       "(a monitor's reference is for its mean)");
     }
   }
   if (s.reference) return *s.reference;
   if (!it->reference) {
-    throw CaseError(s.file + ": /reference: missing: monitor \"" + s.monitor +
-                    "\" of the case has no \"reference\"; give the study one, {\"value\": ..., \"source\": ...}");
+    throw CaseError(
+        s.file + ": /reference: missing: monitor \"" + s.monitor +
+        "\" of the case has no \"reference\"; give the study one, {\"value\": ..., \"source\": ...}");
   }
   if (std::size_t(s.component) >= it->reference->value.size()) {
-    throw CaseError(s.file + ": /component: the reference of monitor \"" + s.monitor + "\" has no component " +
-                    std::to_string(s.component));
+    throw CaseError(s.file + ": /component: the reference of monitor \"" + s.monitor +
+                    "\" has no component " + std::to_string(s.component));
   }
   return it->reference->value[std::size_t(s.component)];
 }
@@ -241,7 +255,8 @@ StudyDef readStudy(const fs::path& file) {
   const json doc = cases::loadJsonFile(file);
   const JsonView root(doc, file.string());
   if (!doc.is_object()) root.expected("a study object {\"name\", \"case\", \"monitor\", \"axes\", ...}");
-  root.checkObject({"name", "description", "case", "monitor", "component", "statistic", "reference", "set", "axes"});
+  root.checkObject(
+      {"name", "description", "case", "monitor", "component", "statistic", "reference", "set", "axes"});
   StudyDef s;
   s.file = file.string();
   s.name = root.at("name").asNonEmptyString();
@@ -253,11 +268,16 @@ StudyDef readStudy(const fs::path& file) {
   s.component = root.optionalInt("component", 0, 0, 1 << 20);
   if (const auto st = root.find("statistic")) {
     const std::string v = st->asString();
-    if (v == "mean") s.statistic = StudyStatistic::Mean;
-    else if (v == "final") s.statistic = StudyStatistic::Final;
-    else if (v == "slope") s.statistic = StudyStatistic::Slope;
-    else st->expected("\"mean\" (the monitor's window mean), \"final\" (its value at the end) or \"slope\" (the "
-                      "least-squares d/dt of its output series over its window)");
+    if (v == "mean")
+      s.statistic = StudyStatistic::Mean;
+    else if (v == "final")
+      s.statistic = StudyStatistic::Final;
+    else if (v == "slope")
+      s.statistic = StudyStatistic::Slope;
+    else
+      st->expected(
+          "\"mean\" (the monitor's window mean), \"final\" (its value at the end) or \"slope\" (the "
+          "least-squares d/dt of its output series over its window)");
   }
   if (const auto ref = root.find("reference")) {
     if (!ref->json().is_object()) ref->expected("a reference {\"value\": [number], \"source\": [text]}");
@@ -266,13 +286,15 @@ StudyDef readStudy(const fs::path& file) {
     s.referenceSource = ref->optionalString("source", "");
     if (*s.reference == 0.0) ref->at("value").fail("a relative error needs a reference other than 0");
     if (!(std::abs(*s.reference) >= std::numeric_limits<double>::min())) {
-      ref->at("value").fail("a relative error needs a reference of magnitude at least 2.2e-308 (a normal double), found " +
-                            number(*s.reference));
+      ref->at("value").fail(
+          "a relative error needs a reference of magnitude at least 2.2e-308 (a normal double), found " +
+          number(*s.reference));
     }
   }
   if (const auto set = root.find("set")) {
     if (!set->json().is_object()) set->expected("an object of JSON pointer → value, made in every run");
-    for (const auto& [key, val] : set->json().items()) s.common.set.emplace_back(parsePointer(set->at(key), key), val);
+    for (const auto& [key, val] : set->json().items())
+      s.common.set.emplace_back(parsePointer(set->at(key), key), val);
   }
   std::set<std::string> names;
   for (const JsonView& a : root.at("axes").items(1)) {
@@ -299,10 +321,11 @@ std::vector<const StudySetting*> settingsOf(const StudyDef& s, std::size_t i) {
 /// case has no place for it. An object may gain a member (a key the case leaves out, "/time/dt"; a missing
 /// object on the way is made); an array only has its elements: an index past its end, or "-", is refused
 /// (nlohmann's json_pointer would resize the array: "/bodies/100000000" allocated 19 GB before it refused).
-void setAt(const StudyDef& s, json& doc, const std::string& pointer, const json& value, const std::string& who) {
+void setAt(const StudyDef& s, json& doc, const std::string& pointer, const json& value,
+           const std::string& who) {
   auto refuse = [&](const std::string& why) {
-    throw CaseError(s.file + ": " + who + ": cannot set " + cases::shortenForMessage(pointer) + " in the case " +
-                    s.caseFile.string() + ": " + why);
+    throw CaseError(s.file + ": " + who + ": cannot set " + cases::shortenForMessage(pointer) +
+                    " in the case " + s.caseFile.string() + ": " + why);
   };
   json* at = &doc;
   std::string done;  // the pointer up to `at`
@@ -321,16 +344,19 @@ void setAt(const StudyDef& s, json& doc, const std::string& pointer, const json&
       at = &(*at)[token];
     } else if (at->is_array()) {
       auto digit = [](char c) { return c >= '0' && c <= '9'; };
-      const bool digits = !token.empty() && token.size() <= 18 && std::all_of(token.begin(), token.end(), digit) &&
+      const bool digits = !token.empty() && token.size() <= 18 &&
+                          std::all_of(token.begin(), token.end(), digit) &&
                           (token.size() == 1 || token[0] != '0');
       if (!digits || std::stoull(token) >= at->size()) {
-        refuse((done.empty() ? std::string("the case's root") : cases::shortenForMessage(done)) + " is an array of " +
-               std::to_string(at->size()) + " elements, and \"" + cases::shortenForMessage(token) +
+        refuse((done.empty() ? std::string("the case's root") : cases::shortenForMessage(done)) +
+               " is an array of " + std::to_string(at->size()) + " elements, and \"" +
+               cases::shortenForMessage(token) +
                "\" is not the index of one of them (a study sets values; it does not add elements)");
       }
       at = &(*at)[std::stoull(token)];
     } else {
-      refuse(cases::shortenForMessage(done) + " is " + cases::describeJson(*at) + ", not an object or an array");
+      refuse(cases::shortenForMessage(done) + " is " + cases::describeJson(*at) +
+             ", not an object or an array");
     }
     done += pointer.substr(from - 1, to - from + 1);
     from = to + 1;
@@ -412,7 +438,8 @@ StudyRun runStudyPoint(const StudyDef& s, const json& caseDoc, std::size_t i, co
   row.simTime = sum.simTime;
   row.wallSeconds = sum.wallSeconds;
   row.particleStepsPerSecond =
-      sum.wallSeconds > 0.0 ? double(sum.fluidParticles + sum.bodies) * double(sum.steps) / sum.wallSeconds : 0.0;
+      sum.wallSeconds > 0.0 ? double(sum.fluidParticles + sum.bodies) * double(sum.steps) / sum.wallSeconds
+                            : 0.0;
   row.value = NAN;
   if (s.statistic == StudyStatistic::Slope) {
     row.value = seriesSlope(s, def, runDir / "series.csv");
@@ -450,7 +477,8 @@ std::vector<StudyRun> runStudy(const StudyDef& s, const fs::path& outDir, std::o
     runs.push_back(runStudyPoint(s, docs[i], i, outDir / "runs" / name, log, options));
     writeTables(s, runs, outDir);
     const StudyRun& row = runs.back();
-    log << "study " << cases::shortenForMessage(s.name) << ": " << runName(s, i, row.labels) << ": " << row.status;
+    log << "study " << cases::shortenForMessage(s.name) << ": " << runName(s, i, row.labels) << ": "
+        << row.status;
     if (row.relError) log << ", rel_error " << number(*row.relError);
     log << ", " << number(row.wallSeconds) << " s wall (" << i + 1 << "/" << total << ")\n";
   }

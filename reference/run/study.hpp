@@ -39,15 +39,15 @@ struct StudyAxis {
 enum class StudyStatistic { Mean, Final, Slope };
 
 struct StudyDef {
-  std::string file;                     ///< the study file, for messages
+  std::string file;  ///< the study file, for messages
   std::string name;
-  std::filesystem::path caseFile;       ///< resolved against the study file's folder
-  std::string monitor;                  ///< the monitor whose value is measured
-  int component = 0;                    ///< which of its values [-]
+  std::filesystem::path caseFile;  ///< resolved against the study file's folder
+  std::string monitor;             ///< the monitor whose value is measured
+  int component = 0;               ///< which of its values [-]
   StudyStatistic statistic = StudyStatistic::Mean;
-  std::optional<double> reference;      ///< absent: the monitor's own reference, that component
-  std::string referenceSource;          ///< where the study's reference comes from
-  StudySetting common;                  ///< "set": replacements made in every run, before the axes'
+  std::optional<double> reference;  ///< absent: the monitor's own reference, that component
+  std::string referenceSource;      ///< where the study's reference comes from
+  StudySetting common;              ///< "set": replacements made in every run, before the axes'
   std::vector<StudyAxis> axes;
 };
 
@@ -62,7 +62,7 @@ struct StudyRun {
   double simTime = 0.0, wallSeconds = 0.0;
   double particleStepsPerSecond = 0.0;
   double value = 0.0, reference = 0.0;
-  std::optional<double> relError;   ///< absent for an unstable run
+  std::optional<double> relError;  ///< absent for an unstable run
 };
 
 /// The case of every run, in grid order, each read by the case reader and checked to have the study's
@@ -78,14 +78,16 @@ std::vector<std::string> studyRunLabels(const StudyDef& study, std::size_t i);
 
 /// How the runs of a study are made.
 struct StudyRunOptions {
-  std::size_t memoryBudget = 0;         ///< each run's RunOptions::memoryBudget [B]; 0: the physical memory
-  std::optional<double> progressAfter;  ///< each run reports its progress after this wall time [s]; absent: quiet
+  std::size_t memoryBudget = 0;  ///< each run's RunOptions::memoryBudget [B]; 0: the physical memory
+  std::optional<double>
+      progressAfter;  ///< each run reports its progress after this wall time [s]; absent: quiet
 };
 
 /// Run i of the grid (its case from studyCases) into `runDir`, quietly unless `options` say (warnings to
 /// `log`), and measure it.
 StudyRun runStudyPoint(const StudyDef& study, const nlohmann::json& caseDoc, std::size_t i,
-                       const std::filesystem::path& runDir, std::ostream& log, const StudyRunOptions& options = {});
+                       const std::filesystem::path& runDir, std::ostream& log,
+                       const StudyRunOptions& options = {});
 
 /// Run every combination; write DIR/study.csv, DIR/study.json and DIR/runs/NNN/. One line per run on `log`.
 /// Throws cases::CaseError for a setting the case reader refuses or a monitor the case lacks, and

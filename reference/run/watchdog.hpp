@@ -15,8 +15,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <ostream>
 #include <optional>
+#include <ostream>
 #include <span>
 #include <sstream>
 #include <string>
@@ -98,8 +98,8 @@ inline std::optional<std::string> checkBodies(std::span<const dem::DemBody> bodi
 /// escape depth a sphere passes through another one without a diagnostic (docs/stability.md).
 inline constexpr double kDeepOverlapWarning = 0.1;
 
-/// The one warning on `log` of a run the first time a contact is deeper than kDeepOverlapWarning × the smaller
-/// bounding radius.
+/// The one warning on `log` of a run the first time a contact is deeper than kDeepOverlapWarning × the
+/// smaller bounding radius.
 class DeepOverlapWatch {
  public:
   explicit DeepOverlapWatch(std::ostream& log) : log_(log) {}
@@ -151,8 +151,8 @@ std::optional<std::string> checkState(const sph::FluidState<Real>& s, double rho
   return std::nullopt;
 }
 
-/// At t = 0: refuse (cases::CaseError at the monitor's JSON path) a case whose first sample of `monitors` is not
-/// finite: its state overflows a double before the first step (a density of 1e308 kg/m³, ...).
+/// At t = 0: refuse (cases::CaseError at the monitor's JSON path) a case whose first sample of `monitors` is
+/// not finite: its state overflows a double before the first step (a density of 1e308 kg/m³, ...).
 inline void refuseNonFiniteStart(const MonitorSeries& monitors, const std::string& caseFile) {
   if (const auto bad = monitors.lastNonFinite()) {
     throw cases::CaseError(caseFile + ": " + bad->path + ": at t = 0 " + bad->what +
@@ -160,9 +160,9 @@ inline void refuseNonFiniteStart(const MonitorSeries& monitors, const std::strin
   }
 }
 
-/// After a step: nothing if the last sample of `monitors` is finite; else why not, the sample dropped (the run
-/// stops as unstable with the series and the means of the good samples; a value of a monitor overflowing a
-/// double is what the writers would refuse).
+/// After a step: nothing if the last sample of `monitors` is finite; else why not, the sample dropped (the
+/// run stops as unstable with the series and the means of the good samples; a value of a monitor overflowing
+/// a double is what the writers would refuse).
 inline std::optional<std::string> nonFiniteSample(MonitorSeries& monitors) {
   const auto bad = monitors.lastNonFinite();
   if (!bad) return std::nullopt;

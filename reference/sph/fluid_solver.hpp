@@ -10,10 +10,10 @@
 // the cubic spline, Wendland C2, the quintic spline at h = 1.5 l); undamped sound grows by ~0.3 (ω dt)² per
 // step at any dt, and the viscosity keeps it bounded (verification/sph_physics/time_step_test.cpp).
 //
-// Boundary particles (the walls of LIGGGHTS and Morris et al. 1997; fluid.walls): particles [firstBoundary, n)
-// enter every pair sum and integrate their density like the fluid, but keep their velocity: after each rate
-// evaluation their pair accelerations (less gravity) are kept in boundaryAccelerations() and their a is set
-// to zero, so the step moves them at constant velocity with v_est = v (LIGGGHTS: fix setforce 0 0 0).
+// Boundary particles (the walls of LIGGGHTS and Morris et al. 1997; fluid.walls): particles [firstBoundary,
+// n) enter every pair sum and integrate their density like the fluid, but keep their velocity: after each
+// rate evaluation their pair accelerations (less gravity) are kept in boundaryAccelerations() and their a is
+// set to zero, so the step moves them at constant velocity with v_est = v (LIGGGHTS: fix setforce 0 0 0).
 //
 // Variants are template parameters: Kernel (kernels/smoothing), Eos (kernels/eos), Viscosity
 // (kernels/viscosity), Real (double or float). The pair terms are evaluated in one pass over the half pairs.
@@ -47,8 +47,8 @@
 
 #include "kernels/eos/tait.hpp"
 #include "kernels/smoothing/kernel.hpp"
-#include "kernels/viscosity/morris.hpp"
 #include "kernels/viscosity/artificial_liggghts.hpp"
+#include "kernels/viscosity/morris.hpp"
 #include "sph/fluid_state.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/parallel.hpp"
@@ -180,13 +180,19 @@ class FluidSolver {
   }
 
   /// The first boundary particle (= size(): none) [-].
-  std::size_t firstBoundary() const { return firstBoundary_; }
+  std::size_t firstBoundary() const {
+    return firstBoundary_;
+  }
   /// The pair accelerations of the boundary particles in the last rate evaluation (gravity excluded), index
   /// i − firstBoundary() [m/s²]; m times their sum is the fluid's force on a wall.
-  const std::vector<Vec>& boundaryAccelerations() const { return boundaryAccel_; }
+  const std::vector<Vec>& boundaryAccelerations() const {
+    return boundaryAccel_;
+  }
 
   /// Pair interactions evaluated in the last rate computation [-].
-  std::size_t pairCount() const { return pairs_; }
+  std::size_t pairCount() const {
+    return pairs_;
+  }
 
   // --- The pair search (not physics: every choice gives the same rates to round-off). ---
   void setPairSearch(PairSearch search) {
@@ -200,10 +206,16 @@ class FluidSolver {
     listBuilt_ = false;
   }
   /// The skin requested [m]; the list may use a thinner one in a short periodic box (verletList().skin()).
-  double skin() const { return skin_; }
+  double skin() const {
+    return skin_;
+  }
   /// Verlet list builds since construction [-] (the fast path rebuilds when a particle moved > skin/2).
-  std::size_t listBuilds() const { return builds_; }
-  const VerletList<Real>& verletList() const { return list_; }
+  std::size_t listBuilds() const {
+    return builds_;
+  }
+  const VerletList<Real>& verletList() const {
+    return list_;
+  }
   /// Bytes held by the solver's arrays (state, integrator scratch, pair search, pair-loop scratch) [B].
   std::size_t memoryBytes() const {
     const auto& s = state_;
@@ -211,13 +223,12 @@ class FluidSolver {
     for (const RowScratch& r : scratch_)
       scratch += sizeof(Real) * r.columns.capacity() + sizeof(std::uint32_t) * r.slots.capacity();
     for (const std::vector<Rate>& r : reduceScratch_) scratch += sizeof(Rate) * r.capacity();
-    return sizeof(Vec) *
-               (s.x.capacity() + s.v.capacity() + s.a.capacity() + vEst_.capacity()) +
+    return sizeof(Vec) * (s.x.capacity() + s.v.capacity() + s.a.capacity() + vEst_.capacity()) +
            sizeof(Vec) * (boundaryAccel_.capacity() + refAccel_.capacity()) +
            sizeof(Real) * (s.rho.capacity() + s.drho.capacity() + s.p.capacity() + rhoCarry_.capacity() +
                            refDrho_.capacity()) +
-           sizeof(Slot) * slots_.capacity() + sizeof(Rate) * rates_.capacity() + scratch + cells_.memoryBytes() +
-           list_.memoryBytes();
+           sizeof(Slot) * slots_.capacity() + sizeof(Rate) * rates_.capacity() + scratch +
+           cells_.memoryBytes() + list_.memoryBytes();
   }
 
   static constexpr double kDefaultSkinOverH = 0.3;
@@ -302,9 +313,10 @@ class FluidSolver {
     refDrho_.assign(chunks * n, Real(0));
     std::size_t pairs = 0;
     if (search_ == PairSearch::bruteForce) {
-      forEachPairBruteForce(state_.x, domain_, Real(cutoff()), [&](std::size_t i, std::size_t j, const Vec& d, Real r2) {
-        pairs += pairInto(refAccel_.data(), refDrho_.data(), i, j, d, r2);
-      });
+      forEachPairBruteForce(state_.x, domain_, Real(cutoff()),
+                            [&](std::size_t i, std::size_t j, const Vec& d, Real r2) {
+                              pairs += pairInto(refAccel_.data(), refDrho_.data(), i, j, d, r2);
+                            });
     } else {
       const std::ptrdiff_t chunkCount = std::ptrdiff_t(chunks);
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : pairs)
@@ -403,7 +415,8 @@ class FluidSolver {
           // The chunk's cover [base, base + span) as at most two runs of slots, each met with [b0, b1).
           const std::size_t base = chunks[k].base, span = chunks[k].span;
           const Rate* buffer = rates_.data() + rateOffset_[k];
-          const std::size_t runs[2][2] = {{base, std::min(n, base + span)}, {0, base + span > n ? base + span - n : 0}};
+          const std::size_t runs[2][2] = {{base, std::min(n, base + span)},
+                                          {0, base + span > n ? base + span - n : 0}};
           for (const auto& run : runs) {
             const std::size_t lo = std::max(run[0], b0), hi = std::min(run[1], b1);
             const Rate* from = buffer + (run[0] == base ? lo - base : lo + (n - base));
@@ -442,7 +455,8 @@ class FluidSolver {
       if constexpr (kMorrisColumns) {
         pairs += pairLoopColumns(chunk, buffer, scratch_[std::size_t(threadIndex())], MorrisColumns(*this));
       } else if constexpr (kArtificialColumns) {
-        pairs += pairLoopColumns(chunk, buffer, scratch_[std::size_t(threadIndex())], ArtificialColumns(*this));
+        pairs +=
+            pairLoopColumns(chunk, buffer, scratch_[std::size_t(threadIndex())], ArtificialColumns(*this));
       } else {
         pairs += pairLoopGeneric(chunk, buffer);
       }
@@ -515,7 +529,8 @@ class FluidSolver {
   };
 
   /// The Morris viscosity's pair terms in column form: the terms of MorrisViscosity::acceleration and the
-  /// pressure and continuity terms of ratesReference, regrouped. With F = (dW/dr)/r, so that ∇_a W_ab = F r_ab,
+  /// pressure and continuity terms of ratesReference, regrouped. With F = (dW/dr)/r, so that ∇_a W_ab = F
+  /// r_ab,
   ///   dv_a/dt += [−m (p_a/ρ_a² + p_b/ρ_b²) F] r_ab + [2 m η F r² / (ρ_a ρ_b (r² + 0.01 h²))] v_ab,
   ///   dρ_a/dt += m F (v_ab · r_ab),
   /// with one division per pair, 1/(r (r² + 0.01 h²)), from which 1/r and 1/(r² + 0.01 h²) follow: F and the
@@ -554,8 +569,8 @@ class FluidSolver {
   ///   Π_ab = (−α c μ + β μ²) 2/(ρ_a + ρ_b),  μ = h vr / (r² + η_art),
   /// else Π_ab = 0, and
   ///   dv_a/dt += [−m (p_a/ρ_a² + p_b/ρ_b² + Π_ab) F] r_ab,   dρ_a/dt += m F vr,
-  /// the terms of ArtificialViscosityLiggghts::acceleration and of ratesReference, regrouped. μ is formed from
-  /// min(vr, 0) (no branch, so that the loop vectorises). `aux` is ρ.
+  /// the terms of ArtificialViscosityLiggghts::acceleration and of ratesReference, regrouped. μ is formed
+  /// from min(vr, 0) (no branch, so that the loop vectorises). `aux` is ρ.
   struct ArtificialColumns {
     Real m, h, alphaC, beta, etaArt;
     explicit ArtificialColumns(const FluidSolver& s)
@@ -576,7 +591,8 @@ class FluidSolver {
         const Real F = dWs[t] / rs[t];
         const Real dx = dxs[t], dy = dys[t], dz = dzs[t];
         const Real vr = vxs[t] * dx + vys[t] * dy + vzs[t] * dz;
-        const Real mu = h * std::min(vr, Real(0)) / (r2s[t] + etaArt);  // 0, and so Π_ab = 0, unless approaching
+        const Real mu =
+            h * std::min(vr, Real(0)) / (r2s[t] + etaArt);  // 0, and so Π_ab = 0, unless approaching
         const Real pi = (-alphaC * mu + beta * mu * mu) * Real(2) / (rhoA + auxs[t]);
         const Real s = -m * (pps[t] + pi) * F;
         axs[t] = s * dx;
@@ -589,8 +605,8 @@ class FluidSolver {
 
   /// The pair loop of one chunk in column form, row by row (the pairs (a, b) of slot a) in three passes:
   /// (1) the candidates' separations, the pairs closer than the cutoff compacted into contiguous columns
-  /// without a branch; (2) the arithmetic on the columns (sqrt through Eigen's packet math, the kernel's f'(q)
-  /// per pair, then `terms`, a loop the compiler vectorises); (3) the scatter to b and the sums for a.
+  /// without a branch; (2) the arithmetic on the columns (sqrt through Eigen's packet math, the kernel's
+  /// f'(q) per pair, then `terms`, a loop the compiler vectorises); (3) the scatter to b and the sums for a.
   template <class Terms>
   std::size_t pairLoopColumns(const typename VerletList<Real>::Chunk& chunk, Rate* rate, RowScratch& scratch,
                               const Terms& terms) const {
@@ -720,13 +736,13 @@ class FluidSolver {
   bool listBuilt_ = false;
   std::size_t builds_ = 0;
   std::vector<Slot> slots_;
-  std::vector<Rate> rates_;                 ///< the chunks' buffers, chunk k's at rateOffset_[k]
+  std::vector<Rate> rates_;  ///< the chunks' buffers, chunk k's at rateOffset_[k]
   std::vector<std::size_t> rateOffset_;
-  std::vector<RowScratch> scratch_;         ///< pairLoopColumns: one per thread
+  std::vector<RowScratch> scratch_;               ///< pairLoopColumns: one per thread
   std::vector<std::vector<Rate>> reduceScratch_;  ///< ratesVerlet's reduction: one block per thread
-  std::vector<Vec> refAccel_;               ///< the reference path: per chunk, accelerations of all particles
-  std::vector<Real> refDrho_;               ///< and their dρ/dt
-  std::vector<Vec> vEst_;  ///< step(): v + dt a, the velocities the rates see [m/s]
+  std::vector<Vec> refAccel_;   ///< the reference path: per chunk, accelerations of all particles
+  std::vector<Real> refDrho_;   ///< and their dρ/dt
+  std::vector<Vec> vEst_;       ///< step(): v + dt a, the velocities the rates see [m/s]
   std::vector<Real> rhoCarry_;  ///< float only: the compensation of the density sums (addDensity) [kg/m³]
   std::size_t pairs_ = 0;
   std::size_t firstBoundary_ = 0;  ///< set in the constructor

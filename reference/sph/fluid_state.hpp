@@ -9,13 +9,13 @@ namespace demsph::sph {
 
 template <class Real>
 struct FluidState {
-  std::vector<Vec3T<Real>> x;   ///< positions [m]
-  std::vector<Vec3T<Real>> v;   ///< velocities [m/s]
-  std::vector<Vec3T<Real>> a;   ///< accelerations [m/s²] (from the last rate evaluation)
-  std::vector<Real> rho;        ///< densities [kg/m³]
-  std::vector<Real> drho;       ///< dρ/dt [kg/(m³ s)] (from the last rate evaluation)
-  std::vector<Real> p;          ///< pressures [Pa] (from the last rate evaluation)
-  Real mass = 0;                ///< mass per particle [kg]
+  std::vector<Vec3T<Real>> x;  ///< positions [m]
+  std::vector<Vec3T<Real>> v;  ///< velocities [m/s]
+  std::vector<Vec3T<Real>> a;  ///< accelerations [m/s²] (from the last rate evaluation)
+  std::vector<Real> rho;       ///< densities [kg/m³]
+  std::vector<Real> drho;      ///< dρ/dt [kg/(m³ s)] (from the last rate evaluation)
+  std::vector<Real> p;         ///< pressures [Pa] (from the last rate evaluation)
+  Real mass = 0;               ///< mass per particle [kg]
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n) {

@@ -78,7 +78,9 @@ class CellList {
                           F&& f) const;
 
   /// Cells in the grid [-].
-  std::uint32_t cellCount() const { return std::uint32_t(n_[0]) * std::uint32_t(n_[1]) * std::uint32_t(n_[2]); }
+  std::uint32_t cellCount() const {
+    return std::uint32_t(n_[0]) * std::uint32_t(n_[1]) * std::uint32_t(n_[2]);
+  }
   /// `chunks` + 1 cell boundaries 0 = c_0 <= c_1 <= … <= c_chunks = cellCount(), whole cells, c_k the first
   /// cell whose particles start at or after slot k · size / chunks: runs of cells of about equal particle
   /// counts.

@@ -1,6 +1,7 @@
 // The threads of the parallel loops (OpenMP; without it, one): how many a parallel region may have (OpenMP's
-// count: OMP_NUM_THREADS, else every core, unless setThreads changed it), and which one is running. The results of the loops never depend on either (see fluid_solver.hpp, "Threads"); the index
-// only picks a thread's scratch memory.
+// count: OMP_NUM_THREADS, else every core, unless setThreads changed it), and which one is running. The
+// results of the loops never depend on either (see fluid_solver.hpp, "Threads"); the index only picks a
+// thread's scratch memory.
 #pragma once
 
 #ifdef _OPENMP

@@ -236,7 +236,8 @@ TEST(Icosahedron, ClosedFormsMatchMethodNotes) {
   }
   // Linear in the circumradius.
   EXPECT_DOUBLE_EQ(ico::edge(3.0 * kCircumradius), 3.0 * ico::edge(kCircumradius));
-  EXPECT_DOUBLE_EQ(ico::translationalRadius(3.0 * kCircumradius), 3.0 * ico::translationalRadius(kCircumradius));
+  EXPECT_DOUBLE_EQ(ico::translationalRadius(3.0 * kCircumradius),
+                   3.0 * ico::translationalRadius(kCircumradius));
 }
 
 TEST(Icosahedron, ClosedFormsMatchTheGeometryLibrary) {
@@ -262,7 +263,8 @@ TEST(StokesResistance, IcosahedronDragAndTorqueMatchMethodNotes) {
   // The drag in its other published form, the drag coefficient C_D = 24/Re of creeping flow past a sphere
   // (Re = ρ U 2R / η; e.g. White, Fluid Mechanics, §7.6): F = C_D · ½ ρ U² · π R², any density ρ. Rounding.
   const double rho = 1130.0, u = 5.0, re = rho * u * 2.0 * rt / kEta;
-  EXPECT_NEAR(stokesDrag(kEta, rt, u), 24.0 / re * 0.5 * rho * u * u * std::numbers::pi * rt * rt, 1e-14 * 14.63e-6);
+  EXPECT_NEAR(stokesDrag(kEta, rt, u), 24.0 / re * 0.5 * rho * u * u * std::numbers::pi * rt * rt,
+              1e-14 * 14.63e-6);
   // By hand from the case's data (η = 0.09 Pa s, R_t = 1.7252 µm, U = 5 m/s, R_r = 1.7298 µm, γ̇ = 0.5 µs⁻¹):
   // 6π · 0.09 · 1.7252e-6 · 5 = 1.46337e-5 N and 4π · 0.09 · 1.7298³e-18 · 0.5e6 = 2.92691e-12 N m, which
   // method.md rounds to 14.63 µN and 2.93 µN·µm. Tolerance: half a unit of the 6th digit.

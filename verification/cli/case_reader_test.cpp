@@ -161,27 +161,34 @@ TEST(MonitorTable, TheDocsListEveryMonitorTypeWithItsKeysColumnsAndSide) {
     ASSERT_EQ(cells.size(), 5u) << line;
     ASSERT_TRUE(cells[0].size() > 3 && cells[0].front() == ' ' && cells[0][1] == '`') << line;
     const std::string type = cells[0].substr(2, cells[0].rfind('`') - 2);
-    ASSERT_NE(findMonitorType(type), nullptr) << "docs/case-format.md lists \"" << type << "\", not a monitor type";
+    ASSERT_NE(findMonitorType(type), nullptr)
+        << "docs/case-format.md lists \"" << type << "\", not a monitor type";
     ASSERT_LT(table, 2);
     rows[type][static_cast<std::size_t>(table)] = cells;
   }
   ASSERT_EQ(table, 1) << "expected two monitor tables (the fluid's, the DEM's)";
   const auto columnsText = [](MonitorColumns c) -> std::string {
     switch (c) {
-      case MonitorColumns::Scalar: return "`NAME`";
-      case MonitorColumns::Vector: return "`NAME_x`, `NAME_y`, `NAME_z`";
-      case MonitorColumns::Range: return "`NAME_min`, `NAME_max`";
-      case MonitorColumns::Bins: return "`NAME_0` … `NAME_<bins−1>`";
+      case MonitorColumns::Scalar:
+        return "`NAME`";
+      case MonitorColumns::Vector:
+        return "`NAME_x`, `NAME_y`, `NAME_z`";
+      case MonitorColumns::Range:
+        return "`NAME_min`, `NAME_max`";
+      case MonitorColumns::Bins:
+        return "`NAME_0` … `NAME_<bins−1>`";
     }
     return "?";
   };
   for (const MonitorType& t : monitorTypes()) {
     const std::string type(t.type);
-    const bool fluidTable = t.side != MonitorSide::Bodies, demTable = t.side == MonitorSide::Bodies || t.side == MonitorSide::Any;
+    const bool fluidTable = t.side != MonitorSide::Bodies,
+               demTable = t.side == MonitorSide::Bodies || t.side == MonitorSide::Any;
     for (std::size_t k = 0; k < 2; ++k) {
       const bool expected = k == 0 ? fluidTable : demTable;
       const std::vector<std::string>& cells = rows[type][k];
-      EXPECT_EQ(!cells.empty(), expected) << type << (k == 0 ? " in the fluid's table" : " in the DEM's table");
+      EXPECT_EQ(!cells.empty(), expected)
+          << type << (k == 0 ? " in the fluid's table" : " in the DEM's table");
       if (cells.empty()) continue;
       for (const MonitorKey& key : t.keys) {
         std::string quoted = "`";
@@ -199,18 +206,19 @@ TEST(MonitorTable, TheDocsListEveryMonitorTypeWithItsKeysColumnsAndSide) {
 // ---- errors: each names the file, the JSON path and what was expected -------------------------------------
 
 TEST(CaseErrors, UnknownKeyNamesItsPathAndTheAllowedKeys) {
-  EXPECT_TRUE(
-      contains(badCase("unknown_key.json"),
-               "unknown_key.json: /bodies/1/colour: unknown key; allowed keys here are \"name\", \"shape\", "
-               "\"position\", \"orientation\", \"density\", \"velocity\", \"angular_velocity\", \"material\", "
-               "\"motion\""));
+  EXPECT_TRUE(contains(
+      badCase("unknown_key.json"),
+      "unknown_key.json: /bodies/1/colour: unknown key; allowed keys here are \"name\", \"shape\", "
+      "\"position\", \"orientation\", \"density\", \"velocity\", \"angular_velocity\", \"material\", "
+      "\"motion\""));
 }
 
 TEST(CaseErrors, UnknownTopLevelSectionListsTheSectionsOfThisVersion) {
   EXPECT_TRUE(contains(
       badCase("unknown_section.json"),
       "unknown_section.json: /thermal: unknown key; allowed keys here are \"name\", \"description\", "
-      "\"bodies\", \"model\", \"dem\", \"fluid\", \"domain\", \"gravity\", \"time\", \"output\", \"monitors\""));
+      "\"bodies\", \"model\", \"dem\", \"fluid\", \"domain\", \"gravity\", \"time\", \"output\", "
+      "\"monitors\""));
 }
 
 TEST(CaseErrors, WrongTypeSaysWhatWasExpected) {
@@ -278,8 +286,8 @@ TEST(CaseErrors, RepeatedJsonKeyIsAnError) {
 }
 
 TEST(CaseErrors, NumberOverflowIsAnError) {
-  EXPECT_TRUE(
-      contains(badCase("number_overflow.json"), "number_overflow.json: line 5, column 53: invalid JSON: number overflow"));
+  EXPECT_TRUE(contains(badCase("number_overflow.json"),
+                       "number_overflow.json: line 5, column 53: invalid JSON: number overflow"));
 }
 
 TEST(CaseErrors, NegativeSizeIsRejected) {
@@ -290,11 +298,11 @@ TEST(CaseErrors, NegativeSizeIsRejected) {
 }
 
 TEST(CaseErrors, UnknownShapeTypeListsTheTypes) {
-  EXPECT_TRUE(
-      contains(badCase("unknown_shape_type.json"),
-               "unknown_shape_type.json: /bodies/0/shape/type: expected a shape type, one of \"planes\", "
-               "\"halfspaces\", \"box\", \"cube\", \"tetrahedron\", \"octahedron\", \"icosahedron\", "
-               "\"dodecahedron\", \"geodesic_sphere\", \"sphere\", \"random\", \"file\", found \"ellipsoid\""));
+  EXPECT_TRUE(contains(
+      badCase("unknown_shape_type.json"),
+      "unknown_shape_type.json: /bodies/0/shape/type: expected a shape type, one of \"planes\", "
+      "\"halfspaces\", \"box\", \"cube\", \"tetrahedron\", \"octahedron\", \"icosahedron\", "
+      "\"dodecahedron\", \"geodesic_sphere\", \"sphere\", \"random\", \"file\", found \"ellipsoid\""));
 }
 
 TEST(CaseErrors, MissingRequiredKeyIsNamed) {

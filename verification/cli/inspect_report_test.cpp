@@ -1,6 +1,6 @@
 // The inspect report against independent values: closed forms of the regular solids and the box, inertia
-// rotated by hand (I_world = R I_body Rᵀ), the overlap of two boxes worked out by hand, and the normal force of
-// the model's law on that overlap (Fn = E* k sqrt(Vo d)(1 + c ḋ) for the generalised Hertz law, Eqs. 2–3).
+// rotated by hand (I_world = R I_body Rᵀ), the overlap of two boxes worked out by hand, and the normal force
+// of the model's law on that overlap (Fn = E* k sqrt(Vo d)(1 + c ḋ) for the generalised Hertz law, Eqs. 2–3).
 #include "cases/inspect_report.hpp"
 
 #include <gtest/gtest.h>
@@ -207,14 +207,16 @@ TEST(InspectTwoBoxes, NormalForceFollowsTheModelsLaw) {
   const double Estar = 1e9 / (2.0 * (1.0 - 0.25 * 0.25));
   const double expected = Estar * std::sqrt(3.0) * 0.25;
   const Json c = inspectReport(def)["contacts"][0];
-  EXPECT_NEAR(c["normal_force"].get<double>(), expected, 1e-12 * expected);  // bounding radii: ~1e-15 round-off
+  EXPECT_NEAR(c["normal_force"].get<double>(), expected,
+              1e-12 * expected);  // bounding radii: ~1e-15 round-off
 }
 
 TEST(InspectSpheres, TwoSpheresReportTheirExactMassAndLensAndHertz) {
   // Equal spheres R = 1 m at D = 1.9 m: the lens π (4R + D)(2R − D)²/12 (the equal-sphere closed form), its
   // middle at x = D/2, depth 0.1 m; mass ρ 4/3 π R³; hertz_liggghts without damping is Hertz,
   // (4/3) E* sqrt(R* δ) δ with R* = R/2. Round-off only.
-  const nlohmann::json doc = nlohmann::json::parse(R"({"name": "spheres", "model": {"normal_law": "hertz_liggghts"},
+  const nlohmann::json doc =
+      nlohmann::json::parse(R"({"name": "spheres", "model": {"normal_law": "hertz_liggghts"},
       "bodies": [
       {"name": "a", "shape": {"type": "sphere", "radius": 1}, "density": 2, "material": {"E": 1e9, "nu": 0.25}},
       {"name": "b", "shape": {"type": "sphere", "radius": 1}, "position": [1.9, 0, 0], "density": 2,

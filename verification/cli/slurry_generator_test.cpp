@@ -3,6 +3,8 @@
 // the brute-force level: every pair at every periodic image), their volumes summed against φ V, and the
 // same spec read twice must give the same bytes. Impossible requests are refused at their JSON path with
 // what to change.
+#include "cases/slurry_generator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +13,6 @@
 
 #include "cases/case_reader.hpp"
 #include "cases/json_reader.hpp"
-#include "cases/slurry_generator.hpp"
 #include "geometry/closest_point.hpp"
 #include "geometry/overlap.hpp"
 
@@ -22,7 +23,9 @@ using nlohmann::json;
 
 const std::string kSpecFile = std::string(DEMSPH_SOURCE_DIR) + "/data/slurry/lapping_phi10.json";
 
-json shippedSpec() { return cases::loadJsonFile(kSpecFile); }
+json shippedSpec() {
+  return cases::loadJsonFile(kSpecFile);
+}
 
 json generate(const json& spec) {
   return cases::generateSlurryCase(cases::parseSlurrySpec(spec, "spec.json"), "spec.json");
@@ -39,8 +42,8 @@ std::string refusal(const json& spec) {
 
 TEST(SlurryGenerator, SameSpecSameBytesAnotherSeedAnotherCase) {
   const std::string a = cases::slurryCaseText(generate(shippedSpec()));
-  const std::string b = cases::slurryCaseText(
-      cases::generateSlurryCase(cases::readSlurrySpec(kSpecFile), "spec.json"));
+  const std::string b =
+      cases::slurryCaseText(cases::generateSlurryCase(cases::readSlurrySpec(kSpecFile), "spec.json"));
   EXPECT_EQ(a, b);
   json other = shippedSpec();
   other["grains"]["seed"] = 20;
@@ -73,9 +76,11 @@ TEST(SlurryGenerator, GrainsFillTheAskedFractionApartAndClearOfThePlates) {
   EXPECT_LE(grains.size(), 25u);
   // The generator stops at the count nearest φ V: within half the largest grain of it.
   const double target = double(spec["grains"]["volume_fraction"]) * lx * s * lz;
-  EXPECT_LE(std::abs(volume - target), 0.5 * largest) << "grain volume " << volume << " m^3, phi V " << target;
-  // No two grains overlap at any periodic image (exact overlap), and no vertex of one lies within the clearance
-  // of another (the distance from a vertex to the other's surface; a necessary part of the clearance).
+  EXPECT_LE(std::abs(volume - target), 0.5 * largest)
+      << "grain volume " << volume << " m^3, phi V " << target;
+  // No two grains overlap at any periodic image (exact overlap), and no vertex of one lies within the
+  // clearance of another (the distance from a vertex to the other's surface; a necessary part of the
+  // clearance).
   int pairs = 0;
   for (std::size_t i = 0; i < grains.size(); ++i)
     for (std::size_t j = i + 1; j < grains.size(); ++j)
@@ -101,17 +106,22 @@ TEST(SlurryGenerator, RefusesWhatItCannotHonourSayingWhatToChange) {
     return spec;
   };
   std::string e = refusal(with("/grains/volume_fraction", 0.5));
-  EXPECT_NE(e.find("spec.json: /grains/volume_fraction: expected a volume fraction in (0, 0.3]"), std::string::npos) << e;
+  EXPECT_NE(e.find("spec.json: /grains/volume_fraction: expected a volume fraction in (0, 0.3]"),
+            std::string::npos)
+      << e;
   EXPECT_NE(e.find("lower volume_fraction"), std::string::npos) << e;
   e = refusal(with("/gap/height", 3e-6));
-  EXPECT_NE(e.find("spec.json: /gap/height: expected a gap wider than the largest grain"), std::string::npos) << e;
+  EXPECT_NE(e.find("spec.json: /gap/height: expected a gap wider than the largest grain"), std::string::npos)
+      << e;
   EXPECT_NE(e.find("widen the gap"), std::string::npos) << e;
   e = refusal(with("/gap/length", json::array({16.5e-6, 16e-6})));
   EXPECT_NE(e.find("spec.json: /gap/length: expected a length Lx of a whole number of fluid spacings"),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
   e = refusal(with("/gap/length", json::array({2e-6, 16e-6})));
   EXPECT_NE(e.find("spec.json: /gap/length: expected periodic lengths of at least twice the kernel support"),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
   // Random sequential addition that cannot go on: 30 % of large grains in a thin gap, few draws.
   json jam = with("/grains/volume_fraction", 0.3);
   jam["grains"]["max_attempts"] = 50;

@@ -4,9 +4,10 @@
 //   - Momentum: at rest, the floor, the lid and the cube together carry the fluid's weight N ρ0 l³ g exactly
 //     (the pair forces cancel; the coupling's reactions are equal and opposite).
 //   - Buoyancy: ρ g V = 7.23e-8 N. The virtual-particle coupling misses it at the shipped resolution and
-//     converges with l (docs/validation.md, "Buoyancy"): 0.678 ρ g V at a/l = 4, 0.84 at 6, 0.904 at 8 (observed
-//     order 1.75; Richardson-extrapolated 1.00). The default test runs the shipped case (a/l = 4); the `paper`
-//     test (BuoyancyPaper) runs a/l = 6 beside it and checks that the deficit shrinks at that order.
+//     converges with l (docs/validation.md, "Buoyancy"): 0.678 ρ g V at a/l = 4, 0.84 at 6, 0.904 at 8
+//     (observed order 1.75; Richardson-extrapolated 1.00). The default test runs the shipped case (a/l = 4);
+//     the `paper` test (BuoyancyPaper) runs a/l = 6 beside it and checks that the deficit shrinks at that
+//     order.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -73,13 +74,14 @@ Forces runColumn(int n) {
 void expectWeightCarried(const Forces& f) {
   const double weight = double(f.particles) * kRho0 * f.spacing * f.spacing * f.spacing * kG;
   EXPECT_NEAR(-(f.floor + f.lid + f.cube) / weight, 1.0, 1e-3)
-      << "floor " << f.floor << " N, lid " << f.lid << " N, cube " << f.cube << " N, weight " << weight << " N";
+      << "floor " << f.floor << " N, lid " << f.lid << " N, cube " << f.cube << " N, weight " << weight
+      << " N";
 }
 
 // The shipped case (a/l = 4, 8 µs). The buoyancy target (3 %) is missed here at 0.678 ρ g V; the bounds check
-// the pressure's transmission through the coupling: below the target's +3 % (the coupling adds no force of its
-// own) and above 0.6 (a third of the measured deficit again: a lost face, a reversed or missing repulsion,
-// a column not yet relaxed fail it; the lattice misaligned with the cube gave −1.0).
+// the pressure's transmission through the coupling: below the target's +3 % (the coupling adds no force of
+// its own) and above 0.6 (a third of the measured deficit again: a lost face, a reversed or missing
+// repulsion, a column not yet relaxed fail it; the lattice misaligned with the cube gave −1.0).
 TEST(Buoyancy, TheColumnCarriesItsWeightAndPushesTheCubeUp) {
   const Forces f = runColumn(10);
   expectWeightCarried(f);

@@ -4,13 +4,15 @@
 //
 // Default set: couette_s5_l1 shortened (a 9 × 9 µm periodic cross-section instead of 20 × 10, 0.5 µs instead
 // of 5 µs, so 3 × t99 = 0.168 µs; 405 particles, 142 steps: about 25 s under AddressSanitizer) for both wall
-// couplings. The suites CouettePaper and PoiseuillePaper (label `paper`): the five cases in full, for both wall
-// couplings; and the Poiseuille flow between the same plates (poiseuille_s10_l1.json), the paper's model of
-// docs/cross-check.md.
+// couplings. The suites CouettePaper and PoiseuillePaper (label `paper`): the five cases in full, for both
+// wall couplings; and the Poiseuille flow between the same plates (poiseuille_s10_l1.json), the paper's model
+// of docs/cross-check.md.
 //
 // Targets (the coupling issue): the paper's coupling ("virtual_particle") within +0 … +12 % of η A V / s for
 // s >= 2 µm (the paper measured +5 … +10 %); ours ("wall_integral") within 2 % for s/l >= 5 and a velocity
 // profile within 3 % of V (RMS over the bins).
+#include "analytic/couette.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,7 +20,6 @@
 #include <map>
 #include <sstream>
 
-#include "analytic/couette.hpp"
 #include "cases/case_reader.hpp"
 #include "run/run_case.hpp"
 #include "run/run_test_support.hpp"
@@ -32,11 +33,11 @@ namespace fs = std::filesystem;
 constexpr double kEta = 0.09, kRho = 1130.0;
 
 struct CouetteResult {
-  double force = 0.0;          ///< window mean of the fixed plate's x force / η A V / s [-]
-  double profileRms = 0.0;     ///< RMS over the bins of (mean − linear)/V, window means [-]
-  double firstLayer = 0.0;     ///< the first bin's mean / V [-]
-  double startUpError = 0.0;   ///< max over the outputs of |F(t)/F∞ − series| [-]
-  std::size_t inside = 0;      ///< fluid particles inside solids, most at any step [-]
+  double force = 0.0;         ///< window mean of the fixed plate's x force / η A V / s [-]
+  double profileRms = 0.0;    ///< RMS over the bins of (mean − linear)/V, window means [-]
+  double firstLayer = 0.0;    ///< the first bin's mean / V [-]
+  double startUpError = 0.0;  ///< max over the outputs of |F(t)/F∞ − series| [-]
+  std::size_t inside = 0;     ///< fluid particles inside solids, most at any step [-]
 };
 
 /// Run a Couette case (optionally shortened) with the given wall coupling and measure it.
@@ -115,8 +116,8 @@ TEST(CouetteShort, WallIntegralGivesTheAnalyticForceProfileAndStartUp) {
 TEST(CouetteShort, ThePapersCouplingIsBiasedHighWithSlip) {
   const CouetteResult r = runCouette("couette_s5_l1", "virtual_particle", true);
   report("couette_s5_l1 (short)", "virtual_particle", r);
-  // The issue's band for the paper's scheme, +0 … +12 % (measured +7.8 % on the full case; the paper +5 … +10 %;
-  // the ideal-lattice analysis of method.md §5 predicts +10.3 %).
+  // The issue's band for the paper's scheme, +0 … +12 % (measured +7.8 % on the full case; the paper +5 … +10
+  // %; the ideal-lattice analysis of method.md §5 predicts +10.3 %).
   EXPECT_GT(r.force, 1.0);
   EXPECT_LT(r.force, 1.12);
   // Its wall slip: the first layer moves faster than the no-slip 0.1 V (measured 0.149 V on the full case);
@@ -181,7 +182,8 @@ TEST(PoiseuillePaper, ThePlatesCarryTheWeightAndOurCouplingGivesTheCentreline) {
   for (const char* wall : {"virtual_particle", "wall_integral"}) {
     json doc = json::parse(readText(sourcePath("data/cases/paper/poiseuille_s10_l1.json")));
     doc["model"]["wall_coupling"] = wall;
-    const cases::CaseDef def = cases::parseCase(doc, "poiseuille_s10_l1.json", sourcePath("data/cases/paper"));
+    const cases::CaseDef def =
+        cases::parseCase(doc, "poiseuille_s10_l1.json", sourcePath("data/cases/paper"));
     const fs::path dir = freshDir(std::string("_poiseuille_") + wall);
     std::ostringstream log;
     const run::RunResult r = run::runCase(def, run::RunOptions{dir, true, 2.0, &log});
@@ -202,9 +204,8 @@ TEST(PoiseuillePaper, ThePlatesCarryTheWeightAndOurCouplingGivesTheCentreline) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperCases, CouettePaper,
-                         ::testing::Values("couette_s1_l1", "couette_s2_l1", "couette_s5_l1", "couette_s10_l1",
-                                           "couette_s10_l2"));
-
+                         ::testing::Values("couette_s1_l1", "couette_s2_l1", "couette_s5_l1",
+                                           "couette_s10_l1", "couette_s10_l2"));
 
 }  // namespace
 }  // namespace demsph::verification

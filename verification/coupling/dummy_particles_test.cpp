@@ -27,12 +27,12 @@ using verification::StaticBodies;
 using Coupling = coupling::DummyParticleCoupling<CubicSpline, TaitEos, double>;
 
 constexpr double kL = 1e-6;  // lattice spacing [m]
-const WallFluid kFluid{kL, 1.5 * kL, 1e7, 1.0, 0.09, 1130.0 * kL * kL * kL};
+const WallFluid kFluid{kL, 1.5 * kL, 1e7, 1.0, 0.09, 1130.0 * kL* kL* kL};
 const TaitEos::Params kEos{1130.0, 1e7, 1.0};
 
 /// A body of `shape` (centred) at `x` turned by `q`, with velocity v and angular velocity ω.
-dem::DemBody body(const geometry::ConvexPolyhedron& shape, const Vec3& x, const geometry::Quat& q, dem::Motion motion,
-                  const Vec3& v = Vec3::Zero(), const Vec3& omega = Vec3::Zero()) {
+dem::DemBody body(const geometry::ConvexPolyhedron& shape, const Vec3& x, const geometry::Quat& q,
+                  dem::Motion motion, const Vec3& v = Vec3::Zero(), const Vec3& omega = Vec3::Zero()) {
   dem::DemBody b;
   b.name = "body";
   b.body = dem::makeRigidBody(shape, 3210.0, geometry::Pose{x, q}, &b.local);
@@ -42,8 +42,8 @@ dem::DemBody body(const geometry::ConvexPolyhedron& shape, const Vec3& x, const 
   return b;
 }
 
-/// A fluid on the lattice of a periodic 10 × 12 × 10 µm box outside the bodies (sites whose centre lies outside
-/// every body), each site moved by up to 0.2 l, with random densities and velocities.
+/// A fluid on the lattice of a periodic 10 × 12 × 10 µm box outside the bodies (sites whose centre lies
+/// outside every body), each site moved by up to 0.2 l, with random densities and velocities.
 struct Scene {
   sph::Domain domain;
   sph::FluidState<double> state;
@@ -99,8 +99,7 @@ Oracle bruteForce(const std::vector<dem::DemBody>& bodies, const Scene& s, const
   o.a.assign(s.state.size(), Vec3::Zero());
   o.drho.assign(s.state.size(), 0.0);
   for (const dem::DemBody& b : bodies) {
-    const std::vector<geometry::ShellParticle> shell =
-        geometry::shellParticles(b.local, kL, cut + 0.5 * kL);
+    const std::vector<geometry::ShellParticle> shell = geometry::shellParticles(b.local, kL, cut + 0.5 * kL);
     Vec3 F = Vec3::Zero(), T = Vec3::Zero();
     const Vec3 omega = b.body.omega();
     for (const geometry::ShellParticle& w : shell) {
@@ -118,7 +117,8 @@ Oracle bruteForce(const std::vector<dem::DemBody>& bodies, const Scene& s, const
         sw += W;
         spw += s.state.p[f] * W;
         srho += s.state.rho[f] * W * (-d);
-        srel += W * (s.vel[f] - (b.body.v + omega.cross(Vec3(r + d))));  // relative to the body's rigid motion
+        srel +=
+            W * (s.vel[f] - (b.body.v + omega.cross(Vec3(r + d))));  // relative to the body's rigid motion
       }
       if (sw == 0.0) continue;
       const double pw = (spw + (g - aWall).dot(srho)) / sw;
@@ -133,9 +133,9 @@ Oracle bruteForce(const std::vector<dem::DemBody>& bodies, const Scene& s, const
         const double dWdr = kernels::kernelDWdr<CubicSpline>(rr, h);
         const Vec3 gradW = dWdr / rr * d;
         const double rhoA = s.state.rho[f], pa = s.state.p[f];
-        const Vec3 acc = -mw * (pa / (rhoA * rhoA) + pw / (rhow * rhow)) * gradW +
-                         mw * 2.0 * kFluid.eta * rr * dWdr / (rhoA * rhow * (rr * rr + 0.01 * h * h)) *
-                             (s.vel[f] - vt);
+        const Vec3 acc =
+            -mw * (pa / (rhoA * rhoA) + pw / (rhow * rhow)) * gradW +
+            mw * 2.0 * kFluid.eta * rr * dWdr / (rhoA * rhow * (rr * rr + 0.01 * h * h)) * (s.vel[f] - vt);
         o.a[f] += acc;
         o.drho[f] += mw * (s.vel[f] - vWall).dot(gradW);
         fw -= m * acc;
@@ -154,8 +154,8 @@ std::vector<dem::DemBody> twoBodies() {
   // A grain across the periodic boundary in x, turned and spinning; a fixed box plate below.
   return {body(geometry::shapes::icosahedron(2e-6), Vec3(0.3e-6, 7e-6, 5.2e-6), q, dem::Motion::Prescribed,
                Vec3(1.0, -0.5, 0.2), Vec3(1e5, -2e5, 3e5)),
-          body(geometry::shapes::box(Vec3(10e-6, 4e-6, 10e-6)), Vec3(5e-6, -2e-6, 5e-6), geometry::Quat::Identity(),
-               dem::Motion::Fixed)};
+          body(geometry::shapes::box(Vec3(10e-6, 4e-6, 10e-6)), Vec3(5e-6, -2e-6, 5e-6),
+               geometry::Quat::Identity(), dem::Motion::Fixed)};
 }
 
 // The loop (cell grid, CSR pairs) and the brute force give the same accelerations, density rates, forces and
@@ -200,9 +200,9 @@ TEST(DummyParticleCoupling, EqualsTheBruteForceSumOverEveryPair) {
 }
 
 // Newton's third law: the bodies get minus what the fluid gets, Σ m a_f + Σ F_body = 0, and the torques
-// balance pair by pair about the centroids: Σ_f (x_f − c) × m a_f + T_body = Σ_pairs (x_f − x_w) × (m a_pair),
-// which the oracle gives; here checked as the force balance and the torque oracle of the test above. Round-off
-// of sums over a few thousand pairs of forces of order 1e-8 N: 1e-12 relative.
+// balance pair by pair about the centroids: Σ_f (x_f − c) × m a_f + T_body = Σ_pairs (x_f − x_w) × (m
+// a_pair), which the oracle gives; here checked as the force balance and the torque oracle of the test above.
+// Round-off of sums over a few thousand pairs of forces of order 1e-8 N: 1e-12 relative.
 TEST(DummyParticleCoupling, TheBodiesGetMinusWhatTheFluidGets) {
   const std::vector<dem::DemBody> bodies = twoBodies();
   Scene s = fluidAround(bodies, 5);
@@ -256,10 +256,10 @@ TEST(DummyParticleCoupling, AHydrostaticPressureIsContinuedExactlyIntoTheWall) {
 // remains, and with a uniform pressure and density it is the same as at rest. Exact to round-off.
 TEST(DummyParticleCoupling, AFluidMovingWithTheWallFeelsNoViscousOrContinuityTerm) {
   const Vec3 v(3.0, -1.0, 0.5);
-  const std::vector<dem::DemBody> moving{
-      body(geometry::shapes::cube(4e-6), Vec3(5e-6, 6e-6, 5e-6), geometry::Quat::Identity(), dem::Motion::Prescribed, v)};
-  const std::vector<dem::DemBody> still{
-      body(geometry::shapes::cube(4e-6), Vec3(5e-6, 6e-6, 5e-6), geometry::Quat::Identity(), dem::Motion::Fixed)};
+  const std::vector<dem::DemBody> moving{body(geometry::shapes::cube(4e-6), Vec3(5e-6, 6e-6, 5e-6),
+                                              geometry::Quat::Identity(), dem::Motion::Prescribed, v)};
+  const std::vector<dem::DemBody> still{body(geometry::shapes::cube(4e-6), Vec3(5e-6, 6e-6, 5e-6),
+                                             geometry::Quat::Identity(), dem::Motion::Fixed)};
   Scene a = fluidAround(moving, 1, false), b = fluidAround(still, 1, false);
   for (Vec3& u : a.vel) u = v;
   for (Scene* s : {&a, &b})  // a uniform pressure of 44 kPa, so that the pressure term is not zero
@@ -287,9 +287,9 @@ TEST(DummyParticleCoupling, AFluidMovingWithTheWallFeelsNoViscousOrContinuityTer
 // Round-off of Shepard sums of velocities of order |ω| 10 µm: 1e-12 of that.
 TEST(DummyParticleCoupling, AFluidRotatingWithTheBodyHasTheBodysVelocityAtTheWall) {
   const Vec3 v(1.0, -2.0, 0.5), omega(2e5, -1e5, 3e5);
-  const std::vector<dem::DemBody> bodies{
-      body(geometry::shapes::icosahedron(2e-6), Vec3(5e-6, 6e-6, 5e-6),
-           geometry::Quat(Eigen::AngleAxisd(0.3, Vec3(1, 0, 1).normalized())), dem::Motion::Prescribed, v, omega)};
+  const std::vector<dem::DemBody> bodies{body(
+      geometry::shapes::icosahedron(2e-6), Vec3(5e-6, 6e-6, 5e-6),
+      geometry::Quat(Eigen::AngleAxisd(0.3, Vec3(1, 0, 1).normalized())), dem::Motion::Prescribed, v, omega)};
   Scene s = fluidAround(bodies, 9);
   for (std::size_t f = 0; f < s.state.size(); ++f)
     s.vel[f] = v + omega.cross(s.domain.minimumImage<double>(Vec3(s.state.x[f] - bodies[0].body.x)));
@@ -314,9 +314,9 @@ double worstAccelerationError(const Scene& s, const Oracle& o) {
   return worst / scale;
 }
 
-// The candidate list (the dummy particles within the support plus a skin of 0.3 h) is reused while the particles
-// move less than half the skin and listed again when they move more; either way the pairs are the brute force's.
-// The grain moves across the periodic face in x. Tolerance as above (round-off, 1e-12).
+// The candidate list (the dummy particles within the support plus a skin of 0.3 h) is reused while the
+// particles move less than half the skin and listed again when they move more; either way the pairs are the
+// brute force's. The grain moves across the periodic face in x. Tolerance as above (round-off, 1e-12).
 TEST(DummyParticleCoupling, TheCandidateListFollowsTheParticlesAsTheyMove) {
   std::vector<dem::DemBody> bodies = twoBodies();
   Scene s = fluidAround(bodies, 21);
@@ -328,7 +328,8 @@ TEST(DummyParticleCoupling, TheCandidateListFollowsTheParticlesAsTheyMove) {
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double skin = Coupling::kSkinOverH * kFluid.h;
-  for (const double move : {0.05 * skin, 0.1 * skin, 0.8 * skin}) {  // the last one lists the candidates again
+  for (const double move :
+       {0.05 * skin, 0.1 * skin, 0.8 * skin}) {  // the last one lists the candidates again
     for (Vec3& x : s.state.x) {
       x += move * Vec3(u(rng), u(rng), u(rng)).normalized();
       s.domain.wrap<double>(x);

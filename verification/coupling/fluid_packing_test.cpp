@@ -16,8 +16,8 @@
 namespace demsph::verification {
 namespace {
 
-using nlohmann::json;
 using geometry::Vec3;
+using nlohmann::json;
 
 constexpr double kL = 1e-6;
 
@@ -50,7 +50,8 @@ run::CoupledScene sceneOf(const json& doc) {
 TEST(FluidPacking, TheFluidFillsTheBoxLessTheBodyAtAnyPlacement) {
   const double box = std::pow(12e-6, 3);
   for (const bool ico : {false, true})
-    for (const Vec3& centre : {Vec3(6e-6, 6e-6, 6e-6), Vec3(6.5e-6, 6.5e-6, 6.5e-6), Vec3(6.25e-6, 6.4e-6, 5.9e-6)})
+    for (const Vec3& centre :
+         {Vec3(6e-6, 6e-6, 6e-6), Vec3(6.5e-6, 6.5e-6, 6.5e-6), Vec3(6.25e-6, 6.4e-6, 5.9e-6)})
       for (const double angle : {0.0, 1.3}) {
         const run::CoupledScene s = sceneOf(cubeInBox(centre, angle, ico));
         const double volume = s.dem.bodies[0].local.volume();
@@ -71,8 +72,8 @@ TEST(FluidPacking, AnUnbrokenLatticeIsLeftAsItIs) {
 }
 
 /// Σ_b V_b W_ab over the fluid (V = l³) and the dummy particles at fluid particle a (brute force).
-double kernelSum(const run::CoupledScene& s, std::size_t a, const std::vector<geometry::ShellParticle>& dummies,
-                 const dem::DemBody& b) {
+double kernelSum(const run::CoupledScene& s, std::size_t a,
+                 const std::vector<geometry::ShellParticle>& dummies, const dem::DemBody& b) {
   const double h = 1.5 * kL;
   const Vec3 xa = s.fluid.initial.x[a];
   double sum = 0.0;
@@ -105,8 +106,10 @@ TEST(FluidPacking, ThePackingFillsTheKernelNextToABodyOnTheLatticeSites) {
   for (std::size_t a = 0; a < s.fluid.fluidCount; ++a) {
     const Vec3 d = s.fluid.domain.minimumImage<double>(Vec3(s.fluid.initial.x[a] - world.centroid()));
     double outside = -1e300;
-    for (const geometry::Face& f : world.faces()) outside = std::max(outside, f.plane.signedDistance(world.centroid() + d));
-    EXPECT_GE(outside, -1e-12 * kL) << "particle " << a << " inside the cube at " << s.fluid.initial.x[a].transpose() / kL;
+    for (const geometry::Face& f : world.faces())
+      outside = std::max(outside, f.plane.signedDistance(world.centroid() + d));
+    EXPECT_GE(outside, -1e-12 * kL) << "particle " << a << " inside the cube at "
+                                    << s.fluid.initial.x[a].transpose() / kL;
     if (outside > 1.5 * kL) continue;  // the first layer and a half
     ++near;
     const double sum = kernelSum(s, a, dummies, cube);

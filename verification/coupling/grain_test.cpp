@@ -34,8 +34,8 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-constexpr double kEta = 0.09;  // PEG300 [Pa s]
-constexpr double kU = 5.0;     // the midplane velocity [m/s]
+constexpr double kEta = 0.09;         // PEG300 [Pa s]
+constexpr double kU = 5.0;            // the midplane velocity [m/s]
 constexpr double kShearRate = 0.5e6;  // γ̇ = 10 m/s / 20 µm [1/s]
 
 /// The icosahedron's Stokes radii (data/reference/icosahedron_stokes.json: boundary-element values) [m].
@@ -48,7 +48,9 @@ StokesRadii icosahedronRadii() {
           d["values"]["rotational_radius"]["value"].get<double>()};
 }
 /// Unbounded Stokes drag at the midplane speed, 6π η R_t U = 14.63 µN [N].
-double stokesDrag() { return 6.0 * std::numbers::pi * kEta * icosahedronRadii().translational * kU; }
+double stokesDrag() {
+  return 6.0 * std::numbers::pi * kEta * icosahedronRadii().translational * kU;
+}
 /// Stokes torque on the fixed grain, 8π η R_r³ γ̇/2 = 2.93 µN µm (about −z) [N m].
 double stokesTorque() {
   const double r = icosahedronRadii().rotational;
@@ -84,7 +86,7 @@ json shortened(const std::string& name, double lateral, double end) {
 
 TEST(GrainInCouette, TheFluidsMomentumChangesByTheBodiesReactions) {
   json doc = shortened("icosahedron_fixed", 9e-6, 1.5e-7);
-  doc["time"]["dt"] = 3e-9;             // fixed, so that every step is an output row
+  doc["time"]["dt"] = 3e-9;  // fixed, so that every step is an output row
   doc["output"]["interval"] = 3e-9;
   doc["monitors"] = {{"p", {{"type", "total_momentum"}}},
                      {"grain", {{"type", "body_force"}, {"body", "grain"}}},
@@ -104,9 +106,12 @@ TEST(GrainInCouette, TheFluidsMomentumChangesByTheBodiesReactions) {
     scale += 0.5 * (t[i + 1] - t[i]) * (std::abs(s.at("top_x")[i]) + std::abs(s.at("top_x")[i + 1]));
   for (const char* k : {"x", "y", "z"}) {
     const std::string c = std::string("_") + k;
-    auto bodies = [&](std::size_t i) { return s.at("grain" + c)[i] + s.at("top" + c)[i] + s.at("bottom" + c)[i]; };
+    auto bodies = [&](std::size_t i) {
+      return s.at("grain" + c)[i] + s.at("top" + c)[i] + s.at("bottom" + c)[i];
+    };
     double impulse = 0.0;
-    for (std::size_t i = 0; i + 1 < t.size(); ++i) impulse -= 0.5 * (t[i + 1] - t[i]) * (bodies(i) + bodies(i + 1));
+    for (std::size_t i = 0; i + 1 < t.size(); ++i)
+      impulse -= 0.5 * (t[i + 1] - t[i]) * (bodies(i) + bodies(i + 1));
     const double dp = s.at("p" + c).back() - s.at("p" + c).front();
     // Tolerance: round-off of ~1e5 pair forces per step summed over 50 steps, relative to the top plate's
     // impulse (the largest): 1e-9. The series is written with 17 significant digits.
@@ -131,16 +136,16 @@ TEST(GrainInCouette, TheFluidsMomentumChangesByTheBodiesReactions) {
   // (about −z; the full case 1.67 ×, docs/validation.md: the torque converges at first order in l). Band
   // ±5 % of the measured value, as the drag's.
   const double torque = monitorOf(r, "grain_torque").mean.at(2);
-  std::cout << "fixed grain (9 µm box, 0.15 µs): torque " << torque * 1e12 << " µN µm = " << -torque / stokesTorque()
-            << " × 8πηR_r³γ̇/2 (2.93 µN µm)\n";
+  std::cout << "fixed grain (9 µm box, 0.15 µs): torque " << torque * 1e12
+            << " µN µm = " << -torque / stokesTorque() << " × 8πηR_r³γ̇/2 (2.93 µN µm)\n";
   EXPECT_NEAR(-torque / stokesTorque(), 1.451, 0.05 * 1.451);
   fs::remove_all(dir);
 }
 
 TEST(GrainInCouette, AFreeGrainStartedAtRestIsCarriedAndSpunByTheFlow) {
-  // 16 µm: a short periodic length the DEM accepts for this grain (at least twice its bounding diameter; 8 µm is
-  // the least since the margin of 2 was dropped, 2026-12-22), kept at 16 µm so the measured bands stay.
-  // 33 steps of 3 ns (0.099 µs, 4.4 response times m/(6πηR_t) = 22 ns), a row every step.
+  // 16 µm: a short periodic length the DEM accepts for this grain (at least twice its bounding diameter; 8 µm
+  // is the least since the margin of 2 was dropped, 2026-12-22), kept at 16 µm so the measured bands stay. 33
+  // steps of 3 ns (0.099 µs, 4.4 response times m/(6πηR_t) = 22 ns), a row every step.
   json doc = shortened("icosahedron_free", 16e-6, 33 * 3e-9);
   doc["time"]["dt"] = 3e-9;
   doc["output"]["interval"] = 3e-9;
@@ -180,7 +185,8 @@ TEST(GrainInCouette, AFreeGrainStartedAtRestIsCarriedAndSpunByTheFlow) {
   EXPECT_NEAR(v, 4.9065, 0.02);
   // Its spin: the shear's way (−z), measured −3.598e5 rad/s at the end against Stokes' −γ̇/2 = −2.5e5
   // (1.43 × in the shipped case at 5 µs: docs/validation.md). Band ±10 % of the measured value: the spin is
-  // still settling in (its response time 0.2618 m a² / (8πηR_r³) = 6.4 ns, but the fluid around it spins up more slowly), and 10 % is the suite's target.
+  // still settling in (its response time 0.2618 m a² / (8πηR_r³) = 6.4 ns, but the fluid around it spins up
+  // more slowly), and 10 % is the suite's target.
   EXPECT_NEAR(s.at("body_angular_velocity_z").back(), -3.598e5, 0.1 * 3.598e5);
   // No drift across the gap or spanwise: below 2 % of 5 m/s.
   EXPECT_NEAR(s.at("body_velocity_y").back(), 0.0, 0.1);
@@ -206,17 +212,17 @@ run::RunResult runShipped(const std::string& name) {
 }
 
 // Paper §5.2, the grain held fixed in the Couette cell (20 × 20 µm, l = 1 µm, `virtual_particle`, 5 µs, means
-// over the last 2.5 µs). Drag: Stokes 6πηR_tU = 14.63 µN, with Faxén's walls 17.65 µN (±5 %); the paper quotes
-// none. Torque: Stokes 8πηR_r³γ̇/2 = 2.93 µN µm about −z; the paper's Eq. 41 gives 5.86 (2 × too high).
-// demsph measured (docs/validation.md): drag 16.265 µN (−7.8 % against 17.65), torque −4.894 µN µm (1.67 × Stokes:
-// first order in l, −6.89, −4.89, −3.81 at l = 2, 1, 0.5 µm). The bands pin these: ±3 % (the run is
+// over the last 2.5 µs). Drag: Stokes 6πηR_tU = 14.63 µN, with Faxén's walls 17.65 µN (±5 %); the paper
+// quotes none. Torque: Stokes 8πηR_r³γ̇/2 = 2.93 µN µm about −z; the paper's Eq. 41 gives 5.86 (2 × too high).
+// demsph measured (docs/validation.md): drag 16.265 µN (−7.8 % against 17.65), torque −4.894 µN µm (1.67 ×
+// Stokes: first order in l, −6.89, −4.89, −3.81 at l = 2, 1, 0.5 µm). The bands pin these: ±3 % (the run is
 // deterministic; 3 % is about the change one halving of l makes to the drag, a fifth of the torque's).
 TEST(GrainInCouettePaper, TheFixedGrainsDragAndTorque) {
   const run::RunResult r = runShipped("icosahedron_fixed");
   const double drag = monitorOf(r, "body_force").mean.at(0), torque = monitorOf(r, "body_torque").mean.at(2);
-  std::cout << "paper §5.2 fixed grain: drag " << drag * 1e6 << " µN (Stokes 14.63, with walls 17.65; paper: none), torque "
-            << torque * 1e12 << " µN µm (Stokes −2.93, paper Eq. 41 −5.86) = " << -torque / stokesTorque()
-            << " × Stokes\n";
+  std::cout << "paper §5.2 fixed grain: drag " << drag * 1e6
+            << " µN (Stokes 14.63, with walls 17.65; paper: none), torque " << torque * 1e12
+            << " µN µm (Stokes −2.93, paper Eq. 41 −5.86) = " << -torque / stokesTorque() << " × Stokes\n";
   EXPECT_NEAR(drag, 16.265e-6, 0.03 * 16.265e-6);
   EXPECT_NEAR(torque, -4.894e-12, 0.03 * 4.894e-12);
 }
@@ -230,7 +236,8 @@ TEST(GrainInCouettePaper, TheFixedGrainsDragAndTorque) {
 // coupling moves it by more: the two torque forms differ by 39 %).
 TEST(GrainInCouettePaper, TheFreeGrainsSpeedAndSpin) {
   const run::RunResult r = runShipped("icosahedron_free");
-  const double v = monitorOf(r, "body_velocity").mean.at(0), spin = monitorOf(r, "body_angular_velocity").mean.at(2);
+  const double v = monitorOf(r, "body_velocity").mean.at(0),
+               spin = monitorOf(r, "body_angular_velocity").mean.at(2);
   std::cout << "paper §5.2 free grain: speed " << v << " m/s (Stokes and paper 5.0), spin " << spin * 1e-6
             << " 1/µs (Stokes −0.25, paper Fig. 16 −0.5) = " << spin / (-0.5 * kShearRate) << " × Stokes\n";
   EXPECT_NEAR(v, kU, 0.02 * kU);
@@ -238,15 +245,16 @@ TEST(GrainInCouettePaper, TheFreeGrainsSpeedAndSpin) {
   EXPECT_NEAR(spin, -0.3938e6, 0.05 * 0.3938e6);
 }
 
-// The settling grain (beyond the paper; docs/validation.md "Settling grain"): a WC icosahedron in a 16 × 16 µm
-// periodic column, its terminal speed averaged over 2 … 4 µs. Reference: Stokes 2(ρ_s − ρ_f) g R_t²/(9η) =
-// 1.00 m/s × Hasimoto's array factor 0.700 = 0.700 m/s (the case's monitor). demsph measured 0.534 m/s (−24 %:
-// the lid 8 µm above, about +12 % drag, and the coupling's drag; measured again here: 0.5340). Band ±3 % of
-// the measured value, about the spread of the velocity over the averaging window (0.52 … 0.54 m/s).
+// The settling grain (beyond the paper; docs/validation.md "Settling grain"): a WC icosahedron in a 16 × 16
+// µm periodic column, its terminal speed averaged over 2 … 4 µs. Reference: Stokes 2(ρ_s − ρ_f) g R_t²/(9η) =
+// 1.00 m/s × Hasimoto's array factor 0.700 = 0.700 m/s (the case's monitor). demsph measured 0.534 m/s (−24
+// %: the lid 8 µm above, about +12 % drag, and the coupling's drag; measured again here: 0.5340). Band ±3 %
+// of the measured value, about the spread of the velocity over the averaging window (0.52 … 0.54 m/s).
 TEST(GrainInCouettePaper, TheSettlingGrainsTerminalSpeed) {
   const run::RunResult r = runShipped("settling_icosahedron");
   const io::MonitorResult& m = monitorOf(r, "grain_velocity");
-  std::cout << "settling grain: v_y " << m.mean.at(1) << " m/s (Stokes × Hasimoto " << m.reference.at(1) << ")\n";
+  std::cout << "settling grain: v_y " << m.mean.at(1) << " m/s (Stokes × Hasimoto " << m.reference.at(1)
+            << ")\n";
   EXPECT_NEAR(m.reference.at(1), -0.7004, 1e-4);  // the case's reference, as documented
   EXPECT_NEAR(m.mean.at(1), -0.5340, 0.03 * 0.5340);
 }

@@ -46,7 +46,8 @@ struct RunOutcome {
   run::RunResult result;
 };
 RunOutcome runDoc(const json& doc) {
-  const cases::CaseDef def = cases::parseCase(doc, "rotating_icosahedron.json", sourcePath("data/cases/coupled"));
+  const cases::CaseDef def =
+      cases::parseCase(doc, "rotating_icosahedron.json", sourcePath("data/cases/coupled"));
   const fs::path dir = freshDir();
   std::ostringstream log;
   RunOutcome r{{}, run::runCase(def, run::RunOptions{dir, true, 2.0, &log})};
@@ -77,10 +78,12 @@ TEST(RotatingGrain, TheSymmetricStressTermIsMinusTwoEtaVOmegaOnTheTorqueAlone) {
     // Tolerance: the series' 17 significant digits of torques of ~3e-12 N m, against a term of 9.1e-13 N m.
     EXPECT_NEAR(tz[i] - morris.series.at("body_torque_z")[i], term, 1e-9 * std::abs(term)) << "row " << i;
     for (const char* k : {"body_force_x", "body_force_y", "body_force_z"})
-      EXPECT_EQ(symmetric.series.at(k)[i], morris.series.at(k)[i]) << k << ", row " << i;  // no force: the same fluid
+      EXPECT_EQ(symmetric.series.at(k)[i], morris.series.at(k)[i])
+          << k << ", row " << i;  // no force: the same fluid
     // Ω is along z; its x and y parts are the round-off of ω = I⁻¹L (~1e-16 Ω), and so the term's there.
     for (const char* k : {"body_torque_x", "body_torque_y"})
-      EXPECT_NEAR(symmetric.series.at(k)[i], morris.series.at(k)[i], 1e-12 * std::abs(term)) << k << ", row " << i;
+      EXPECT_NEAR(symmetric.series.at(k)[i], morris.series.at(k)[i], 1e-12 * std::abs(term))
+          << k << ", row " << i;
   }
   EXPECT_EQ(symmetric.result.summary.couplingTorque, "symmetric_stress");
   EXPECT_EQ(morris.result.summary.couplingTorque, "morris");
@@ -91,7 +94,8 @@ TEST(RotatingGrain, ItsTorqueIsStokesTorque) {
   const RunOutcome r = runDoc(doc);
   ASSERT_FALSE(r.result.unstable) << r.result.summary.diagnostic;
   const Constants c = constantsOf(doc);
-  // The icosahedron's rotational resistance radius, 0.8649 of its circumradius (method.md §5: 1.7298 µm at 2 µm).
+  // The icosahedron's rotational resistance radius, 0.8649 of its circumradius (method.md §5: 1.7298 µm at 2
+  // µm).
   const double rr = 0.8649 * c.circumradius;
   const double stokes = -8.0 * std::numbers::pi * c.eta * rr * rr * rr * c.omega;
   for (const io::MonitorResult& m : r.result.summary.monitors) {

@@ -1,10 +1,10 @@
-// The Stokes suite (data/cases/stokes/, docs/validation.md "Stokes suite") with the dummy-particle coupling at
-// l = 1 µm (R/l = 2 for the icosahedron of circumradius 2 µm, a/l = 4 for the 4 µm cube): each case against its
-// independent reference (hydrostatics, Archimedes, Hasimoto's array drag, Stokes' torque and spin) and the exact
-// balances of momentum. Where the coupling misses the suite's target at this resolution (10 %), the assertion is
-// the measured value within a band, with the miss and its reason said beside it, so that a change of the
-// coupling in either direction shows; StokesSuitePaper (label `paper`) runs R/l = 4 and checks the convergence.
-// Every run here takes 10–70 s in Release: label `long`.
+// The Stokes suite (data/cases/stokes/, docs/validation.md "Stokes suite") with the dummy-particle coupling
+// at l = 1 µm (R/l = 2 for the icosahedron of circumradius 2 µm, a/l = 4 for the 4 µm cube): each case
+// against its independent reference (hydrostatics, Archimedes, Hasimoto's array drag, Stokes' torque and
+// spin) and the exact balances of momentum. Where the coupling misses the suite's target at this resolution
+// (10 %), the assertion is the measured value within a band, with the miss and its reason said beside it, so
+// that a change of the coupling in either direction shows; StokesSuitePaper (label `paper`) runs R/l = 4 and
+// checks the convergence. Every run here takes 10–70 s in Release: label `long`.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,8 +54,8 @@ struct Outcome {
   }
 };
 
-/// The shipped case `name` with the dummy-particle coupling at spacing l [m], edited by `edit`, run in a fresh
-/// folder (removed afterwards).
+/// The shipped case `name` with the dummy-particle coupling at spacing l [m], edited by `edit`, run in a
+/// fresh folder (removed afterwards).
 Outcome runStokes(const std::string& name, double l, const std::function<void(json&)>& edit = {}) {
   json doc = json::parse(readText(sourcePath("data/cases/stokes/" + name + ".json")));
   doc["model"]["wall_coupling"] = "dummy_particles";
@@ -82,9 +82,10 @@ double tailMean(const std::vector<double>& column, double fraction) {
 }
 
 // A column at rest on a plate under a lid: every layer's pressure is hydrostatic. The suite's target is 2 %.
-// Relative to the column's full pressure ρ g H every layer meets it (measured: 0.51 % at most, the layers next
-// to floor and lid off by about ±0.1 ρ g l); relative to the layer's own pressure so does every layer at least
-// 4 l under the lid (measured ≤ 1.7 %), but not the three above, whose pressure is only ρ g l/2 … 5 ρ g l/2
+// Relative to the column's full pressure ρ g H every layer meets it (measured: 0.51 % at most, the layers
+// next to floor and lid off by about ±0.1 ρ g l); relative to the layer's own pressure so does every layer at
+// least 4 l under the lid (measured ≤ 1.7 %), but not the three above, whose pressure is only ρ g l/2 … 5 ρ g
+// l/2
 // (+3.2, +5, +20 %: the same 0.1 ρ g l). And the floor and lid carry the fluid's weight: measured 1e-5,
 // tolerance 1e-3 (the column's residual motion, as in coupling_buoyancy_test).
 TEST(StokesSuite, EveryLayerOfAColumnAtRestHasItsHydrostaticPressure) {
@@ -109,7 +110,9 @@ TEST(StokesSuite, EveryLayerOfAColumnAtRestHasItsHydrostaticPressure) {
 // broken gave −39 % and +34 % with the faces on sites.
 TEST(StokesSuite, ACubeOnOrAcrossTheLatticeFeelsArchimedesBuoyancy) {
   const double buoyancy = kRho0 * 1e6 * 64e-18;
-  const Outcome onSites = runStokes("buoyancy_cube", 1e-6, [](json& d) { d["bodies"][2]["position"] = {5.5e-6, 10.5e-6, 5.5e-6}; });
+  const Outcome onSites = runStokes("buoyancy_cube", 1e-6, [](json& d) {
+    d["bodies"][2]["position"] = {5.5e-6, 10.5e-6, 5.5e-6};
+  });
   EXPECT_NEAR(onSites.monitor("cube_force").mean[1] / buoyancy, 1.0, 0.05);
   const Outcome turned = runStokes("buoyancy_cube", 1e-6, [](json& d) {
     const double a = 0.25, s = std::sin(a) / std::sqrt(3.0);
@@ -150,17 +153,18 @@ TEST(StokesSuite, CouetteBetweenDummyParticlePlatesHasTheViscousStress) {
     const std::vector<double>& profile = o.monitor("velocity_profile").mean;
     const double v = 0.5e6 * s * 1e-6;  // the top plate's speed, V = γ̇ s
     for (std::size_t i = 0; i < profile.size(); ++i)
-      EXPECT_NEAR(profile[i] / v, (double(i) + 0.5) / double(profile.size()), 0.01) << "s = " << s << ", bin " << i;
+      EXPECT_NEAR(profile[i] / v, (double(i) + 0.5) / double(profile.size()), 0.01)
+          << "s = " << s << ", bin " << i;
   }
 }
 
 // A grain settling through a periodic box, the mixture's weight carried by the mean pressure gradient
-// (domain.mean_pressure_gradient): every force but the gradient's and gravity is internal, and those two cancel
-// over the box by construction, so the total momentum stays what it was, zero: Σ m v_fluid + M_p v_p = 0 along
-// every axis at every output to round-off (measured 9e-13 of M_p times the reference speed; tolerance 1e-9 of it:
-// the sums of 8000 particles' and of the coupling's pair forces). The grain drifts sideways at 7e-4 of its
-// settling speed (the lattice and the shell are not isotropic): the lateral balances include it. The settling
-// speed is Hasimoto's within the band below.
+// (domain.mean_pressure_gradient): every force but the gradient's and gravity is internal, and those two
+// cancel over the box by construction, so the total momentum stays what it was, zero: Σ m v_fluid + M_p v_p =
+// 0 along every axis at every output to round-off (measured 9e-13 of M_p times the reference speed; tolerance
+// 1e-9 of it: the sums of 8000 particles' and of the coupling's pair forces). The grain drifts sideways at
+// 7e-4 of its settling speed (the lattice and the shell are not isotropic): the lateral balances include it.
+// The settling speed is Hasimoto's within the band below.
 TEST(StokesSuite, ASettlingSuspensionKeepsZeroMomentumAndSettlesAtItsDrag) {
   const Outcome o = runStokes("settling_grain", 1e-6);
   const double grainMass = 3210.0 * geometry::shapes::icosahedron(2e-6).volume();  // ρ_p V, the case's grain
@@ -177,18 +181,19 @@ TEST(StokesSuite, ASettlingSuspensionKeepsZeroMomentumAndSettlesAtItsDrag) {
   }
   std::cout << "settling grain: largest momentum imbalance / (M_p U_ref) " << worst << ", speed / Hasimoto "
             << o.monitor("grain_velocity").mean[1] / o.monitor("grain_velocity").reference.at(1) << "\n";
-  // The target (10 %) is missed at R/l = 2: the grain settles 1.25 × too fast (its drag is 0.80 of Hasimoto's,
-  // as the fixed array's below: the kernel, 1.5 l wide, smooths a grain of radius 2 l into a smaller one,
-  // docs/validation.md). Band: the measured 1.248 ± 0.05, over twice the spread a placement makes (the fixed
-  // array's drag below moved by 0.021 when the grain was shifted or turned against the lattice: 0.801 … 0.822).
+  // The target (10 %) is missed at R/l = 2: the grain settles 1.25 × too fast (its drag is 0.80 of
+  // Hasimoto's, as the fixed array's below: the kernel, 1.5 l wide, smooths a grain of radius 2 l into a
+  // smaller one, docs/validation.md). Band: the measured 1.248 ± 0.05, over twice the spread a placement
+  // makes (the fixed array's drag below moved by 0.021 when the grain was shifted or turned against the
+  // lattice: 0.801 … 0.822).
   EXPECT_NEAR(o.monitor("grain_velocity").mean[1] / o.monitor("grain_velocity").reference.at(1), 1.248, 0.05);
 }
 
-// The fixed grain of a periodic array in a flow driven by a body force: the drag coefficient F / (6 π η R_t U),
-// U the superficial velocity (fluid momentum / (ρ0 L³)), against Hasimoto's K (R_t/L = 0.086: K = 1.319),
+// The fixed grain of a periodic array in a flow driven by a body force: the drag coefficient F / (6 π η R_t
+// U), U the superficial velocity (fluid momentum / (ρ0 L³)), against Hasimoto's K (R_t/L = 0.086: K = 1.319),
 // averaged over the last quarter of the run (the ratio is steady long before U is: data/cases/stokes/
-// array_drag.json). Target 10 % missed at R/l = 2: measured 0.801 (the smoothed grain, as above; 0.822 shifted by (0.25, 0.5, 0.3) l,
-// 0.806 turned); band ± 0.05.
+// array_drag.json). Target 10 % missed at R/l = 2: measured 0.801 (the smoothed grain, as above; 0.822
+// shifted by (0.25, 0.5, 0.3) l, 0.806 turned); band ± 0.05.
 TEST(StokesSuite, AFixedGrainInAPeriodicArrayHasHasimotosDrag) {
   const Outcome o = runStokes("array_drag", 1e-6);
   const StokesRadii r = icosahedronRadii();
@@ -197,13 +202,14 @@ TEST(StokesSuite, AFixedGrainInAPeriodicArrayHasHasimotosDrag) {
   const std::vector<double>& p = o.series.at("momentum_x");
   std::vector<double> ratio;
   for (std::size_t i = 0; i < f.size(); ++i)
-    ratio.push_back(f[i] / (6.0 * std::numbers::pi * kEta * r.translational * k * p[i] / (kRho0 * L * L * L)));
+    ratio.push_back(f[i] /
+                    (6.0 * std::numbers::pi * kEta * r.translational * k * p[i] / (kRho0 * L * L * L)));
   std::cout << "array drag: K / Hasimoto " << tailMean(ratio, 0.25) << "\n";
   EXPECT_NEAR(tailMean(ratio, 0.25), 0.801, 0.05);
 }
 
-// A grain spinning in fluid at rest: Stokes' torque −8πηR_r³Ω. Target 10 % missed at R/l = 2: measured 0.736 of
-// it (0.425 from the Morris pairs, 0.312 from the symmetric-stress term); band ± 0.05.
+// A grain spinning in fluid at rest: Stokes' torque −8πηR_r³Ω. Target 10 % missed at R/l = 2: measured 0.736
+// of it (0.425 from the Morris pairs, 0.312 from the symmetric-stress term); band ± 0.05.
 TEST(StokesSuite, ARotatingGrainFeelsStokesTorque) {
   const Outcome o = runStokes("rotating_grain", 1e-6);
   const double ratio = o.monitor("grain_torque").mean[2] / o.monitor("grain_torque").reference.at(2);
@@ -227,10 +233,10 @@ TEST(StokesSuite, TheFixedAndTheFreeGrainInShear) {
   EXPECT_NEAR(free.monitor("grain_velocity").mean[0] / 5.0, 1.0, 1e-3);
 }
 
-// R/l = 4 against R/l = 2: the rotating grain's torque converges on Stokes'. Measured 0.736 and 0.892: the error
-// shrinks by 0.41, an observed order of 1.3 (the suite's target is 1.5, and 3 % at R/l = 4: both missed;
-// docs/validation.md). Accepted: an order between 1 and 3 (a ratio of 0.125 … 0.5), and the finer torque within
-// 0.892 ± 0.03. 64 000 particles: 18 s on one thread.
+// R/l = 4 against R/l = 2: the rotating grain's torque converges on Stokes'. Measured 0.736 and 0.892: the
+// error shrinks by 0.41, an observed order of 1.3 (the suite's target is 1.5, and 3 % at R/l = 4: both
+// missed; docs/validation.md). Accepted: an order between 1 and 3 (a ratio of 0.125 … 0.5), and the finer
+// torque within 0.892 ± 0.03. 64 000 particles: 18 s on one thread.
 TEST(StokesSuitePaper, TheRotatingGrainsTorqueConvergesOnStokes) {
   const Outcome coarse = runStokes("rotating_grain", 1e-6);
   const Outcome fine = runStokes("rotating_grain", 0.5e-6);

@@ -1,10 +1,10 @@
 // Every wall coupling of the registry (kernels::WallCouplings) with every smoothing kernel
-// (kernels::SmoothingKernels), typed over their product, so that a coupling is checked the day it is registered.
-// The scene: a fixed plate (a box spanning the periodic x–y cross-section, its top face at z = 0) under a fluid
-// at rest on a lattice of spacing l at the uniform pressure p, its first layer at the contact laws' rest
-// distance under p, δ0 = l / (2 (1 + p/B)) (Eq. 37, χ = 1). The coupled loop the run uses for that coupling
-// (coupling::FluidBodyCoupling for a contact law, coupling::DummyParticleCoupling for the dummy particles;
-// reference/run/run_coupled_impl.hpp) applied once. Against independent values:
+// (kernels::SmoothingKernels), typed over their product, so that a coupling is checked the day it is
+// registered. The scene: a fixed plate (a box spanning the periodic x–y cross-section, its top face at z = 0)
+// under a fluid at rest on a lattice of spacing l at the uniform pressure p, its first layer at the contact
+// laws' rest distance under p, δ0 = l / (2 (1 + p/B)) (Eq. 37, χ = 1). The coupled loop the run uses for that
+// coupling (coupling::FluidBodyCoupling for a contact law, coupling::DummyParticleCoupling for the dummy
+// particles; reference/run/run_coupled_impl.hpp) applied once. Against independent values:
 //   * the plate carries the fluid's pressure: the force on the fluid is p A along +z (A the plate's area; the
 //     continuum value of both kinds: Eq. 37's cubes of face l² pushed with p l² each, and for the dummy
 //     particles the pressure term over the fluid × wall half-spaces, 2 p ∫∫ ∇W = p A), no tangential force;
@@ -31,11 +31,11 @@ namespace k = demsph::kernels;
 namespace mp = boost::mp11;
 using geometry::Vec3;
 
-constexpr double kL = 1e-6;      // lattice spacing l [m]
-constexpr int kSites = 10;       // sites across the periodic box: 10 l ≥ 2 × the widest support (3 h = 4.5 l)
-constexpr int kLayers = 8;       // fluid layers: 8 l ≥ the widest support
+constexpr double kL = 1e-6;  // lattice spacing l [m]
+constexpr int kSites = 10;   // sites across the periodic box: 10 l ≥ 2 × the widest support (3 h = 4.5 l)
+constexpr int kLayers = 8;   // fluid layers: 8 l ≥ the widest support
 constexpr double kPressure = 1e5;  // p [Pa]
-const k::WallFluid kFluid{kL, 1.5 * kL, 1e7, 1.0, 0.09, 1130.0 * kL * kL * kL};
+const k::WallFluid kFluid{kL, 1.5 * kL, 1e7, 1.0, 0.09, 1130.0 * kL* kL* kL};
 const k::TaitEos::Params kEos{1130.0, 1e7, 1.0};
 
 template <class Wall, class Kernel>
@@ -45,7 +45,8 @@ struct WallWithKernel {
 };
 template <class Wall, class Kernel>
 using Pairing = WallWithKernel<Wall, Kernel>;
-using Pairings = mp::mp_rename<mp::mp_product<Pairing, k::WallCouplings, k::SmoothingKernels>, ::testing::Types>;
+using Pairings =
+    mp::mp_rename<mp::mp_product<Pairing, k::WallCouplings, k::SmoothingKernels>, ::testing::Types>;
 
 struct RegistryNames {
   template <class T>
@@ -54,12 +55,13 @@ struct RegistryNames {
   }
 };
 
-/// The coupling loop the coupled run uses for Wall (run_coupled_impl.hpp): the dummy particles have their own.
+/// The coupling loop the coupled run uses for Wall (run_coupled_impl.hpp): the dummy particles have their
+/// own.
 template <class Kernel, class Wall>
 auto makeCoupling(const sph::Domain& domain, const verification::StaticBodies& dem) {
   if constexpr (std::is_same_v<Wall, k::DummyParticleWall>)
-    return coupling::DummyParticleCoupling<Kernel, k::TaitEos, double>(kFluid, domain, {0}, k::CouplingTorque::Morris,
-                                                                       kEos, Vec3::Zero(), dem);
+    return coupling::DummyParticleCoupling<Kernel, k::TaitEos, double>(
+        kFluid, domain, {0}, k::CouplingTorque::Morris, kEos, Vec3::Zero(), dem);
   else
     return coupling::FluidBodyCoupling<Kernel, Wall, double>(kFluid, domain, {0}, k::CouplingTorque::Morris);
 }
@@ -79,9 +81,10 @@ PlateScene plateUnderFluid() {
   s.domain.periodic = {true, true, false};
   dem::DemBody plate;
   plate.name = "plate";
-  plate.body = dem::makeRigidBody(geometry::shapes::box(Vec3(side, side, thickness)), 3000.0,
-                                  geometry::Pose{Vec3(0.5 * side, 0.5 * side, -0.5 * thickness), geometry::Quat::Identity()},
-                                  &plate.local);
+  plate.body = dem::makeRigidBody(
+      geometry::shapes::box(Vec3(side, side, thickness)), 3000.0,
+      geometry::Pose{Vec3(0.5 * side, 0.5 * side, -0.5 * thickness), geometry::Quat::Identity()},
+      &plate.local);
   plate.body.motion = dem::Motion::Fixed;
   s.bodies.push_back(plate);
   s.area = side * side;
@@ -89,7 +92,8 @@ PlateScene plateUnderFluid() {
   const double delta0 = kL / (2.0 * (1.0 + kPressure / kFluid.B));
   for (int z = 0; z < kLayers; ++z)
     for (int y = 0; y < kSites; ++y)
-      for (int x = 0; x < kSites; ++x) s.state.x.push_back(Vec3((x + 0.5) * kL, (y + 0.5) * kL, delta0 + z * kL));
+      for (int x = 0; x < kSites; ++x)
+        s.state.x.push_back(Vec3((x + 0.5) * kL, (y + 0.5) * kL, delta0 + z * kL));
   s.state.resize(s.state.x.size());
   s.state.mass = kFluid.mass;
   for (std::size_t i = 0; i < s.state.size(); ++i) {
@@ -130,7 +134,12 @@ TYPED_TEST(WallCouplingProperties, AStaticPlateCarriesTheFluidsPressureAndTheThi
   using Wall = typename TypeParam::W;
   const Forces f = applyOnce<Kernel, Wall>(Vec3::Zero());
   const double pA = kPressure * kSites * kSites * kL * kL;
-  this->RecordProperty("normal_force_over_pA", [&] { std::ostringstream o; o.precision(10); o << f.onFluid.z() / pA; return o.str(); }());
+  this->RecordProperty("normal_force_over_pA", [&] {
+    std::ostringstream o;
+    o.precision(10);
+    o << f.onFluid.z() / pA;
+    return o.str();
+  }());
   // Tolerances: the contact laws give each first-layer particle exactly p l² (Eq. 37 at δ0), so p A to
   // round-off (1e-12); the dummy particles' force is a lattice sum of ∇W standing in for the half-space
   // integral (and the first layer sits at δ0 = 0.495 l, not at the dummies' mirror distance l/2): measured

@@ -146,7 +146,8 @@ TEST(WallIntegralTable, CarriesTheStressTheMorrisTermCarriesInsideTheFluid) {
 
 const kernels::Material kMaterial{1e9, 0.3, 0.0, 0.0};
 
-dem::DemBody movingBody(const geometry::ConvexPolyhedron& shape, const Vec3& x, const Vec3& v, const Vec3& w) {
+dem::DemBody movingBody(const geometry::ConvexPolyhedron& shape, const Vec3& x, const Vec3& v,
+                        const Vec3& w) {
   dem::DemBody b = verification::makeBody("b", shape, 3000.0, geometry::Pose{x, geometry::Quat::Identity()},
                                           kMaterial, dem::Motion::Prescribed);
   b.body.v = v;
@@ -212,14 +213,15 @@ struct BruteForceScene {
             movingBody(cube, Vec3((i + 0.5) * l, -0.5 * l, (k + 0.5) * l), Vec3(0.3, 0, 0), Vec3::Zero()));
         assemblyOf.push_back(0);
       }
-    bodies.push_back(movingBody(geometry::shapes::icosahedron(2e-6), Vec3(0.5e-6, 5e-6, 5e-6), Vec3(0.1, -0.2, 0),
-                                Vec3(1e5, 2e5, -3e5)));
+    bodies.push_back(movingBody(geometry::shapes::icosahedron(2e-6), Vec3(0.5e-6, 5e-6, 5e-6),
+                                Vec3(0.1, -0.2, 0), Vec3(1e5, 2e5, -3e5)));
     assemblyOf.push_back(1);
     bodies.push_back(movingBody(geometry::shapes::randomGrain({14, 7, 1.8e-6, 0.7}), Vec3(7e-6, 4e-6, 3e-6),
                                 Vec3::Zero(), Vec3(0, 0, 4e5)));
     assemblyOf.push_back(2);
     if (freeGrains)
-      for (std::size_t i = bodies.size() - 2; i < bodies.size(); ++i) bodies[i].body.motion = dem::Motion::Free;
+      for (std::size_t i = bodies.size() - 2; i < bodies.size(); ++i)
+        bodies[i].body.motion = dem::Motion::Free;
   }
 };
 
@@ -265,7 +267,7 @@ void checkAgainstBruteForce() {
     onParticles += f.mass * s.a[p];
   }
   (void)inside;
-  EXPECT_GT(touched, 300u);  // the scene exercises the loop: a third of the particles touch a body
+  EXPECT_GT(touched, 300u);           // the scene exercises the loop: a third of the particles touch a body
   EXPECT_GT(loop.insideCount(), 0u);  // and some start inside the grains or the plate
   // Newton's third law: the bodies get the opposite of the particles' total.
   loop.addReactions(dem);
@@ -322,8 +324,12 @@ TEST(FluidBodyCoupling, VirtualParticleLoopEqualsBruteForceAsTheBodiesMove) {
   EXPECT_LE(loop.gridBuilds(), 7u);
 }
 
-TEST(FluidBodyCoupling, VirtualParticleLoopEqualsBruteForce) { checkAgainstBruteForce<kernels::VirtualParticleWall>(); }
-TEST(FluidBodyCoupling, WallIntegralLoopEqualsBruteForce) { checkAgainstBruteForce<kernels::WallIntegral>(); }
+TEST(FluidBodyCoupling, VirtualParticleLoopEqualsBruteForce) {
+  checkAgainstBruteForce<kernels::VirtualParticleWall>();
+}
+TEST(FluidBodyCoupling, WallIntegralLoopEqualsBruteForce) {
+  checkAgainstBruteForce<kernels::WallIntegral>();
+}
 
 TEST(FluidBodyCoupling, ATiledPlateCouplesOnceLikeOneBox) {
   // A particle above a plate of 4 × 4 cubes sees one contact, the one a single 4l × l × 4l box would give.
@@ -338,10 +344,11 @@ TEST(FluidBodyCoupling, ATiledPlateCouplesOnceLikeOneBox) {
       cubes.push_back(movingBody(geometry::shapes::cube(l), Vec3((i - 1.5) * l, -0.5 * l, (k - 1.5) * l),
                                  Vec3(1, 0, 0), Vec3::Zero()));
   StaticBodies tiled(cubes);
-  StaticBodies box({movingBody(geometry::shapes::box(Vec3(4 * l, l, 4 * l)), Vec3(0, -0.5 * l, 0), Vec3(1, 0, 0),
-                               Vec3::Zero())});
+  StaticBodies box({movingBody(geometry::shapes::box(Vec3(4 * l, l, 4 * l)), Vec3(0, -0.5 * l, 0),
+                               Vec3(1, 0, 0), Vec3::Zero())});
   sph::FluidState<double> s;
-  s.x = {Vec3(0.3 * l, 0.4 * l, 0.2 * l), Vec3(-1.0 * l, 1.1 * l, 0.9 * l), Vec3(0.5 * l, 0.45 * l, -0.5 * l)};
+  s.x = {Vec3(0.3 * l, 0.4 * l, 0.2 * l), Vec3(-1.0 * l, 1.1 * l, 0.9 * l),
+         Vec3(0.5 * l, 0.45 * l, -0.5 * l)};
   s.resize(3);
   for (auto& r : s.rho) r = 1130.0;
   s.mass = f.mass;
@@ -397,8 +404,9 @@ TEST(CouplingTorque, TheSymmetricStressTermIsTheTorqueOfTheTractionItAdds) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const std::vector<geometry::ConvexPolyhedron> shapes = {
-      geometry::shapes::cube(1e-6), geometry::shapes::icosahedron(2e-6), geometry::shapes::geodesicSphere(1e-6, 2),
-      geometry::shapes::randomGrain({14, 7, 1.8e-6, 0.7}), geometry::shapes::randomGrain({30, 3, 1e-6, 0.9})};
+      geometry::shapes::cube(1e-6), geometry::shapes::icosahedron(2e-6),
+      geometry::shapes::geodesicSphere(1e-6, 2), geometry::shapes::randomGrain({14, 7, 1.8e-6, 0.7}),
+      geometry::shapes::randomGrain({30, 3, 1e-6, 0.9})};
   for (const geometry::ConvexPolyhedron& local : shapes) {
     geometry::Pose pose;
     pose.position = Vec3(u(rng), u(rng), u(rng)) * 1e-5;

@@ -1,7 +1,7 @@
 // The DEM broad phase (reference/dem/broad_phase.hpp) against its brute-force oracle: the cell-grid search
-// returns exactly the all-pairs list (same pairs, same periodic shifts, same order) for random spheres of mixed
-// sizes with a few large bodies, in open space and in boxes periodic along any subset of axes, and for a
-// lattice of spheres that just touch. The samples must be representative: many candidate pairs, some across
+// returns exactly the all-pairs list (same pairs, same periodic shifts, same order) for random spheres of
+// mixed sizes with a few large bodies, in open space and in boxes periodic along any subset of axes, and for
+// a lattice of spheres that just touch. The samples must be representative: many candidate pairs, some across
 // periodic boundaries, some involving large bodies.
 #include "dem/broad_phase.hpp"
 
@@ -72,8 +72,10 @@ TEST(DemBroadPhase, AFewMobileBodiesAmongManyImmobileOnesMatchAllPairs) {
     for (std::size_t i = 0; i < mobile; ++i) {
       // The first grain across the periodic x face, the others anywhere over the wall; at random places in
       // the list, so that the pairs' index order mixes mobile and immobile bodies.
-      const Vec3 c = i == 0 ? Vec3(0.3, 0.4, rng.uniform(0.0, 20.0)) : rng.inBox(Vec3(0, -0.5, 0), Vec3(20, 1.5, 20));
-      s.insert(s.begin() + std::ptrdiff_t(rng.uniform(0.0, double(s.size()))), {c, rng.uniform(0.8, 1.6), true});
+      const Vec3 c =
+          i == 0 ? Vec3(0.3, 0.4, rng.uniform(0.0, 20.0)) : rng.inBox(Vec3(0, -0.5, 0), Vec3(20, 1.5, 20));
+      s.insert(s.begin() + std::ptrdiff_t(rng.uniform(0.0, double(s.size()))),
+               {c, rng.uniform(0.8, 1.6), true});
     }
     const auto oracle = dem::candidatePairsBruteForce(s, box);
     expectSameLists(dem::candidatePairs(s, box), oracle);
@@ -86,7 +88,8 @@ TEST(DemBroadPhase, AFewMobileBodiesAmongManyImmobileOnesMatchAllPairs) {
 
 TEST(DemBroadPhase, LatticeOfTouchingSpheresGivesOnlyTheOverlappingNeighbours) {
   // Spheres of radius 0.5·1.001 on a unit cubic lattice, fully periodic 6³: each overlaps exactly its 6 face
-  // neighbours (distance 1 < 1.001; the next shell at √2 does not), so 6³·6/2 = 648 pairs, and the grid agrees.
+  // neighbours (distance 1 < 1.001; the next shell at √2 does not), so 6³·6/2 = 648 pairs, and the grid
+  // agrees.
   std::vector<BoundingSphere> s;
   for (int z = 0; z < 6; ++z)
     for (int y = 0; y < 6; ++y)

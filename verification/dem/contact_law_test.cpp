@@ -12,13 +12,14 @@
 //     Hertz plus LIGGGHTS' γn ḋ;
 //   * the smoothed Coulomb law's limits and the exact creep speed;
 //   * the bounding-sphere detector's lens volume against a quadrature of the cross-section areas;
-//   * the single-plane detector against the exact overlap: never smaller (its cap holds the overlap), equal for
+//   * the single-plane detector against the exact overlap: never smaller (its cap holds the overlap), equal
+//   for
 //     a face contact, touching wherever the exact overlap is (random grain pairs, a representative sample).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/quadrature/tanh_sinh.hpp>
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -38,7 +39,9 @@ using g::Vec3;
 
 constexpr double kPi = std::numbers::pi;
 
-k::Material steel() { return k::Material{2.1e11, 0.29, 0.0, 0.0}; }
+k::Material steel() {
+  return k::Material{2.1e11, 0.29, 0.0, 0.0};
+}
 
 TEST(ContactMaterial, ContactModulusCombinesBothBodies) {
   const k::Material a{2e11, 0.3, 0, 0}, b{7e10, 0.25, 0, 0};
@@ -55,7 +58,8 @@ TEST(GeneralizedHertz, SphericalCapGivesHertzWithTheCapCorrection) {
   const double R = 2e-6;
   for (double d : {1e-9, 1e-8, 1e-7, 4e-7}) {
     k::ContactGeometry cg{true, closed_form::capVolume(R, d), Vec3::Zero(), Vec3::UnitZ(), d};
-    const double expected = 4.0 / 3.0 * 1e9 * std::sqrt(R) * std::pow(d, 1.5) * std::sqrt(1.0 - d / (3.0 * R));
+    const double expected =
+        4.0 / 3.0 * 1e9 * std::sqrt(R) * std::pow(d, 1.5) * std::sqrt(1.0 - d / (3.0 * R));
     EXPECT_NEAR(k::GeneralizedHertz::force(p, cg, 0.0), expected, 1e-13 * expected) << "d = " << d;
   }
   EXPECT_NEAR(k::GeneralizedHertz::k, 0.752253, 5e-7);  // 4/(3 sqrt π), method.md §2
@@ -105,7 +109,8 @@ TYPED_TEST(NormalLawProperties, UndampedForceIsRepulsiveGrowsWithOverlapAndIgnor
     const k::ContactGeometry cap = sphereCap(R, d);
     const double F = Law::force(p, cap, 0.0);
     EXPECT_GT(F, previous) << "d = " << d;
-    for (double rate : {-2.0, 2.0}) EXPECT_EQ(Law::force(p, cap, rate), F) << "d = " << d << ", rate " << rate;
+    for (double rate : {-2.0, 2.0})
+      EXPECT_EQ(Law::force(p, cap, rate), F) << "d = " << d << ", rate " << rate;
     previous = F;
   }
 }
@@ -163,7 +168,8 @@ TEST(HertzLiggghts, SphereOnAPlaneIsHertzAndTheDampingIsLiggghtsGammaN) {
   const double hertz = 4.0 / 3.0 * Estar * std::sqrt(Rstar) * std::pow(d, 1.5);
   EXPECT_NEAR(k::HertzLiggghts::force(p, g, 0.0), hertz, 1e-13 * hertz);
   const double beta = std::log(0.6) / std::sqrt(std::log(0.6) * std::log(0.6) + kPi * kPi);
-  const double gamma = -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(2.0 * Estar * std::sqrt(Rstar * d) * mstar);
+  const double gamma =
+      -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(2.0 * Estar * std::sqrt(Rstar * d) * mstar);
   // The difference of two forces 12 x larger than it: round-off 1e-15, sqrt(5/6) written to 20 digits.
   EXPECT_NEAR(k::HertzLiggghts::force(p, g, 0.3) - hertz, gamma * 0.3, 1e-12 * gamma * 0.3);
 }
@@ -265,7 +271,8 @@ TYPED_TEST(FrictionLawProperties, BoundedByCoulombOpposesTheSlipAndScalesWithThe
   }
 }
 
-// ---- detectors ---------------------------------------------------------------------------------------------
+// ---- detectors
+// ---------------------------------------------------------------------------------------------
 
 // ---- every detector of the registry (kernels::ContactDetectors) ------------------------------------------
 
@@ -275,18 +282,20 @@ using DetectorTypes = mp::mp_rename<k::ContactDetectors, ::testing::Types>;
 TYPED_TEST_SUITE(ContactDetectorProperties, DetectorTypes, RegistryNames);
 
 TYPED_TEST(ContactDetectorProperties, ApartIsNoContactAndAContactIsWellFormedAndMovesWithTheBodies) {
-  // Random grain pairs (radius 1, 18 planes): beyond the sum of the bounding radii no contact; a contact has a
-  // positive volume and depth and a unit normal (1e-12), and a rigid translation of both bodies by t changes
-  // nothing but the point, which moves by t (the detectors see only relative geometry). Tolerance: round-off
-  // of clips on coordinates of order 1 that moved by ~1 (1e-10 of the grain's size and volume).
+  // Random grain pairs (radius 1, 18 planes): beyond the sum of the bounding radii no contact; a contact has
+  // a positive volume and depth and a unit normal (1e-12), and a rigid translation of both bodies by t
+  // changes nothing but the point, which moves by t (the detectors see only relative geometry). Tolerance:
+  // round-off of clips on coordinates of order 1 that moved by ~1 (1e-10 of the grain's size and volume).
   using Detector = TypeParam;
   Rng rng(9090);
   const Vec3 t(0.3, -0.7, 1.1);
   int touching = 0;
   const int pairs = 60;
   for (int i = 0; i < pairs; ++i) {
-    const g::ConvexPolyhedron a = g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1.0, 0.7});
-    const g::ConvexPolyhedron b0 = g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1.0, 0.7});
+    const g::ConvexPolyhedron a =
+        g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1.0, 0.7});
+    const g::ConvexPolyhedron b0 =
+        g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1.0, 0.7});
     const Vec3 dir = rng.unitVector();
     const g::Quat q = rng.rotation();
     const double reach = a.boundingRadius() + b0.boundingRadius();
@@ -310,10 +319,10 @@ TYPED_TEST(ContactDetectorProperties, ApartIsNoContactAndAContactIsWellFormedAnd
     EXPECT_NEAR((moved.point - cg.point - t).norm(), 0.0, 1e-10) << "pair " << i;
   }
   // The sample exercises the contact branch: at least 20 % of the placements touch (the bounding spheres,
-  // which reach farther than the grains, see all 60; every pair's `far` placement exercises the other outcome).
+  // which reach farther than the grains, see all 60; every pair's `far` placement exercises the other
+  // outcome).
   EXPECT_GE(touching, 0.2 * pairs);
 }
-
 
 TEST(BoundingSphereDetector, LensVolumeMatchesCrossSectionQuadrature) {
   // Two dummy spheres at distance D: the lens volume as ∫ π min(ρ_A², ρ_B²) dz along the centre line
@@ -349,7 +358,8 @@ TEST(SinglePlaneDetector, FaceContactIsExact) {
   // A geodesic sphere (320 faces) pressed into a large box face: the overlap is bounded by one face of the
   // box, so the single clip is the exact overlap (volume, centroid, normal, depth) to round-off (1e-12).
   const g::ConvexPolyhedron ball = g::shapes::geodesicSphere(1.0, 2);
-  const g::ConvexPolyhedron floor = g::shapes::box(Vec3(20, 20, 2)).transformed(g::Pose{Vec3(0, 0, -1), g::Quat::Identity()});
+  const g::ConvexPolyhedron floor =
+      g::shapes::box(Vec3(20, 20, 2)).transformed(g::Pose{Vec3(0, 0, -1), g::Quat::Identity()});
   for (double d : {0.01, 0.05, 0.2}) {
     const g::ConvexPolyhedron b = ball.transformed(g::Pose{Vec3(0.1, -0.2, 1.0 - d), g::Quat::Identity()});
     const g::OverlapResult exact = g::overlap(b, floor);
@@ -364,15 +374,18 @@ TEST(SinglePlaneDetector, FaceContactIsExact) {
 
 TEST(SinglePlaneDetector, NeverUnderestimatesTheExactOverlapOfRandomGrains) {
   // Its cap (one body ∩ one half-space of the other) contains the exact overlap: V_single ≥ V_exact for every
-  // pair (to the clip tolerance, 1e-9 relative), and every exactly overlapping pair is seen. The sample must be
-  // representative: 30–70 % of the pairs overlap.
+  // pair (to the clip tolerance, 1e-9 relative), and every exactly overlapping pair is seen. The sample must
+  // be representative: 30–70 % of the pairs overlap.
   Rng rng(20261216);
   int overlapping = 0, pairs = 300, falsePositives = 0;
   std::vector<double> ratios;
   for (int i = 0; i < pairs; ++i) {
-    const g::ConvexPolyhedron a = g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1.0, 0.7});
-    const g::ConvexPolyhedron b0 = g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1.0, 0.7});
-    const g::ConvexPolyhedron b = b0.transformed(g::Pose{rng.uniform(1.4, 2.4) * rng.unitVector(), rng.rotation()});
+    const g::ConvexPolyhedron a =
+        g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1.0, 0.7});
+    const g::ConvexPolyhedron b0 =
+        g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1.0, 0.7});
+    const g::ConvexPolyhedron b =
+        b0.transformed(g::Pose{rng.uniform(1.4, 2.4) * rng.unitVector(), rng.rotation()});
     const g::OverlapResult exact = g::overlap(a, b);
     const k::ContactGeometry cg = k::SinglePlane::detect(a, b);
     if (exact.overlapping) {

@@ -1,21 +1,23 @@
 // The DEM contact loop (reference/dem/dem_solver.hpp) against independent values:
-//   * Newton's third law and the angular-momentum balance of every contact, for random grain pairs in contact,
+//   * Newton's third law and the angular-momentum balance of every contact, for random grain pairs in
+//   contact,
 //     every detector (exact to round-off: the loop applies one force at one point to both bodies);
-//   * Hertz (Johnson, Contact Mechanics, 1985, §4.2 and §11.4): a geodesic "sphere" refined in steps and pressed
-//     into a large box approaches F = (4/3) E* sqrt(R) d^1.5 (the law's exact-sphere form has the extra factor
-//     sqrt(1 − d/(3R))); a dynamic impact without damping gives Hertz's contact duration and peak force and
-//     rebounds at the impact speed;
+//   * Hertz (Johnson, Contact Mechanics, 1985, §4.2 and §11.4): a geodesic "sphere" refined in steps and
+//   pressed
+//     into a large box approaches F = (4/3) E* sqrt(R) d^1.5 (the law's exact-sphere form has the extra
+//     factor sqrt(1 − d/(3R))); a dynamic impact without damping gives Hertz's contact duration and peak
+//     force and rebounds at the impact speed;
 //   * damping: the restitution coefficient falls with c, and (the law's scaling) depends on c·v only.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
 #include <map>
-#include <utility>
 #include <numbers>
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include "dem/dem_scenes.hpp"
 #include "geometry/geometry_oracles.hpp"
@@ -57,11 +59,14 @@ TYPED_TEST(ContactBalance, NewtonsThirdLawAndAngularMomentumBalanceHoldForRandom
   // The dummy spheres reach farther than the grains (vertices up to ~1.6 radii out): sample farther for them.
   const double farthest = std::is_same_v<TypeParam, k::BoundingSphere> ? 4.4e-3 : 2.6e-3;
   for (int i = 0; i < pairs; ++i) {
-    const g::ConvexPolyhedron a = g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1e-3, 0.7});
-    const g::ConvexPolyhedron b = g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1e-3, 0.7});
+    const g::ConvexPolyhedron a =
+        g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1e-3, 0.7});
+    const g::ConvexPolyhedron b =
+        g::shapes::randomGrain({18, std::uint64_t(rng.uniformInt(0, 1 << 30)), 1e-3, 0.7});
     std::vector<dem::DemBody> bodies;
     bodies.push_back(makeBody("a", a, 2500, g::Pose{Vec3::Zero(), rng.rotation()}, m));
-    bodies.push_back(makeBody("b", b, 2500, g::Pose{rng.uniform(1.5e-3, farthest) * rng.unitVector(), rng.rotation()}, m));
+    bodies.push_back(
+        makeBody("b", b, 2500, g::Pose{rng.uniform(1.5e-3, farthest) * rng.unitVector(), rng.rotation()}, m));
     for (dem::DemBody& body : bodies) {
       body.body.v = 0.1 * rng.unitVector();
       body.body.setOmega(100.0 * rng.unitVector());
@@ -81,13 +86,13 @@ TYPED_TEST(ContactBalance, NewtonsThirdLawAndAngularMomentumBalanceHoldForRandom
   EXPECT_LE(touching, 0.7 * pairs);
 }
 
-
-/// The geodesic ball of inradius R and 20·4^level faces, built once per (R, level): construction is O(faces²),
-/// ~1 s for 5120 faces, more than the contacts it is used for.
+/// The geodesic ball of inradius R and 20·4^level faces, built once per (R, level): construction is
+/// O(faces²), ~1 s for 5120 faces, more than the contacts it is used for.
 const g::ConvexPolyhedron& geodesicBall(double R, int level) {
   static std::map<std::pair<double, int>, g::ConvexPolyhedron> cache;
   auto it = cache.find({R, level});
-  if (it == cache.end()) it = cache.emplace(std::make_pair(R, level), g::shapes::geodesicSphere(R, level)).first;
+  if (it == cache.end())
+    it = cache.emplace(std::make_pair(R, level), g::shapes::geodesicSphere(R, level)).first;
   return it->second;
 }
 
@@ -109,8 +114,8 @@ DEMSPH_TEST_AND_SLOW(HertzContact, RefinedPolyhedralSphereApproachesHertzForceIn
   // Mean |F/F_ref − 1| over random orientations at d/R = 0.05 and 0.1, F_ref = (4/3) E* sqrt(R) d^1.5
   // sqrt(1 − d/(3R)) (the law on an exact sphere; plain Hertz is reported too). The faceted ball's lowest
   // vertex or face differs from the sphere by the facets' sagitta s ∝ 4^−level, which enters as ~s/d: each
-  // refinement from 320 faces on must cut the error by more than 2 (4 in the limit; measured 11.4, 1.9, 0.45 %
-  // at 320, 1280, 5120 faces; 80 → 320 is irregular, 14.8 → 11.4 %), and the finest must be within 2.5 %
+  // refinement from 320 faces on must cut the error by more than 2 (4 in the limit; measured 11.4, 1.9, 0.45
+  // % at 320, 1280, 5120 faces; 80 → 320 is irregular, 14.8 → 11.4 %), and the finest must be within 2.5 %
   // (1280 faces, default) or 1.5 % (5120 faces, slow: the 5120-face ball takes ~1 s to build in Release).
   const k::Material m{1e9, 0.3, 0.0, 0.0};
   const double Estar = k::contactModulus(m, m), R = 1e-3;
@@ -133,10 +138,13 @@ DEMSPH_TEST_AND_SLOW(HertzContact, RefinedPolyhedralSphereApproachesHertzForceIn
       }
     }
     errLaw.push_back(sumLaw / n);
-    std::cout << "geodesic level " << level << " (" << 20 * (1 << (2 * level)) << " faces): mean |error| vs the "
-              << "exact-sphere law " << 100 * errLaw.back() << " %, vs Hertz " << 100 * sumHertz / n << " %\n";
+    std::cout << "geodesic level " << level << " (" << 20 * (1 << (2 * level))
+              << " faces): mean |error| vs the "
+              << "exact-sphere law " << 100 * errLaw.back() << " %, vs Hertz " << 100 * sumHertz / n
+              << " %\n";
   }
-  for (int level = 3; level < levels; ++level) EXPECT_LT(errLaw[level], 0.5 * errLaw[level - 1]) << "level " << level;
+  for (int level = 3; level < levels; ++level)
+    EXPECT_LT(errLaw[level], 0.5 * errLaw[level - 1]) << "level " << level;
   EXPECT_LT(errLaw[levels - 1], slowRun() ? 0.015 : 0.025);
 }
 
@@ -155,7 +163,8 @@ Impact dropBall(int level, double R, double v, const k::Material& m, double step
   bodies.push_back(makeFloor(Vec3(20 * R, 20 * R, 2 * R), 0.0, m));
   double low = 0.0;
   for (const Vec3& p : ball.vertices()) low = std::min(low, p.z());
-  bodies.push_back(makeBody("ball", ball, 2500, g::Pose{Vec3(0, 0, -low + 1e-3 * R), g::Quat::Identity()}, m));
+  bodies.push_back(
+      makeBody("ball", ball, 2500, g::Pose{Vec3(0, 0, -low + 1e-3 * R), g::Quat::Identity()}, m));
   bodies[1].body.v = Vec3(0, 0, -v);
   Solver solver(std::move(bodies), dem::DemParams{});
   const double dt = solver.contactTimeStep(v) / stepsPerContact;
@@ -179,12 +188,12 @@ Impact dropBall(int level, double R, double v, const k::Material& m, double step
 
 DEMSPH_TEST_AND_SLOW(HertzContact, UndampedImpactHasHertzDurationPeakForceAndRebound) {
   // Hertz for a sphere of radius R, mass m at speed v on a rigid-free half-space pair of modulus E*:
-  // d_max = (15 m v² / (16 E* sqrt R))^(2/5), F_max = (4/3) E* sqrt(R) d_max^1.5, t_c = 2.868 (m²/(R E*² v))^(1/5).
-  // E = 1e7 Pa gives d_max/R ≈ 7 %, deep against the facets' sagitta (0.4 % of R at 1280 faces, 0.1 % at 5120).
-  // Tolerances: the faceted ball is 1.9 % (1280 faces) / 0.45 % (5120) off the law statically (previous test),
-  // the law is off Hertz by sqrt(1 − d/3R) ≈ 1 − d/(6R) (−1.2 % at d_max), and the contact time is counted in
-  // whole steps of t_c/50 (2 %): 4 % on t_c and F_max. Without damping the rebound speed equals the impact
-  // speed to the energy error of Verlet at 50 steps per contact (measured 1e-5): 1e-3.
+  // d_max = (15 m v² / (16 E* sqrt R))^(2/5), F_max = (4/3) E* sqrt(R) d_max^1.5, t_c = 2.868 (m²/(R E*²
+  // v))^(1/5). E = 1e7 Pa gives d_max/R ≈ 7 %, deep against the facets' sagitta (0.4 % of R at 1280 faces,
+  // 0.1 % at 5120). Tolerances: the faceted ball is 1.9 % (1280 faces) / 0.45 % (5120) off the law statically
+  // (previous test), the law is off Hertz by sqrt(1 − d/3R) ≈ 1 − d/(6R) (−1.2 % at d_max), and the contact
+  // time is counted in whole steps of t_c/50 (2 %): 4 % on t_c and F_max. Without damping the rebound speed
+  // equals the impact speed to the energy error of Verlet at 50 steps per contact (measured 1e-5): 1e-3.
   const int level = slowRun() ? 4 : 3;
   const k::Material m{1e7, 0.3, 0.0, 0.0};
   const double R = 1e-3, v = 1.0, Estar = k::contactModulus(m, m);
@@ -195,8 +204,9 @@ DEMSPH_TEST_AND_SLOW(HertzContact, UndampedImpactHasHertzDurationPeakForceAndReb
   const double Fmax = 4.0 / 3.0 * Estar * std::sqrt(R) * std::pow(dmax, 1.5);
   const double tc = 2.868 * std::pow(mass * mass / (R * Estar * Estar * v), 0.2);
   std::cout << "impact (" << 20 * (1 << (2 * level)) << " faces): t_c " << im.duration << " s (Hertz " << tc
-            << ", " << 100 * (im.duration / tc - 1) << " %), F_max " << im.peakForce << " N (Hertz " << Fmax << ", "
-            << 100 * (im.peakForce / Fmax - 1) << " %), rebound " << im.vOut << " m/s, d_max/R " << dmax / R << "\n";
+            << ", " << 100 * (im.duration / tc - 1) << " %), F_max " << im.peakForce << " N (Hertz " << Fmax
+            << ", " << 100 * (im.peakForce / Fmax - 1) << " %), rebound " << im.vOut << " m/s, d_max/R "
+            << dmax / R << "\n";
   EXPECT_NEAR(im.duration, tc, 0.04 * tc);
   EXPECT_NEAR(im.peakForce, Fmax, 0.04 * Fmax);
   EXPECT_NEAR(im.vOut, v, 1e-3 * v);
@@ -205,13 +215,14 @@ DEMSPH_TEST_AND_SLOW(HertzContact, UndampedImpactHasHertzDurationPeakForceAndReb
 
 TEST(HertzContact, RestitutionFallsWithDampingAndDependsOnDampingTimesSpeedOnly) {
   // e = v_out / v_in. With Fn = K d^1.5 (1 + c ḋ), scaling d by d_max(v) and t by d_max/v leaves
-  // x'' = −x^1.5 (1 + (c v) x'): e depends on c·v alone. The faceted ball breaks the power law slightly, and the
-  // steps resolve the contact to ~1e-3; measured: pairs with equal c·v agree to 5e-6, asserted to 1e-4.
+  // x'' = −x^1.5 (1 + (c v) x'): e depends on c·v alone. The faceted ball breaks the power law slightly, and
+  // the steps resolve the contact to ~1e-3; measured: pairs with equal c·v agree to 5e-6, asserted to 1e-4.
   // e falls strictly with c.
   const double R = 1e-3;
   std::vector<double> cvs = {0.0, 0.05, 0.1, 0.2, 0.4, 0.8};
   double previous = 2.0;
-  std::cout << "restitution table (generalized_hertz, halfspace_overlap, 1280-face ball):\n  c*v    e(v=0.5)  e(v=2)\n";
+  std::cout << "restitution table (generalized_hertz, halfspace_overlap, 1280-face ball):\n  c*v    e(v=0.5) "
+               " e(v=2)\n";
   for (double cv : cvs) {
     const double e1 = dropBall(3, R, 0.5, k::Material{1e8, 0.3, cv / 0.5, 0.0}).vOut / 0.5;
     const double e2 = dropBall(3, R, 2.0, k::Material{1e8, 0.3, cv / 2.0, 0.0}).vOut / 2.0;
@@ -239,8 +250,8 @@ TEST(DemPlacement, EveryBodysWorldShapeFollowsItsPose) {
                             dem::Motion::Prescribed));
   bodies[1].body.prescribedV = Vec3(0, 0.2, 0);
   bodies[1].body.prescribedOmega = Vec3(30, 10, -20);
-  bodies.push_back(makeBody("fixed", grain, 2500, g::Pose{Vec3(0, 0.01, 0), g::Quat::Identity()}, m,
-                            dem::Motion::Fixed));
+  bodies.push_back(
+      makeBody("fixed", grain, 2500, g::Pose{Vec3(0, 0.01, 0), g::Quat::Identity()}, m, dem::Motion::Fixed));
   bodies.push_back(makeBody("free", grain, 2500, g::Pose{Vec3(0, 0, 0.01), g::Quat::Identity()}, m));
   bodies[3].body.v = Vec3(0.1, 0.2, 0.3);
   bodies[3].body.setOmega(Vec3(5, -4, 3));
@@ -252,7 +263,8 @@ TEST(DemPlacement, EveryBodysWorldShapeFollowsItsPose) {
     const auto& got = solver.worldShape(i).vertices();
     ASSERT_EQ(got.size(), expected.vertices().size());
     double worst = 0.0;
-    for (std::size_t v = 0; v < got.size(); ++v) worst = std::max(worst, (got[v] - expected.vertices()[v]).norm());
+    for (std::size_t v = 0; v < got.size(); ++v)
+      worst = std::max(worst, (got[v] - expected.vertices()[v]).norm());
     EXPECT_NEAR(worst, 0.0, 1.4e-14) << b.name;
     std::ostringstream text;
     text << worst;
@@ -262,7 +274,6 @@ TEST(DemPlacement, EveryBodysWorldShapeFollowsItsPose) {
   EXPECT_GT((solver.bodies()[0].body.x - bodies[0].body.x).norm(), 6e-3);
   EXPECT_GT(solver.bodies()[1].body.q.angularDistance(bodies[1].body.q), 0.5);
 }
-
 
 }  // namespace
 }  // namespace demsph::verification

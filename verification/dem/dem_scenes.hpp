@@ -24,8 +24,8 @@ inline dem::DemBody makeBody(std::string name, const geometry::ConvexPolyhedron&
 /// A fixed box of size `size` whose top face is the plane z = top.
 inline dem::DemBody makeFloor(const geometry::Vec3& size, double top, const kernels::Material& material) {
   return makeBody("floor", geometry::shapes::box(size), 1000.0,
-                  geometry::Pose{geometry::Vec3(0, 0, top - 0.5 * size.z()), geometry::Quat::Identity()}, material,
-                  dem::Motion::Fixed);
+                  geometry::Pose{geometry::Vec3(0, 0, top - 0.5 * size.z()), geometry::Quat::Identity()},
+                  material, dem::Motion::Fixed);
 }
 
 }  // namespace demsph::verification

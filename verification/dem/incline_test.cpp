@@ -1,18 +1,21 @@
 // Friction on an incline (kernels/contact/smoothed_coulomb.hpp through the contact loop): a flat tile
-// (2a × 2a × a/4, a = 1 mm) resting face-down on a fixed floor under gravity tilted by θ, g (sin θ, 0, −cos θ),
-// μ = 0.5 (friction angle 26.57°), started at rest at the equilibrium overlap of its face (Fn = E* k 2a δ =
-// m g cos θ).
-//  * Above the friction angle (θ = 35°) it slides with a = g (sin θ − μ cos θ) = 1.6088 m/s² (Coulomb), measured
+// (2a × 2a × a/4, a = 1 mm) resting face-down on a fixed floor under gravity tilted by θ, g (sin θ, 0, −cos
+// θ), μ = 0.5 (friction angle 26.57°), started at rest at the equilibrium overlap of its face (Fn = E* k 2a δ
+// = m g cos θ).
+//  * Above the friction angle (θ = 35°) it slides with a = g (sin θ − μ cos θ) = 1.6088 m/s² (Coulomb),
+//  measured
 //    as v(T)/T: the friction reaches μ Fn within microseconds (v ≫ v_r), and the average Fn over the run is
 //    m g cos θ within 5e-4. Tolerance 1 % (measured +0.4 %, the same at dt/2 and dt/4).
 //    A tile, not a cube: friction acts at the contact, below the centroid, and its torque sets a cube rocking
-//    on its front edge, a rocking the paper's damping (c ḋ times the elastic force) hardly damps; the cube then
-//    bounces along chaotically and its mean acceleration is off by −2.7 … +5 % depending on dt (docs/dem.md).
+//    on its front edge, a rocking the paper's damping (c ḋ times the elastic force) hardly damps; the cube
+//    then bounces along chaotically and its mean acceleration is off by −2.7 … +5 % depending on dt
+//    (docs/dem.md).
 //  * Below it (θ = 15°) a history-free law cannot stick: a block under a steady Fn creeps at
-//    v_creep = v_r tan θ / sqrt(μ² − tan² θ) = 0.634 v_r: the creep is bounded by the regularisation (→ 0 with
-//    v_r), while the 35° tile reaches 300 v_r. The mean speed over the second half must be v_creep within 5 %
-//    for v_r = 1e-3 and 1e-4 m/s (measured +0.0 % and +3.3 %: the small normal oscillation left modulates it). (The linear part of the law is a damper of rate
-//    ~2.5 μ Fn/(m v_r) on the contact point; with v_r = 1e-5 m/s it is beyond this step's explicit stability.)
+//    v_creep = v_r tan θ / sqrt(μ² − tan² θ) = 0.634 v_r: the creep is bounded by the regularisation (→ 0
+//    with v_r), while the 35° tile reaches 300 v_r. The mean speed over the second half must be v_creep
+//    within 5 % for v_r = 1e-3 and 1e-4 m/s (measured +0.0 % and +3.3 %: the small normal oscillation left
+//    modulates it). (The linear part of the law is a damper of rate ~2.5 μ Fn/(m v_r) on the contact point;
+//    with v_r = 1e-5 m/s it is beyond this step's explicit stability.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -77,7 +80,8 @@ TEST(InclineFriction, SlidesWithCoulombAccelerationAboveTheFrictionAngle) {
   const double expected = gmag * (std::sin(theta) - mu * std::cos(theta));  // 1.6088 m/s²
   const Slide s = slideOnIncline(35.0, 0.02, 1e-4);
   const double measured = s.v2 / s.end;
-  std::cout << "incline 35°: a = " << measured << " m/s² (Coulomb " << expected << "), v(T) = " << s.v2 << " m/s\n";
+  std::cout << "incline 35°: a = " << measured << " m/s² (Coulomb " << expected << "), v(T) = " << s.v2
+            << " m/s\n";
   EXPECT_NEAR(measured, expected, 0.01 * expected);
 }
 
@@ -86,7 +90,8 @@ TEST(InclineFriction, CreepsAtTheRegularisedSpeedBelowTheFrictionAngle) {
   for (double vr : {1e-3, 1e-4}) {
     const double creep = vr * std::tan(theta) / std::sqrt(mu * mu - std::tan(theta) * std::tan(theta));
     const Slide s = slideOnIncline(15.0, 0.02, vr);
-    std::cout << "incline 15°, v_r = " << vr << ": mean creep " << s.meanLate << " m/s = " << s.meanLate / creep
+    std::cout << "incline 15°, v_r = " << vr << ": mean creep " << s.meanLate
+              << " m/s = " << s.meanLate / creep
               << " v_creep (v_creep = v_r tan θ / sqrt(μ² − tan² θ) = " << creep << ")\n";
     EXPECT_NEAR(s.meanLate, creep, 0.05 * creep) << "v_r = " << vr;
   }

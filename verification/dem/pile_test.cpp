@@ -77,9 +77,10 @@ PileResult settlePile(int nx, int layers, double endTime, double E = 1e6) {
       r.widestVertex = std::max({r.widestVertex, std::abs(v.x()), std::abs(v.y())});
     }
   r.contacts = solver.contacts().size();
-  std::cout << grains << " grains, " << steps << " steps of " << dt << " s: KE/(N m g R) = "
-            << r.kineticEnergy / r.energyScale << ", lowest vertex " << r.lowestVertex / R << " R, widest "
-            << (r.widestVertex - r.halfWidth) / R << " R beyond the wall faces, " << r.contacts << " contacts\n";
+  std::cout << grains << " grains, " << steps << " steps of " << dt
+            << " s: KE/(N m g R) = " << r.kineticEnergy / r.energyScale << ", lowest vertex "
+            << r.lowestVertex / R << " R, widest " << (r.widestVertex - r.halfWidth) / R
+            << " R beyond the wall faces, " << r.contacts << " contacts\n";
   return r;
 }
 
@@ -90,9 +91,13 @@ void expectSettled(const PileResult& r) {
   EXPECT_GT(r.contacts, 0u);
 }
 
-TEST(DemPile, EightGrainsSettleWithoutTunnelling) { expectSettled(settlePile(2, 2, 0.4, 3e5)); }
+TEST(DemPile, EightGrainsSettleWithoutTunnelling) {
+  expectSettled(settlePile(2, 2, 0.4, 3e5));
+}
 // Label `slow` (its suite's name, verification/CMakeLists.txt): 75 s in Release.
-TEST(DemPileSlow, TwoHundredGrainsSettleWithoutTunnelling) { expectSettled(settlePile(6, 6, 0.6)); }
+TEST(DemPileSlow, TwoHundredGrainsSettleWithoutTunnelling) {
+  expectSettled(settlePile(6, 6, 0.6));
+}
 
 }  // namespace
 }  // namespace demsph::verification

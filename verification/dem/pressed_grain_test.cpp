@@ -2,8 +2,9 @@
 // paper's 18-plane generator, r = 1.5 µm, data/slurry's material) pressed onto a fixed SiC plate by a known
 // load F at its centroid comes to rest carrying F through its DEM contacts: the z-components of the contact
 // forces on the grain sum to F within 1 % (the tolerance; at rest the residual is the grain's
-// m |a|: measured 1.00028 F, on one vertex contact, after 130 070 steps), and the overlap stays a small fraction of the grain (a pressed, not a
-// tunnelled, grain). Static equilibrium is the independent value: nothing in the DEM knows F.
+// m |a|: measured 1.00028 F, on one vertex contact, after 130 070 steps), and the overlap stays a small
+// fraction of the grain (a pressed, not a tunnelled, grain). Static equilibrium is the independent value:
+// nothing in the DEM knows F.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -62,10 +63,12 @@ void pressAndCheck(double load, double damping) {
   EXPECT_LT(speed, 1e-4 * load * 2e-6 / mass);
 }
 
-TEST(PressedGrain, CarriesItsLoadThroughItsContactsGeneralizedHertz) { pressAndCheck<k::GeneralizedHertz>(1e-6, 2e3); }
-// Not linear_volume: on this grain's vertex contact it did not settle in 2 µs at c = 2e3 s/m (0.63 of the load
-// carried, still rebounding at 0.02 m/s) and went unstable at c = 1e5 s/m (1.5 m/s): its damping scales with a
-// force that is tiny at a vertex's shallow overlap (measured 2026-12-22; the slurry work takes it up).
+TEST(PressedGrain, CarriesItsLoadThroughItsContactsGeneralizedHertz) {
+  pressAndCheck<k::GeneralizedHertz>(1e-6, 2e3);
+}
+// Not linear_volume: on this grain's vertex contact it did not settle in 2 µs at c = 2e3 s/m (0.63 of the
+// load carried, still rebounding at 0.02 m/s) and went unstable at c = 1e5 s/m (1.5 m/s): its damping scales
+// with a force that is tiny at a vertex's shallow overlap (measured 2026-12-22; the slurry work takes it up).
 
 }  // namespace
 }  // namespace demsph::verification

@@ -215,7 +215,9 @@ TEST(RigidBodyState, ZeroInertiaComponentStaysFinite) {
 // Torque-free asymmetric rotor
 
 /// 1e4 steps, 1e5 in the slow test.
-int torqueFreeSteps() { return slowRun() ? 100000 : 10000; }
+int torqueFreeSteps() {
+  return slowRun() ? 100000 : 10000;
+}
 
 struct TorqueFreeRun {
   double maxErrE = 0, maxErrFirstTenth = 0, maxErrLastTenth = 0;  // max |E − E0|/E0 [-]
@@ -299,7 +301,9 @@ double meanFlipInterval(const std::vector<double>& flips) {
 }
 
 /// The run length in units of T/2: 6.2, 20.2 in the slow test.
-double flipHalfPeriods() { return slowRun() ? 20.2 : 6.2; }
+double flipHalfPeriods() {
+  return slowRun() ? 20.2 : 6.2;
+}
 
 // A spin of 1 rad/s about the intermediate axis, perturbed by ε = 1e-3 on the others, on both sides of the
 // separatrix M² = 2E I2: (ε, 1, ε) has M² > 2E I2, (2ε, 1, ε/2) has M² < 2E I2. T/2 = 35.139 s and

@@ -34,11 +34,14 @@ constexpr double kHalfGap = 0.51e-6;
 // ---- geometry ---------------------------------------------------------------------------------------------
 
 /// Volume of the cap of height h of a sphere of radius r: π h² (3r − h)/3 [m³].
-double capVolume(double r, double h) { return std::numbers::pi * h * h * (3.0 * r - h) / 3.0; }
+double capVolume(double r, double h) {
+  return std::numbers::pi * h * h * (3.0 * r - h) / 3.0;
+}
 
 TEST(SphereLens, IsTheSumOfTheTwoCapsCutByTheRadicalPlane) {
-  // The radical plane of two spheres at distance D lies at a = (D² + rA² − rB²)/(2D) from A's centre; the lens
-  // is A's cap of height rA − a plus B's cap of height rB − (D − a). Two independent formulas: round-off only.
+  // The radical plane of two spheres at distance D lies at a = (D² + rA² − rB²)/(2D) from A's centre; the
+  // lens is A's cap of height rA − a plus B's cap of height rB − (D − a). Two independent formulas: round-off
+  // only.
   for (const auto& [rA, rB] : std::vector<std::pair<double, double>>{{1.0, 1.0}, {1.0, 0.3}, {0.5, 2.0}}) {
     for (double f : {0.01, 0.2, 0.6, 0.95}) {
       const double D = std::abs(rA - rB) + f * (rA + rB - std::abs(rA - rB));
@@ -55,20 +58,22 @@ TEST(SphereLens, IsTheSumOfTheTwoCapsCutByTheRadicalPlane) {
     }
   }
   // One sphere inside the other: the smaller one's volume; apart or just touching: no contact.
-  EXPECT_NEAR(k::sphereLens(Vec3::Zero(), 1.0, Vec3(0.2, 0, 0), 0.5).volume, 4.0 / 3.0 * std::numbers::pi * 0.125,
-              1e-15);
+  EXPECT_NEAR(k::sphereLens(Vec3::Zero(), 1.0, Vec3(0.2, 0, 0), 0.5).volume,
+              4.0 / 3.0 * std::numbers::pi * 0.125, 1e-15);
   EXPECT_FALSE(k::sphereLens(Vec3::Zero(), 1.0, Vec3(2.0, 0, 0), 1.0).touching);
   EXPECT_FALSE(k::sphereLens(Vec3::Zero(), 1.0, Vec3(0, 2.5, 0), 1.0).touching);
 }
 
 TEST(SphereMassProperties, LieBetweenThoseOfTheInscribedAndTheCircumscribedPolyhedron) {
-  // A polyhedron with every vertex inside the sphere is inside it, and one with every face tangent contains it:
-  // volume, mass and moments are bracketed (the bracket of a 1280-face geodesic sphere is ~1 % wide).
+  // A polyhedron with every vertex inside the sphere is inside it, and one with every face tangent contains
+  // it: volume, mass and moments are bracketed (the bracket of a 1280-face geodesic sphere is ~1 % wide).
   const double r = 2e-3, rho = 3000.0;
   const geometry::MassProperties s = geometry::sphereMassProperties(r, rho);
   const geometry::ConvexPolyhedron outer = geometry::shapes::geodesicSphere(r, 3);
-  const geometry::ConvexPolyhedron inner = geometry::shapes::geodesicSphere(r * r / outer.boundingRadius(), 3);
-  const geometry::MassProperties o = geometry::massProperties(outer, rho), i = geometry::massProperties(inner, rho);
+  const geometry::ConvexPolyhedron inner =
+      geometry::shapes::geodesicSphere(r * r / outer.boundingRadius(), 3);
+  const geometry::MassProperties o = geometry::massProperties(outer, rho),
+                                 i = geometry::massProperties(inner, rho);
   EXPECT_LT(i.volume, s.volume);
   EXPECT_GT(o.volume, s.volume);
   EXPECT_LT(i.area, s.area);
@@ -145,17 +150,22 @@ Measured collide(double vRel, const k::Material& m, bool periodic = false) {
   return out;
 }
 
-double Estar() { return k::contactModulus(material(1, 0), material(1, 0)); }
-double mStar() { return 0.5 * geometry::sphereMassProperties(kR, kRho).mass; }
+double Estar() {
+  return k::contactModulus(material(1, 0), material(1, 0));
+}
+double mStar() {
+  return 0.5 * geometry::sphereMassProperties(kR, kRho).mass;
+}
 
 // The tolerances. The contact time is counted in whole steps, so it is within one step of the oracle's plus
 // Verlet's O(dt²) error: 1.5 dt/t_c (≤ 1.3e-3 here). Undamped, the peak force and the rebound carry Verlet's
 // O((dt/t_c)²) ≈ 1e-6 plus the sampling of the peak at steps (a parabola's top sampled within dt/2:
-// (π dt/t_c)²/8 ≈ 1e-6 relative): 2e-5 relative covers both (measured: peak ≤ 7.6e-7, rebound ≤ 1e-8). Damped, the error is first
-// order: the damping force sees the half-step velocity v(n+½), a lag of dt/2 (LIGGGHTS' nve/sphere does the
-// same: docs/cross-check.md), and LIGGGHTS' γn ∝ δ^¼ is not smooth at first touch. Measured at dt = 5e-8 s:
-// the peak up to 3.9e-4 high (0.5 dt/t_c; c = 0.1 s/m at 5 m/s), the rebound up to 1.4e-4 low (e = 0.5);
-// halving dt takes the peak's 3.5e-4 at e = 0.5, 5 m/s to 1.6e-4. The bound is dt/t_c.
+// (π dt/t_c)²/8 ≈ 1e-6 relative): 2e-5 relative covers both (measured: peak ≤ 7.6e-7, rebound ≤ 1e-8).
+// Damped, the error is first order: the damping force sees the half-step velocity v(n+½), a lag of dt/2
+// (LIGGGHTS' nve/sphere does the same: docs/cross-check.md), and LIGGGHTS' γn ∝ δ^¼ is not smooth at first
+// touch. Measured at dt = 5e-8 s: the peak up to 3.9e-4 high (0.5 dt/t_c; c = 0.1 s/m at 5 m/s), the rebound
+// up to 1.4e-4 low (e = 0.5); halving dt takes the peak's 3.5e-4 at e = 0.5, 5 m/s to 1.6e-4. The bound is
+// dt/t_c.
 void expectMatchesOracle(const Measured& m, const analytic::CollisionResult& o, bool damped) {
   const double rel = damped ? kDt / o.contactTime : 2e-5;
   EXPECT_NEAR(m.contactTime, o.contactTime, 1.5 * kDt);
@@ -207,10 +217,12 @@ TEST(SphereCollision, GeneralizedHertzOnTrueSpheresMatchesItsOracle) {
 TEST(SphereCollision, OnAFixedSphereTheReducedMassIsTheFreeSpheresMass) {
   // A fixed body is infinitely heavy for the law (PairScale: m* = m of the free one): a sphere at 1 m/s on a
   // fixed equal sphere is the oracle's collision with m* = m, and rebounds at e v itself.
-  std::vector<dem::DemBody> bodies{sphere("a", Vec3(-kR - kHalfGap, 0, 0), Vec3(1.0, 0, 0), material(0.9, 0.0)),
-                                   sphere("b", Vec3(kR, 0, 0), Vec3::Zero(), material(0.9, 0.0))};
+  std::vector<dem::DemBody> bodies{
+      sphere("a", Vec3(-kR - kHalfGap, 0, 0), Vec3(1.0, 0, 0), material(0.9, 0.0)),
+      sphere("b", Vec3(kR, 0, 0), Vec3::Zero(), material(0.9, 0.0))};
   bodies[1].body.motion = dem::Motion::Fixed;
-  dem::DemSolver<k::HalfspaceOverlap, k::HertzLiggghts, k::NoFriction> solver(std::move(bodies), dem::DemParams{});
+  dem::DemSolver<k::HalfspaceOverlap, k::HertzLiggghts, k::NoFriction> solver(std::move(bodies),
+                                                                              dem::DemParams{});
   long contactSteps = 0;
   double peak = 0.0;
   for (long step = 0; step < 100000; ++step) {

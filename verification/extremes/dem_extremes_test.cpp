@@ -165,7 +165,8 @@ TEST(DemExtremesStiffness, TheAutomaticStepShrinksAsTheHertzContactTimeAndTheImp
   double dt0 = 0.0;
   for (const double E : {1e9, 1e12, 1e14}) {
     SCOPED_TRACE(E);
-    const CaseRun r = runDoc(sphereOnAnvil(E, v, "hertz_liggghts", impactEnd(E, v)), num(E).insert(0, 1, '_'));
+    const CaseRun r =
+        runDoc(sphereOnAnvil(E, v, "hertz_liggghts", impactEnd(E, v)), num(E).insert(0, 1, '_'));
     ASSERT_FALSE(r.result.unstable) << r.result.summary.diagnostic;
     EXPECT_EQ(r.log, "");  // no warning
     const double dt = r.result.summary.dt;

@@ -39,9 +39,15 @@ struct Fluid {
   double U = 1.0;     ///< shear-wave amplitude [m/s]
 };
 
-double soundSpeed(const Fluid& f) { return std::sqrt(f.B / kRho0); }
-double viscousLimit(const Fluid& f) { return 0.125 * kH * kH / (f.eta / kRho0); }
-double acousticLimit(const Fluid& f) { return 0.25 * kH / (soundSpeed(f) + f.U); }
+double soundSpeed(const Fluid& f) {
+  return std::sqrt(f.B / kRho0);
+}
+double viscousLimit(const Fluid& f) {
+  return 0.125 * kH * kH / (f.eta / kRho0);
+}
+double acousticLimit(const Fluid& f) {
+  return 0.25 * kH / (soundSpeed(f) + f.U);
+}
 double analyticRate(const Fluid& f) {
   const double k = 2.0 * std::numbers::pi / (kNy * kL);
   return f.eta / kRho0 * k * k;
@@ -58,12 +64,15 @@ json shearWave(const Fluid& f, double end, int outputs = 1) {
             {"spacing", kL},
             {"h_ratio", 1.5},
             {"region", {{"box", box}}},
-            {"initial_velocity", {{"type", "shear_wave"}, {"amplitude", f.U}, {"component", "x"}, {"axis", "y"}}}}},
+            {"initial_velocity",
+             {{"type", "shear_wave"}, {"amplitude", f.U}, {"component", "x"}, {"axis", "y"}}}}},
           {"domain", {{"box", box}, {"periodic", {"x", "y", "z"}}}},
           {"time", {{"end", end}}},
           {"output", {{"interval", end / outputs}, {"vtk", true}}},
           {"monitors",
-           {{"e", {{"type", "kinetic_energy"}}}, {"rho", {{"type", "density_range"}}}, {"m", {{"type", "max_mach"}}}}}};
+           {{"e", {{"type", "kinetic_energy"}}},
+            {"rho", {{"type", "density_range"}}},
+            {"m", {{"type", "max_mach"}}}}}};
 }
 
 /// Force dt = factor × `limit` for `steps` steps.
@@ -130,10 +139,11 @@ void expectStableAtTheAnalyticRate(const FluidRun& r, const Fluid& f) {
   EXPECT_NEAR(measuredRate(r, f) / analyticRate(f), 1.0, kRateTolerance);
 }
 
-// ---- the time step: 0.5 ×, 0.9 ×, 1.1 × and 2 × the estimated limit ------------------------------------------
+// ---- the time step: 0.5 ×, 0.9 ×, 1.1 × and 2 × the estimated limit
+// ------------------------------------------
 
-// PEG300 at l = 1 µm is viscous-limited (0.125 h²/ν = 3.531 ns < the acoustic 3.985 ns). The integrator's true
-// viscous threshold is 1.34 × that limit for the cubic spline (docs/sph-validation.md, from the lattice
+// PEG300 at l = 1 µm is viscous-limited (0.125 h²/ν = 3.531 ns < the acoustic 3.985 ns). The integrator's
+// true viscous threshold is 1.34 × that limit for the cubic spline (docs/sph-validation.md, from the lattice
 // spectrum): 0.5, 0.9 and 1.1 × decay at the analytic rate over 100 limits of simulated time, at rates within
 // 1e-3 of each other (the time error is second order; measured spread 1.5e-4), and 2 × is caught by the
 // watchdog (measured: step 77 of 300; 3 ×: step 35).
@@ -159,7 +169,9 @@ TEST(ExtremeTimeStep, ViscousLimitIsOnTheSafeSideAndTwiceItIsCaught) {
 
   const FluidRun r = runDoc(withStep(shearWave(f, 0.0), 2.0 * limit, 300), "_2");
   expectCaughtByTheWatchdog(r);
-  EXPECT_TRUE(contains(r.log, "inline.json: /time/dt: dt = 7.063e-09 s is 2 × the stability limit 3.531e-09 s")) << r.log;  // the warning
+  EXPECT_TRUE(
+      contains(r.log, "inline.json: /time/dt: dt = 7.063e-09 s is 2 × the stability limit 3.531e-09 s"))
+      << r.log;                            // the warning
   EXPECT_GT(r.result.summary.steps, 10u);  // it grows from round-off: not at once
   fs::remove_all(r.dir);
 }
@@ -185,8 +197,8 @@ TEST(ExtremeTimeStep, AcousticLimitIsOnTheSafeSideAndTwiceItIsCaught) {
 // ---- stiffness: B large, dt shrinks with it --------------------------------------------------------------
 
 // B from 1e7 to 1e11 Pa (c from 94 to 9407 m/s): the automatic step follows the acoustic limit 0.25 h/(c +
-// max|v|) once it binds (B >= 1e9), so it lies in [0.25 h/(c + U), 0.25 h/c]; the run stays stable and decays at
-// the analytic rate. Measured rates: −1.07 % (1e7), −1.05 % (1e9, 1e11).
+// max|v|) once it binds (B >= 1e9), so it lies in [0.25 h/(c + U), 0.25 h/c]; the run stays stable and decays
+// at the analytic rate. Measured rates: −1.07 % (1e7), −1.05 % (1e9, 1e11).
 TEST(ExtremeStiffness, TheAutomaticStepShrinksWithTheSoundSpeedAndTheRunStaysAccurate) {
   for (double B : {1e7, 1e9, 1e11}) {
     SCOPED_TRACE(text("B = ", B, ""));
@@ -247,11 +259,11 @@ TEST(ExtremeViscosity, NearlyInviscidFluidBlowsUpOverALongRunAndIsCaught) {
 
 // ---- Mach number: from 0.01 to 0.9 -----------------------------------------------------------------------
 
-// B set so that U/c = 0.01, 0.1, 0.5, 0.9. The wave is divergence-free, so its decay does not depend on Ma: it
-// decays at the analytic rate at every Ma. The run reports max|v|/c (summary max_mach) exactly: the largest
-// |sin k y| over the lattice rows y = (j + ½) l is sin(2π 5.5/24), so max_mach = 0.99144 U/c at t = 0; and it
-// warns once, with the value and the Ma² density error, when Ma > 0.1. The density stays within 1e-4 of ρ0
-// (measured 5e-6 at every Ma: a lattice effect, not a compressibility one).
+// B set so that U/c = 0.01, 0.1, 0.5, 0.9. The wave is divergence-free, so its decay does not depend on Ma:
+// it decays at the analytic rate at every Ma. The run reports max|v|/c (summary max_mach) exactly: the
+// largest |sin k y| over the lattice rows y = (j + ½) l is sin(2π 5.5/24), so max_mach = 0.99144 U/c at t =
+// 0; and it warns once, with the value and the Ma² density error, when Ma > 0.1. The density stays within
+// 1e-4 of ρ0 (measured 5e-6 at every Ma: a lattice effect, not a compressibility one).
 TEST(ExtremeMach, TheRunReportsAndWarnsTheMachNumberAndStaysAccurate) {
   const double rowMax = std::sin(2.0 * std::numbers::pi * 5.5 / kNy);
   for (double mach : {0.01, 0.1, 0.5, 0.9}) {
@@ -269,7 +281,6 @@ TEST(ExtremeMach, TheRunReportsAndWarnsTheMachNumberAndStaysAccurate) {
     fs::remove_all(r.dir);
   }
 }
-
 
 // ---- coupled runs ----------------------------------------------------------------------------------------
 
@@ -299,13 +310,13 @@ double pistonDensityRatio(double mach) {
 }
 
 // A plate driven into the fluid (a piston) at Ma = V/c from 0.01 to 1. It compresses the fluid ahead of it
-// to the Rankine–Hugoniot density ρ1 (pistonDensityRatio), which the watchdog's band [0.7, 1.3] ρ0 admits up to
-// Ma = 0.26: Ma = 0.01, 0.1 and 0.2 run and reach ρ1 (the density maximum at 60 ns, before the front, at c,
-// reaches the far plate). Measured (ρmax − ρ0)/(ρ1 − ρ0) at Ma = 0.01, 0.1, 0.2: 1.000, 0.943, 0.953 with
-// wall_integral, 0.968, 0.911, 0.884 with virtual_particle: the front is still steepening, over a viscous length
-// sqrt(ν t) = 2.2 µm, and the virtual particles let the fluid slip; the tolerance is −15 % … +3 %.
-// Ma = 0.3 (ρ1 = 1.35 ρ0) and Ma = 1 (a plate as fast as sound: the fluid cannot get out of the way) are stopped by the watchdog, naming
-// the density. Above Ma = 0.1 the run warns of the Mach number.
+// to the Rankine–Hugoniot density ρ1 (pistonDensityRatio), which the watchdog's band [0.7, 1.3] ρ0 admits up
+// to Ma = 0.26: Ma = 0.01, 0.1 and 0.2 run and reach ρ1 (the density maximum at 60 ns, before the front, at
+// c, reaches the far plate). Measured (ρmax − ρ0)/(ρ1 − ρ0) at Ma = 0.01, 0.1, 0.2: 1.000, 0.943, 0.953 with
+// wall_integral, 0.968, 0.911, 0.884 with virtual_particle: the front is still steepening, over a viscous
+// length sqrt(ν t) = 2.2 µm, and the virtual particles let the fluid slip; the tolerance is −15 % … +3 %. Ma
+// = 0.3 (ρ1 = 1.35 ρ0) and Ma = 1 (a plate as fast as sound: the fluid cannot get out of the way) are stopped
+// by the watchdog, naming the density. Above Ma = 0.1 the run warns of the Mach number.
 TEST(ExtremeCoupling, APistonCompressesTheFluidToTheShockDensityAndTooFastAPistonIsCaught) {
   const double c = std::sqrt(1e7 / kRho0);
   for (const std::string wall : {"wall_integral", "virtual_particle"}) {
@@ -316,7 +327,8 @@ TEST(ExtremeCoupling, APistonCompressesTheFluidToTheShockDensityAndTooFastAPisto
       const double rise = (monitor(r, "rho").final.at(1) / kRho0 - 1.0) / (pistonDensityRatio(mach) - 1.0);
       EXPECT_GE(rise, 0.85);
       EXPECT_LE(rise, 1.03);
-      EXPECT_EQ(contains(r.log, "warning: Mach number"), mach >= 0.1) << r.log;  // the fluid at the plate overshoots V
+      EXPECT_EQ(contains(r.log, "warning: Mach number"), mach >= 0.1)
+          << r.log;  // the fluid at the plate overshoots V
       fs::remove_all(r.dir);
     }
     for (double mach : {0.3, 1.0}) {
@@ -337,7 +349,11 @@ json grainInAPeriodicBox(const std::string& wall, double x, double density) {
   return {{"name", "periodic_grain"},
           {"model", {{"wall_coupling", wall}}},
           {"fluid",
-           {{"density", kRho0}, {"viscosity", 0.09}, {"eos", {{"B", 1e7}}}, {"spacing", kL}, {"region", {{"box", box}}}}},
+           {{"density", kRho0},
+            {"viscosity", 0.09},
+            {"eos", {{"B", 1e7}}},
+            {"spacing", kL},
+            {"region", {{"box", box}}}}},
           {"domain", {{"box", box}, {"periodic", {"x", "y", "z"}}}},
           {"bodies",
            {{{"name", "grain"},
@@ -375,7 +391,8 @@ TEST(ExtremeCoupling, AGrainCrossingAPeriodicBoundaryMovesAsItsTranslatedCopy) {
     EXPECT_LT(b.at("x_x").back(), 1 * kL);  // it crossed
     const double mass = 8 * kL * kL * kL * 3210.0, p0 = mass * 5.0;
     for (std::size_t i = 0; i < 11; ++i) {
-      for (const std::string k : {"v_x", "v_y", "v_z"}) EXPECT_NEAR(a.at(k)[i], b.at(k)[i], 1e-12) << k << " " << i;
+      for (const std::string k : {"v_x", "v_y", "v_z"})
+        EXPECT_NEAR(a.at(k)[i], b.at(k)[i], 1e-12) << k << " " << i;
       const double xb = b.at("x_x")[i] < 8 * kL ? b.at("x_x")[i] + 16 * kL : b.at("x_x")[i];
       EXPECT_NEAR(a.at("x_x")[i] + 8 * kL, xb, 1e-15) << i;
       EXPECT_NEAR((a.at("p_x")[i] + mass * a.at("v_x")[i]) / p0, 1.0, 1e-12) << i;
@@ -388,8 +405,8 @@ TEST(ExtremeCoupling, AGrainCrossingAPeriodicBoundaryMovesAsItsTranslatedCopy) {
 
 // Light grains (the density ratio's bound). At 2.84 × ρ_fluid (SiC in PEG300) the grain above decelerates
 // monotonically from 5 m/s, without a warning. Below kLightBodyRatio = 1.5 the run warns (the explicit
-// coupling's added-mass instability): at 1 × it runs but goes wrong with wall_integral, at 0.1 × and 0.01 × the
-// watchdog stops it at the first step, naming the grain's speed.
+// coupling's added-mass instability): at 1 × it runs but goes wrong with wall_integral, at 0.1 × and 0.01 ×
+// the watchdog stops it at the first step, naming the grain's speed.
 TEST(ExtremeCoupling, LightGrainsAreWarnedAndTheirBlowUpIsCaught) {
   {
     const FluidRun r = runDoc(grainInAPeriodicBox("wall_integral", 7.99 * kL, 3210.0), "_sic");
@@ -404,16 +421,19 @@ TEST(ExtremeCoupling, LightGrainsAreWarnedAndTheirBlowUpIsCaught) {
   }
   {
     const FluidRun r = runDoc(grainInAPeriodicBox("wall_integral", 7.99 * kL, kRho0), "_neutral");
-    EXPECT_TRUE(contains(r.log, "warning: body \"grain\": its density is 1 × the fluid's, below 1.5 ×")) << r.log;
+    EXPECT_TRUE(contains(r.log, "warning: body \"grain\": its density is 1 × the fluid's, below 1.5 ×"))
+        << r.log;
     fs::remove_all(r.dir);
   }
   for (double ratio : {0.1, 0.01}) {
     SCOPED_TRACE(text("density ratio ", ratio));
-    const FluidRun r = runDoc(grainInAPeriodicBox("wall_integral", 7.99 * kL, ratio * kRho0), text("_", ratio));
+    const FluidRun r =
+        runDoc(grainInAPeriodicBox("wall_integral", 7.99 * kL, ratio * kRho0), text("_", ratio));
     EXPECT_TRUE(contains(r.log, "warning: body \"grain\": its density is")) << r.log;
     ASSERT_TRUE(r.result.unstable);
     EXPECT_TRUE(contains(r.result.summary.diagnostic, "step 1 (")) << r.result.summary.diagnostic;
-    EXPECT_TRUE(contains(r.result.summary.diagnostic, "body \"grain\": speed")) << r.result.summary.diagnostic;
+    EXPECT_TRUE(contains(r.result.summary.diagnostic, "body \"grain\": speed"))
+        << r.result.summary.diagnostic;
     expectNoNonFiniteOutput(r.dir);
     fs::remove_all(r.dir);
   }

@@ -26,7 +26,9 @@ namespace demsph::verification {
 namespace {
 
 /// The number of samples relative to the default test: 10 in the slow one.
-int scale() { return slowRun() ? 10 : 1; }
+int scale() {
+  return slowRun() ? 10 : 1;
+}
 
 namespace g = demsph::geometry;
 using g::ConvexPolyhedron;

@@ -19,13 +19,15 @@
 #include "geometry/shapes.hpp"
 #include "slow_mode.hpp"
 
-// The suite OverlapSlow (label `slow`, verification/slow_mode.hpp) repeats the sampled statements with 10× the
-// random pairs and the geodesic sphere refined once more (level 4, 5120 faces).
+// The suite OverlapSlow (label `slow`, verification/slow_mode.hpp) repeats the sampled statements with 10×
+// the random pairs and the geodesic sphere refined once more (level 4, 5120 faces).
 namespace demsph::verification {
 namespace {
 
 /// The number of samples relative to the default test: 10 in the slow one.
-int scale() { return slowRun() ? 10 : 1; }
+int scale() {
+  return slowRun() ? 10 : 1;
+}
 
 namespace g = demsph::geometry;
 namespace cf = closed_form;

@@ -1,8 +1,11 @@
-// The shell particles a body carries for the dummy-particle coupling (reference/geometry/shell_particles.hpp):
-// their pieces tile the body, so their volumes and first moments sum to the body's exactly; a box of whole
-// cells is cut into whole cells with its first layer l/2 under each face; the depth filter keeps exactly the
-// pieces whose centroid is shallower than the depth. The body's volume and centroid are the independent values
-// (volumeAndCentroid by the divergence theorem, and closed forms).
+// The shell particles a body carries for the dummy-particle coupling
+// (reference/geometry/shell_particles.hpp): their pieces tile the body, so their volumes and first moments
+// sum to the body's exactly; a box of whole cells is cut into whole cells with its first layer l/2 under each
+// face; the depth filter keeps exactly the pieces whose centroid is shallower than the depth. The body's
+// volume and centroid are the independent values (volumeAndCentroid by the divergence theorem, and closed
+// forms).
+#include "geometry/shell_particles.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +14,6 @@
 
 #include "geometry/mass_properties.hpp"
 #include "geometry/shapes.hpp"
-#include "geometry/shell_particles.hpp"
 
 namespace demsph::geometry {
 namespace {
@@ -56,24 +58,25 @@ TEST(ShellParticles, ThePiecesTileTheBodyExactly) {
       const VolumeCentroid vc = volumeAndCentroid(body);
       const Sums s = sums(ps);
       EXPECT_NEAR(s.volume / vc.volume, 1.0, 1e-12) << "l = " << l;
-      EXPECT_NEAR((s.moment / vc.volume - vc.centroid).norm() / body.lengthScale(), 0.0, 1e-12) << "l = " << l;
+      EXPECT_NEAR((s.moment / vc.volume - vc.centroid).norm() / body.lengthScale(), 0.0, 1e-12)
+          << "l = " << l;
       // Every piece is a piece of one cell: 0 < V ≤ l³, and every centroid lies inside the body.
       for (const ShellParticle& p : ps) {
         ASSERT_GT(p.volume, 0.0);
         ASSERT_LE(p.volume, l * l * l * (1.0 + 1e-12));
         ASSERT_GE(insideDepth(body, p.position), -1e-12 * l);
       }
-      // The cells that meet the body: at least V / l³ of them, at most that plus the cells a band of width √3 l
-      // about the surface can hold (area × √3 l / l³).
+      // The cells that meet the body: at least V / l³ of them, at most that plus the cells a band of width √3
+      // l about the surface can hold (area × √3 l / l³).
       const double area = surfaceArea(body);
       EXPECT_GE(double(ps.size()), vc.volume / (l * l * l) - 1e-9);
       EXPECT_LE(double(ps.size()), vc.volume / (l * l * l) + area * std::sqrt(3.0) / (l * l));
     }
 }
 
-// A cube of edge 4 l, however turned, is cut into 4³ whole cells of volume l³ (the lattice is aligned with its
-// largest face and that face's edge); the particles nearest each face lie exactly l/2 under it; a tile of edge
-// l is one particle at its centroid.
+// A cube of edge 4 l, however turned, is cut into 4³ whole cells of volume l³ (the lattice is aligned with
+// its largest face and that face's edge); the particles nearest each face lie exactly l/2 under it; a tile of
+// edge l is one particle at its centroid.
 TEST(ShellParticles, ABoxOfWholeCellsIsCutIntoWholeCells) {
   const double l = 0.5e-6;
   const ConvexPolyhedron cube = turned(shapes::cube(4 * l));
@@ -90,7 +93,8 @@ TEST(ShellParticles, ABoxOfWholeCellsIsCutIntoWholeCells) {
   EXPECT_NEAR(shallowest / l, 0.5, 1e-9);
   for (const Face& f : cube.faces()) {  // each face has 16 particles l/2 under it
     int under = 0;
-    for (const ShellParticle& p : ps) under += std::abs(-f.plane.signedDistance(p.position) - 0.5 * l) < 1e-9 * l;
+    for (const ShellParticle& p : ps)
+      under += std::abs(-f.plane.signedDistance(p.position) - 0.5 * l) < 1e-9 * l;
     EXPECT_EQ(under, 16);
   }
   const ConvexPolyhedron tile = turned(shapes::cube(l));

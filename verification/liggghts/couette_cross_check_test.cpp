@@ -63,7 +63,8 @@ struct BothRuns {
 };
 
 BothRuns runBoth(const fs::path& liggghts, const std::string& caseName) {
-  const cases::CaseDef def = cases::readCase(verification::sourcePath("data/cases/liggghts/" + caseName + ".json"));
+  const cases::CaseDef def =
+      cases::readCase(verification::sourcePath("data/cases/liggghts/" + caseName + ".json"));
   BothRuns both;
   both.liggghtsDir = exportAndRun(liggghts, def, "cross_check_" + caseName, both.deck);
   both.fromStep = both.deck.steps - both.deck.steps / 5;
@@ -82,10 +83,11 @@ BothRuns runBoth(const fs::path& liggghts, const std::string& caseName) {
 /// Each wall's force, x component, within `tolerance` relative; every profile bin within `binTolerance` m/s.
 void expectSameForcesAndProfile(const BothRuns& both, double tolerance, double binTolerance) {
   for (const char* wall : {"lower", "upper"}) {
-    const double theirs = meanAfter(rows(both.liggghtsDir / (std::string("wall_force_") + wall + ".txt")), both.fromStep, 1);
+    const double theirs =
+        meanAfter(rows(both.liggghtsDir / (std::string("wall_force_") + wall + ".txt")), both.fromStep, 1);
     const double mine = both.mean.at(std::string(wall) + "_force").at(0);
-    std::cout << wall << " wall force x: LIGGGHTS " << theirs << " N, demsph " << mine << " N, ratio − 1 = "
-              << mine / theirs - 1.0 << "\n";
+    std::cout << wall << " wall force x: LIGGGHTS " << theirs << " N, demsph " << mine
+              << " N, ratio − 1 = " << mine / theirs - 1.0 << "\n";
     EXPECT_NEAR(mine / theirs, 1.0, tolerance) << wall;
   }
   const std::vector<double> theirs =
@@ -93,22 +95,23 @@ void expectSameForcesAndProfile(const BothRuns& both, double tolerance, double b
   const std::vector<double>& mine = both.mean.at("velocity_profile");
   ASSERT_EQ(theirs.size(), mine.size());
   for (std::size_t b = 0; b < mine.size(); ++b) {
-    std::cout << "bin " << b << ": LIGGGHTS " << theirs[b] << " m/s, demsph " << mine[b] << " m/s, difference "
-              << mine[b] - theirs[b] << " m/s\n";
+    std::cout << "bin " << b << ": LIGGGHTS " << theirs[b] << " m/s, demsph " << mine[b]
+              << " m/s, difference " << mine[b] - theirs[b] << " m/s\n";
     EXPECT_NEAR(mine[b], theirs[b], binTolerance) << "bin " << b;
   }
 }
 
-/// LIGGGHTS' wall forces and profile against data/reference/`reference`.json. The record has the 6 significant
-/// digits this test prints (5e-6 relative); another build of LIGGGHTS 3.8 may round differently over thousands
-/// of steps: 1e-3 relative on the forces, 1e-3 m/s on every bin (the comparison with demsph allows 2 % and
-/// 0.025 … 0.05 m/s).
+/// LIGGGHTS' wall forces and profile against data/reference/`reference`.json. The record has the 6
+/// significant digits this test prints (5e-6 relative); another build of LIGGGHTS 3.8 may round differently
+/// over thousands of steps: 1e-3 relative on the forces, 1e-3 m/s on every bin (the comparison with demsph
+/// allows 2 % and 0.025 … 0.05 m/s).
 void expectTheRecordedReference(const BothRuns& both, const std::string& reference) {
   for (const char* wall : {"lower", "upper"}) {
-    const double theirs = meanAfter(rows(both.liggghtsDir / (std::string("wall_force_") + wall + ".txt")), both.fromStep, 1);
+    const double theirs =
+        meanAfter(rows(both.liggghtsDir / (std::string("wall_force_") + wall + ".txt")), both.fromStep, 1);
     const double recorded = verification::referenceValue(reference, std::string(wall) + "_wall_force_x", "N");
-    EXPECT_NEAR(theirs / recorded, 1.0, 1e-3) << wall << ": LIGGGHTS gives " << theirs << " N, " << reference
-                                              << " records " << recorded << " N";
+    EXPECT_NEAR(theirs / recorded, 1.0, 1e-3)
+        << wall << ": LIGGGHTS gives " << theirs << " N, " << reference << " records " << recorded << " N";
   }
   const std::vector<double> theirs =
       profileAfter(rows(both.liggghtsDir / "velocity_profile_velocity_profile.txt"), both.fromStep);
@@ -122,11 +125,11 @@ TEST(LiggghtsCrossCheck, CouetteBetweenBoundaryParticleWallsGivesLiggghtsNumbers
   if (liggghts.empty()) GTEST_SKIP() << "liggghts is not on PATH: the cross-check was not run";
   const BothRuns both = runBoth(liggghts, "couette_boundary_particles");
   ASSERT_EQ(both.deck.steps, 5000);
-  // The targets are 2 % on the forces and 1 % of the 5 m/s wall speed on the bins; the two codes agree
-  // far better. Measured (LIGGGHTS 3.8, Debian's build): the wall forces to 8.1e-5 and 7.3e-5 relative, the
-  // bins to 3.1e-4 m/s at most (the difference grows towards the moving wall: 2e-5 m/s in bin 0). Tolerances
-  // about 4 × and 3 × that: 3e-4 relative and 1e-3 m/s (they were 250 × and 160 ×: a change of a wall term
-  // by 1 % went unseen).
+  // The targets are 2 % on the forces and 1 % of the 5 m/s wall speed on the bins; the two codes
+  // agree far better. Measured (LIGGGHTS 3.8, Debian's build): the wall forces to 8.1e-5 and 7.3e-5 relative,
+  // the bins to 3.1e-4 m/s at most (the difference grows towards the moving wall: 2e-5 m/s in bin 0).
+  // Tolerances about 4 × and 3 × that: 3e-4 relative and 1e-3 m/s (they were 250 × and 160 ×: a change of a
+  // wall term by 1 % went unseen).
   expectSameForcesAndProfile(both, 3e-4, 1e-3);
   // The fluid's density range at the end against LIGGGHTS' thermo columns c_rho_min, c_rho_max (5th and 6th)
   // of its last step, the line before "Loop time of".
@@ -160,7 +163,8 @@ TEST(LiggghtsCrossCheck, PoiseuilleBetweenFixedWallsGivesLiggghtsCentreline) {
   if (liggghts.empty()) GTEST_SKIP() << "liggghts is not on PATH: the cross-check was not run";
   const BothRuns both = runBoth(liggghts, "poiseuille_boundary_particles");
   expectSameForcesAndProfile(both, 1e-5, 2e-4);
-  const std::vector<double> theirs = profileAfter(rows(both.liggghtsDir / "velocity_profile_velocity_profile.txt"), both.fromStep);
+  const std::vector<double> theirs =
+      profileAfter(rows(both.liggghtsDir / "velocity_profile_velocity_profile.txt"), both.fromStep);
   ASSERT_EQ(theirs.size(), 9u);
   EXPECT_NEAR(both.mean.at("velocity_profile").at(4) / theirs[4], 1.0, 3e-5);
   const double halfWeight = 0.5 * 1800 * 1130e-18 * 1.59292e7;

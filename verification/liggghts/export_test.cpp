@@ -1,7 +1,7 @@
 // The LIGGGHTS deck of `demsph export liggghts` states the case's numbers: each mapping checked by number
 // against the case (docs/liggghts.md's table), the atoms LIGGGHTS' lattice + region commands create against
-// the demsph scene's latticePositions (the independent oracle: same count, same positions), and each refusal's
-// message (JSON path and what LIGGGHTS lacks).
+// the demsph scene's latticePositions (the independent oracle: same count, same positions), and each
+// refusal's message (JSON path and what LIGGGHTS lacks).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,12 +53,14 @@ std::vector<Tokens> find(const std::string& deck, const Tokens& prefix) {
 /// The one command with that prefix (a test failure if there is not exactly one).
 Tokens one(const std::string& deck, const Tokens& prefix) {
   const std::vector<Tokens> all = find(deck, prefix);
-  EXPECT_EQ(all.size(), 1u) << "commands starting with '" << prefix[0] << (prefix.size() > 1 ? " " + prefix[1] : "")
-                            << "'";
+  EXPECT_EQ(all.size(), 1u) << "commands starting with '" << prefix[0]
+                            << (prefix.size() > 1 ? " " + prefix[1] : "") << "'";
   return all.empty() ? Tokens{} : all[0];
 }
 
-double number(const std::string& s) { return std::stod(s); }
+double number(const std::string& s) {
+  return std::stod(s);
+}
 
 cases::LiggghtsDeck exportCouette(const verification::CouetteSize& s = {}) {
   return cases::exportLiggghts(verification::couetteCase(s));
@@ -91,7 +93,7 @@ TEST(LiggghtsExport, MassIsRho0TimesSpacingCubed) {
 
 TEST(LiggghtsExport, PerTypePropertiesCarrySoundSpeedSmoothingLengthAndViscosity) {
   const cases::LiggghtsDeck deck = exportCouette();
-  const int types = 3;  // fluid + two walls
+  const int types = 3;                        // fluid + two walls
   const double c0 = std::sqrt(1e7 / 1130.0);  // sqrt(χ B / ρ0), χ = 1: 94.07 m/s as in couette.in
   const std::map<std::string, double> expected{
       {"speedOfSound", c0}, {"sl", 1.5e-6}, {"artViscAlpha", 12.0}, {"artViscBeta", 0.0}};
@@ -173,8 +175,8 @@ TEST(LiggghtsExport, OutputsEveryIntervalOverDtSteps) {
 TEST(LiggghtsExport, BoxIsTheDomainWithItsPeriodicAxes) {
   const std::string text = exportCouette().text;
   EXPECT_EQ(one(text, {"boundary"}), (Tokens{"boundary", "p", "f", "p"}));
-  EXPECT_EQ(one(text, {"region", "box"}),
-            (Tokens{"region", "box", "block", "0", "2e-05", "-3e-06", "1.3e-05", "0", "1e-05", "units", "box"}));
+  EXPECT_EQ(one(text, {"region", "box"}), (Tokens{"region", "box", "block", "0", "2e-05", "-3e-06", "1.3e-05",
+                                                  "0", "1e-05", "units", "box"}));
   EXPECT_EQ(one(text, {"create_box"}), (Tokens{"create_box", "3", "box"}));
 }
 
@@ -215,7 +217,8 @@ void expectLatticeMatchesScene(const cases::CaseDef& def) {
     const std::vector<Vec3> sites = liggghtsSites(lattices[g], region);
     ASSERT_EQ(sites.size(), scene.size()) << deck.groups[g].name;
     for (std::size_t i = 0; i < sites.size(); ++i)
-      EXPECT_LE((sites[i] - scene[i]).norm(), 1e-9 * def.fluid->spacing) << deck.groups[g].name << " atom " << i;
+      EXPECT_LE((sites[i] - scene[i]).norm(), 1e-9 * def.fluid->spacing)
+          << deck.groups[g].name << " atom " << i;
   }
 }
 
@@ -248,7 +251,8 @@ TEST(LiggghtsExport, EachWallIsATypeAndGroupMovingAtItsVelocityWithItsForceRecor
             (Tokens{"velocity", "wall_top", "set", "5", "0", "0", "units", "box"}));
   EXPECT_EQ(one(deck.text, {"velocity", "wall_bottom"}),
             (Tokens{"velocity", "wall_bottom", "set", "0", "0", "0", "units", "box"}));
-  EXPECT_EQ(one(deck.text, {"fix", "sf_top"}), (Tokens{"fix", "sf_top", "wall_top", "setforce", "0", "0", "0"}));
+  EXPECT_EQ(one(deck.text, {"fix", "sf_top"}),
+            (Tokens{"fix", "sf_top", "wall_top", "setforce", "0", "0", "0"}));
   EXPECT_EQ(one(deck.text, {"fix", "integr"}), (Tokens{"fix", "integr", "all", "nve/sph"}));
   // The setforce fix's record, averaged over every step of each 250-step output interval, into a file.
   EXPECT_EQ(one(deck.text, {"fix", "fav_top"}),
@@ -268,8 +272,8 @@ TEST(LiggghtsExport, EachWallIsATypeAndGroupMovingAtItsVelocityWithItsForceRecor
 
 TEST(LiggghtsExport, VelocityProfileBinsTheDomainInReducedUnits) {
   const Tokens vp = one(exportCouette().text, {"fix", "vp_profile"});
-  EXPECT_EQ(vp, (Tokens{"fix", "vp_profile", "fluid", "ave/spatial", "1", "250", "250", "y", "0", "0.0625", "vx",
-                        "units", "reduced", "file", "velocity_profile_profile.txt"}));  // 1/16: 16 bins
+  EXPECT_EQ(vp, (Tokens{"fix", "vp_profile", "fluid", "ave/spatial", "1", "250", "250", "y", "0", "0.0625",
+                        "vx", "units", "reduced", "file", "velocity_profile_profile.txt"}));  // 1/16: 16 bins
 }
 
 TEST(LiggghtsExport, VelocityProfileWithARangeStartsAtItsLowerEdge) {
@@ -285,8 +289,9 @@ TEST(LiggghtsExport, VelocityProfileWithARangeStartsAtItsLowerEdge) {
 
 TEST(LiggghtsExport, GravityActsOnTheFluidGroupOnly) {
   cases::CaseDef def = verification::couetteCase();
-  EXPECT_TRUE(find(cases::exportLiggghts(def).text, {"fix", "gravity"}).empty());  // zero gravity costs nothing
-  def.gravity = Vec3(0.0, -3.0, 4.0);  // |g| = 5
+  EXPECT_TRUE(
+      find(cases::exportLiggghts(def).text, {"fix", "gravity"}).empty());  // zero gravity costs nothing
+  def.gravity = Vec3(0.0, -3.0, 4.0);                                      // |g| = 5
   const Tokens g = one(cases::exportLiggghts(def).text, {"fix", "gravity"});
   ASSERT_EQ(g.size(), 9u);
   EXPECT_EQ(g[2], "fluid");
@@ -305,12 +310,15 @@ TEST(LiggghtsExport, InitialVelocitiesBecomeVelocitySetCommands) {
             (Tokens{"velocity", "fluid", "set", "0.25", "-1.5", "0", "units", "box"}));
   def.fluid->initialVelocity = cases::ShearWaveVelocity{0.5, 0, 1, 8e-6};
   std::string text = cases::exportLiggghts(def).text;
-  EXPECT_EQ(one(text, {"variable", "v_init"}), (Tokens{"variable", "v_init", "atom", "0.5*sin(2*PI*(y-(-3e-06))/8e-06)"}));
-  EXPECT_EQ(one(text, {"velocity", "fluid"}), (Tokens{"velocity", "fluid", "set", "v_v_init", "0", "0", "units", "box"}));
+  EXPECT_EQ(one(text, {"variable", "v_init"}),
+            (Tokens{"variable", "v_init", "atom", "0.5*sin(2*PI*(y-(-3e-06))/8e-06)"}));
+  EXPECT_EQ(one(text, {"velocity", "fluid"}),
+            (Tokens{"velocity", "fluid", "set", "v_v_init", "0", "0", "units", "box"}));
   def.fluid->initialVelocity = cases::LinearShearVelocity{2e5, 2, 0, 1e-5};
   text = cases::exportLiggghts(def).text;
   EXPECT_EQ(one(text, {"variable", "v_init"}), (Tokens{"variable", "v_init", "atom", "2e+05*(x-(1e-05))"}));
-  EXPECT_EQ(one(text, {"velocity", "fluid"}), (Tokens{"velocity", "fluid", "set", "0", "0", "v_v_init", "units", "box"}));
+  EXPECT_EQ(one(text, {"velocity", "fluid"}),
+            (Tokens{"velocity", "fluid", "set", "0", "0", "v_v_init", "units", "box"}));
 }
 
 TEST(LiggghtsExport, WritesTheDeckToInLiggghts) {
@@ -396,7 +404,8 @@ cases::CaseDef threeSpheres() {
   def.name = "three_spheres";
   def.model.normalLaw = kernels::byName<kernels::NormalLaws>("hertz_liggghts");
   def.model.friction = kernels::byName<kernels::FrictionLaws>("none");
-  auto sphere = [&](const char* name, double r, const Vec3& x, const Vec3& v, double E, double e, double rho) {
+  auto sphere = [&](const char* name, double r, const Vec3& x, const Vec3& v, double E, double e,
+                    double rho) {
     cases::BodyDef b;
     b.name = name;
     b.shape.kind = cases::SphereShape{r};
@@ -442,19 +451,24 @@ TEST(LiggghtsExportSpheres, EachSphereIsAnAtomOfItsMaterialsTypeWithItsSizeDensi
   EXPECT_EQ(atoms[0], (Tokens{"create_atoms", "1", "single", "-0.002", "0", "0", "units", "box"}));
   EXPECT_EQ(atoms[1][1], "2");
   EXPECT_EQ(atoms[2], (Tokens{"create_atoms", "2", "single", "0.002", "0.001", "0", "units", "box"}));
-  EXPECT_EQ(one(deck.text, {"set", "atom", "1"}), (Tokens{"set", "atom", "1", "diameter", "0.002", "density", "2500"}));
-  EXPECT_EQ(one(deck.text, {"set", "atom", "3"}), (Tokens{"set", "atom", "3", "diameter", "0.001", "density", "4000"}));
-  EXPECT_EQ(one(deck.text, {"velocity", "b3"}), (Tokens{"velocity", "b3", "set", "0", "-2", "0.5", "units", "box"}));
+  EXPECT_EQ(one(deck.text, {"set", "atom", "1"}),
+            (Tokens{"set", "atom", "1", "diameter", "0.002", "density", "2500"}));
+  EXPECT_EQ(one(deck.text, {"set", "atom", "3"}),
+            (Tokens{"set", "atom", "3", "diameter", "0.001", "density", "4000"}));
+  EXPECT_EQ(one(deck.text, {"velocity", "b3"}),
+            (Tokens{"velocity", "b3", "set", "0", "-2", "0.5", "units", "box"}));
   EXPECT_EQ(one(deck.text, {"group", "b2"}), (Tokens{"group", "b2", "id", "2"}));
   ASSERT_EQ(deck.groups.size(), 3u);
   EXPECT_EQ(deck.groups[2].type, 2);
   EXPECT_EQ(deck.groups[2].atoms(), 1u);
   // Materials per type; the pair's restitution the mean of the two (kernels/contact/material.hpp).
-  EXPECT_EQ(one(deck.text, {"fix", "m1"}), (Tokens{"fix", "m1", "all", "property/global", "youngsModulus", "peratomtype", "1e+08", "2e+08"}));
+  EXPECT_EQ(one(deck.text, {"fix", "m1"}), (Tokens{"fix", "m1", "all", "property/global", "youngsModulus",
+                                                   "peratomtype", "1e+08", "2e+08"}));
   EXPECT_EQ(one(deck.text, {"fix", "m3"}),
-            (Tokens{"fix", "m3", "all", "property/global", "coefficientRestitution", "peratomtypepair", "2", "0.9", "0.7",
-                    "0.7", "0.5"}));
-  EXPECT_EQ(one(deck.text, {"pair_style"}), (Tokens{"pair_style", "gran", "model", "hertz", "tangential", "history"}));
+            (Tokens{"fix", "m3", "all", "property/global", "coefficientRestitution", "peratomtypepair", "2",
+                    "0.9", "0.7", "0.7", "0.5"}));
+  EXPECT_EQ(one(deck.text, {"pair_style"}),
+            (Tokens{"pair_style", "gran", "model", "hertz", "tangential", "history"}));
   EXPECT_EQ(one(deck.text, {"fix", "integr"}), (Tokens{"fix", "integr", "all", "nve/sphere"}));
   EXPECT_EQ(one(deck.text, {"timestep"}), (Tokens{"timestep", "1e-08"}));
   EXPECT_EQ(one(deck.text, {"run"}), (Tokens{"run", "10000"}));
@@ -489,8 +503,8 @@ TEST(LiggghtsExportSpheres, TheBoxIsTheBodiesReachOrTheDomain) {
   def.domain->hi = Vec3(5e-3, 5e-3, 5e-3);
   def.domain->periodic = {true, false, false};
   const std::string text = cases::exportLiggghts(def).text;
-  EXPECT_EQ(one(text, {"region", "box"}),
-            (Tokens{"region", "box", "block", "-0.005", "0.005", "-0.005", "0.005", "-0.005", "0.005", "units", "box"}));
+  EXPECT_EQ(one(text, {"region", "box"}), (Tokens{"region", "box", "block", "-0.005", "0.005", "-0.005",
+                                                  "0.005", "-0.005", "0.005", "units", "box"}));
   EXPECT_EQ(one(text, {"boundary"}), (Tokens{"boundary", "p", "f", "f"}));
   def.gravity = Vec3(0, 0, -9.81);
   EXPECT_EQ(one(cases::exportLiggghts(def).text, {"fix", "gravity"}),
@@ -500,10 +514,12 @@ TEST(LiggghtsExportSpheres, TheBoxIsTheBodiesReachOrTheDomain) {
 TEST(LiggghtsExportRefuses, WhatTheSphereDeckCannotSay) {
   cases::CaseDef def = threeSpheres();
   def.model.normalLaw = kernels::byName<kernels::NormalLaws>("generalized_hertz");
-  expectRefused(def, "spheres.json: /model/normal_law: ", "LIGGGHTS' `pair gran model hertz` is demsph's \"hertz_liggghts\"");
+  expectRefused(def, "spheres.json: /model/normal_law: ",
+                "LIGGGHTS' `pair gran model hertz` is demsph's \"hertz_liggghts\"");
   def = threeSpheres();
   def.bodies[1].shape.kind = cases::CubeShape{1e-3};
-  expectRefused(def, "spheres.json: /bodies/1/shape: ", "body \"b\" is a \"cube\": LIGGGHTS has no convex polyhedra");
+  expectRefused(
+      def, "spheres.json: /bodies/1/shape: ", "body \"b\" is a \"cube\": LIGGGHTS has no convex polyhedra");
   def = threeSpheres();
   def.bodies[2].motion = cases::FixedMotion{};
   expectRefused(def, "spheres.json: /bodies/2/motion: ", "free spheres only");
@@ -513,7 +529,8 @@ TEST(LiggghtsExportRefuses, WhatTheSphereDeckCannotSay) {
   def = threeSpheres();
   def.model.friction = kernels::byName<kernels::FrictionLaws>("smoothed_coulomb");
   def.bodies[0].material->friction = 0.3;
-  expectRefused(def, "spheres.json: /bodies/0/material/friction: ", "not demsph's history-free smoothed Coulomb");
+  expectRefused(def,
+                "spheres.json: /bodies/0/material/friction: ", "not demsph's history-free smoothed Coulomb");
   def.bodies[0].material->friction = 0.0;  // smoothed_coulomb with mu = 0 everywhere is frictionless
   EXPECT_NO_THROW((void)cases::exportLiggghts(def));
   def = threeSpheres();

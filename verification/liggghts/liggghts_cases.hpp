@@ -11,12 +11,12 @@
 namespace demsph::verification {
 
 struct CouetteSize {
-  int nx = 20;             ///< domain length along x in spacings (periodic) [-]
-  int gap = 10;            ///< fluid layers along y [-]
-  int nz = 10;             ///< domain length along z in spacings (periodic) [-]
-  int wallLayers = 3;      ///< layers of each wall [-]
-  double dt = 1e-9;        ///< [s]
-  double end = 5e-6;       ///< [s]
+  int nx = 20;               ///< domain length along x in spacings (periodic) [-]
+  int gap = 10;              ///< fluid layers along y [-]
+  int nz = 10;               ///< domain length along z in spacings (periodic) [-]
+  int wallLayers = 3;        ///< layers of each wall [-]
+  double dt = 1e-9;          ///< [s]
+  double end = 5e-6;         ///< [s]
   double interval = 2.5e-7;  ///< output interval [s]
 };
 

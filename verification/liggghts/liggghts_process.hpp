@@ -41,7 +41,7 @@ inline std::string readFile(const fs::path& file) {
 
 /// Exports `def` into a fresh folder, runs liggghts there; returns the folder (log in log.liggghts).
 inline fs::path exportAndRun(const fs::path& liggghts, const cases::CaseDef& def, const std::string& tag,
-                      cases::LiggghtsDeck& deck) {
+                             cases::LiggghtsDeck& deck) {
   deck = cases::exportLiggghts(def);
   const fs::path dir = fs::temp_directory_path() / ("demsph_liggghts_run_" + tag);
   fs::remove_all(dir);
@@ -58,7 +58,8 @@ inline fs::path exportAndRun(const fs::path& liggghts, const cases::CaseDef& def
 inline void expectAtomsPerGroup(const cases::LiggghtsDeck& deck, const std::string& log) {
   std::vector<std::size_t> created;
   const std::regex createdLine(R"(Created (\d+) atoms)");
-  for (auto it = std::sregex_iterator(log.begin(), log.end(), createdLine); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), createdLine); it != std::sregex_iterator();
+       ++it)
     created.push_back(std::stoul((*it)[1]));
   ASSERT_EQ(created.size(), deck.groups.size()) << log;
   for (std::size_t g = 0; g < deck.groups.size(); ++g) {

@@ -56,7 +56,8 @@ TEST(LiggghtsRun, ExportedCouetteDeckCreatesTheAtomsAndWritesTheWallForces) {
   const auto vp = rows(dir / "velocity_profile_profile.txt");
   ASSERT_EQ(vp.size(), 3u * 11u);
   EXPECT_EQ(vp[22], (std::vector<std::string>{"2", "10"}));
-  // The bins of the fluid layers (4..7 of 1..10) hold a layer of 10 × 10 fluid atoms each, the wall bins none.
+  // The bins of the fluid layers (4..7 of 1..10) hold a layer of 10 × 10 fluid atoms each, the wall bins
+  // none.
   for (int b = 1; b <= 10; ++b) {
     const double count = std::stod(vp[22 + b][2]);
     EXPECT_EQ(count, (b >= 4 && b <= 7) ? 100.0 : 0.0) << "bin " << b;

@@ -1,8 +1,8 @@
 // The Hertz collision cross-check (issue 6, docs/cross-check.md): data/cases/liggghts/sphere_collision.json,
 // two equal true spheres head-on, with restitution e = 1, 0.9, 0.5 at relative speeds 1 and 5 m/s, exported
 // to a LIGGGHTS deck (pair gran model hertz, fix nve/sphere) and run by LIGGGHTS 3.8 and by demsph
-// (normal_law hertz_liggghts). Labels `liggghts` and `long` (6 s in Release, many minutes under the sanitizers:
-// the oracle's bisection); skipped when `liggghts` is not on PATH.
+// (normal_law hertz_liggghts). Labels `liggghts` and `long` (6 s in Release, many minutes under the
+// sanitizers: the oracle's bisection); skipped when `liggghts` is not on PATH.
 //
 // Three columns per case, each quantity (contact time = steps with a force × dt, peak |F|, rebound speed):
 //   analytic: Hertz theory (e = 1) or the ODE oracle of verification/analytic/collision.hpp for LIGGGHTS'
@@ -59,7 +59,8 @@ Collision measure(const std::vector<std::array<double, 4>>& rows) {
 
 /// The shipped case with restitution e (or, for the paper's law, damping c) and relative speed v.
 cases::CaseDef collisionCase(double e, double v, std::optional<double> paperDamping = std::nullopt) {
-  json doc = json::parse(verification::readText(verification::sourcePath("data/cases/liggghts/sphere_collision.json")));
+  json doc = json::parse(
+      verification::readText(verification::sourcePath("data/cases/liggghts/sphere_collision.json")));
   for (int i = 0; i < 2; ++i) {
     json& b = doc["bodies"][i];
     b["velocity"][0] = (i == 0 ? 0.5 : -0.5) * v;
@@ -117,7 +118,9 @@ double Estar() {
   m.nu = kNu;
   return kernels::contactModulus(m, m);
 }
-double mStar() { return 0.5 * geometry::sphereMassProperties(kR, kRho).mass; }
+double mStar() {
+  return 0.5 * geometry::sphereMassProperties(kR, kRho).mass;
+}
 
 /// The paper's damping c [s/m] whose collision at v rebounds at e v (bisection on the oracle at 1e-8, to
 /// 1e-6 relative in c: the test compares the run with the oracle at the c found, so c need not be exact).
@@ -145,9 +148,10 @@ void expectWithin(const Collision& c, const analytic::CollisionResult& a, double
 TEST(LiggghtsCrossCheck, HertzSphereCollisionsGiveLiggghtsNumbersAndTheory) {
   const fs::path liggghts = findLiggghts();
   if (liggghts.empty()) GTEST_SKIP() << "liggghts is not on PATH: the cross-check was not run";
-  std::cout << std::setprecision(6)
-            << "| e | v [m/s] | quantity | analytic | LIGGGHTS | demsph hertz_liggghts | paper model (c [s/m]) | "
-               "its oracle |\n";
+  std::cout
+      << std::setprecision(6)
+      << "| e | v [m/s] | quantity | analytic | LIGGGHTS | demsph hertz_liggghts | paper model (c [s/m]) | "
+         "its oracle |\n";
   for (double e : {1.0, 0.9, 0.5})
     for (double v : {1.0, 5.0}) {
       const std::string tag = std::to_string(e) + "_" + std::to_string(v);
@@ -161,15 +165,16 @@ TEST(LiggghtsCrossCheck, HertzSphereCollisionsGiveLiggghtsNumbersAndTheory) {
       }
       const Collision theirs = runLiggghts(liggghts, collisionCase(e, v), tag);
       const Collision mine = runDemsph(collisionCase(e, v));
-      // Same law, same integrator: round-off only. Measured (LIGGGHTS 3.8, Debian's build): the same number of
-      // contact steps in all six cases, peak force and rebound within 3.1e-14 relative (largest of the 12).
-      // Tolerances: the same step count (half a step), and 2e-13 relative, about 6 × the measured agreement
-      // (the two codes order the same operations differently over 8000 steps; 1e-9 was 3e4 × it).
+      // Same law, same integrator: round-off only. Measured (LIGGGHTS 3.8, Debian's build): the same number
+      // of contact steps in all six cases, peak force and rebound within 3.1e-14 relative (largest of the
+      // 12). Tolerances: the same step count (half a step), and 2e-13 relative, about 6 × the measured
+      // agreement (the two codes order the same operations differently over 8000 steps; 1e-9 was 3e4 × it).
       EXPECT_NEAR(mine.contactTime, theirs.contactTime, 0.5 * kDt);
       EXPECT_NEAR(mine.peakForce / theirs.peakForce, 1.0, 2e-13);
       EXPECT_NEAR(mine.rebound / theirs.rebound, 1.0, 2e-13);
-      std::cout << "e = " << e << ", v = " << v << ": demsph/LIGGGHTS - 1: peak " << mine.peakForce / theirs.peakForce - 1.0
-                << ", rebound " << mine.rebound / theirs.rebound - 1.0 << "; contact steps differ by "
+      std::cout << "e = " << e << ", v = " << v << ": demsph/LIGGGHTS - 1: peak "
+                << mine.peakForce / theirs.peakForce - 1.0 << ", rebound "
+                << mine.rebound / theirs.rebound - 1.0 << "; contact steps differ by "
                 << std::lround((mine.contactTime - theirs.contactTime) / kDt) << "\n";
       // Both against theory within 0.5 % (issue 6): the rebound is e v (exact for this law, the oracle).
       expectWithin(theirs, analytic, 5e-3, "LIGGGHTS vs analytic");
@@ -182,8 +187,8 @@ TEST(LiggghtsCrossCheck, HertzSphereCollisionsGiveLiggghtsNumbersAndTheory) {
           analytic::collide(mStar(), v, analytic::generalizedHertzSphereForce(Estar(), kR, kR, c));
       expectWithin(paper, paperOracle, 5e-3, "paper model vs its oracle");
       auto row = [&](const char* q, double a, double l, double d, double p, double po) {
-        std::cout << "| " << e << " | " << v << " | " << q << " | " << a << " | " << l << " | " << d << " | " << p
-                  << " (" << c << ") | " << po << " |\n";
+        std::cout << "| " << e << " | " << v << " | " << q << " | " << a << " | " << l << " | " << d << " | "
+                  << p << " (" << c << ") | " << po << " |\n";
       };
       row("contact time [us]", 1e6 * analytic.contactTime, 1e6 * theirs.contactTime, 1e6 * mine.contactTime,
           1e6 * paper.contactTime, 1e6 * paperOracle.contactTime);

@@ -48,7 +48,8 @@ TEST(ReadmeCommands, CiRunsCommandTwoThenTheSanitizerCommand) {
   EXPECT_NE(command2.find("ctest"), std::string::npos) << "command 2 must run the suite through ctest";
   EXPECT_NE(sanitize.find("-DDEMSPH_SANITIZE=ON"), std::string::npos)
       << "the sanitizer command must enable DEMSPH_SANITIZE";
-  EXPECT_NE(sanitize.find("ctest"), std::string::npos) << "the sanitizer command must run the suite through ctest";
+  EXPECT_NE(sanitize.find("ctest"), std::string::npos)
+      << "the sanitizer command must run the suite through ctest";
   const std::size_t at2 = lineIndex(ci, command2), atSanitize = lineIndex(ci, sanitize);
   EXPECT_LT(at2, ci.size()) << ".ci/run does not contain README command 2 verbatim:\n" << command2;
   EXPECT_LT(atSanitize, ci.size()) << ".ci/run does not contain the README's sanitizer command verbatim:\n"
@@ -63,11 +64,12 @@ TEST(ReadmeCommands, CommandOneInstallsBuildsAndRunsTheHeadline) {
   // Every Debian package the build's find_package calls need (CMakeLists.txt) is installed by command 1, and
   // LIGGGHTS, which the `liggghts` cross-check tests run (docs/liggghts.md), and clang-format, which
   // format_check runs.
-  for (const char* pkg : {"g++", "cmake", "libeigen3-dev", "libboost-dev", "nlohmann-json3-dev", "libgtest-dev",
-                          "libbenchmark-dev", "liggghts", "clang-format"})
-    EXPECT_NE(command1.find(std::string(" ") + pkg), std::string::npos) << "command 1 does not install " << pkg;
-  // It builds the CLI only (the tests are command 2's), then runs the headline: the paper's Couette flow, whose
-  // plate force the run prints beside η A V / s.
+  for (const char* pkg : {"g++", "cmake", "libeigen3-dev", "libboost-dev", "nlohmann-json3-dev",
+                          "libgtest-dev", "libbenchmark-dev", "liggghts", "clang-format"})
+    EXPECT_NE(command1.find(std::string(" ") + pkg), std::string::npos)
+        << "command 1 does not install " << pkg;
+  // It builds the CLI only (the tests are command 2's), then runs the headline: the paper's Couette flow,
+  // whose plate force the run prints beside η A V / s.
   EXPECT_NE(command1.find("cmake --build build -j2 --target demsph && "), std::string::npos)
       << "command 1 must build only the demsph target";
   EXPECT_NE(command1.find("demsph run data/cases/paper/couette_s10_l1.json --out "), std::string::npos);

@@ -32,8 +32,9 @@ bool isOutsideTheRepository(const fs::path& topLevel) {
   return name == ".git" || name.rfind("build", 0) == 0 || name == "out" || name == "runs";
 }
 
-/// The places in `text` where a path leaves the repository: one of those folders between slashes, not preceded
-/// by a letter, digit, '_' or '.' (inside a relative path such a folder is not one), and the sibling "shared".
+/// The places in `text` where a path leaves the repository: one of those folders between slashes, not
+/// preceded by a letter, digit, '_' or '.' (inside a relative path such a folder is not one), and the sibling
+/// "shared".
 std::vector<std::string> foreignPaths(const std::string& text) {
   std::vector<std::string> found;
   for (const std::string folder : {"work", "home", "root", "tmp"}) {
@@ -94,7 +95,8 @@ TEST(ReferenceData, EveryFileNamesItsSourceAndEveryValueItsUnit) {
     EXPECT_TRUE(doc.contains("description") && doc["description"].is_string() &&
                 !doc["description"].get<std::string>().empty())
         << name << ": no description";
-    EXPECT_TRUE(doc.contains("source") && doc["source"].is_string() && !doc["source"].get<std::string>().empty())
+    EXPECT_TRUE(doc.contains("source") && doc["source"].is_string() &&
+                !doc["source"].get<std::string>().empty())
         << name << ": no source";
     ASSERT_TRUE(doc.contains("values") && doc["values"].is_object() && !doc["values"].empty())
         << name << ": no values";
@@ -105,7 +107,8 @@ TEST(ReferenceData, EveryFileNamesItsSourceAndEveryValueItsUnit) {
       bool numbers = entry.contains("value") && entry["value"].is_array() && !entry["value"].empty();
       if (numbers)
         for (const auto& x : entry["value"]) numbers = numbers && x.is_number();
-      EXPECT_TRUE(number || numbers) << name << ": /values/" << key << "/value is not a number or an array of them";
+      EXPECT_TRUE(number || numbers) << name << ": /values/" << key
+                                     << "/value is not a number or an array of them";
     }
   }
   EXPECT_GE(files, 1) << "data/reference/ holds no reference file";

@@ -1,15 +1,17 @@
 // The mechanism of the `slow` variants (verification/slow_mode.hpp): one body defined in a suite and in its
 // *Slow twin, and slowRun() true in the twin only. Against the suite name gtest reports, spelled out.
+#include "slow_mode.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "slow_mode.hpp"
-
 namespace demsph::verification {
 namespace {
 
-std::string suiteName() { return ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name(); }
+std::string suiteName() {
+  return ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name();
+}
 
 DEMSPH_TEST_AND_SLOW(SlowMode, IsOnInTheSlowSuiteOnly) {
   const std::string suite = suiteName();

@@ -44,8 +44,12 @@ void resetPeak() {
 
 }  // namespace demsph::verification
 
-void* operator new(std::size_t n) { return demsph::verification::allocate(n); }
-void* operator new[](std::size_t n) { return demsph::verification::allocate(n); }
+void* operator new(std::size_t n) {
+  return demsph::verification::allocate(n);
+}
+void* operator new[](std::size_t n) {
+  return demsph::verification::allocate(n);
+}
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
   try {
     return demsph::verification::allocate(n);
@@ -60,9 +64,21 @@ void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
     return nullptr;
   }
 }
-void operator delete(void* p) noexcept { demsph::verification::release(p); }
-void operator delete[](void* p) noexcept { demsph::verification::release(p); }
-void operator delete(void* p, std::size_t) noexcept { demsph::verification::release(p); }
-void operator delete[](void* p, std::size_t) noexcept { demsph::verification::release(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { demsph::verification::release(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { demsph::verification::release(p); }
+void operator delete(void* p) noexcept {
+  demsph::verification::release(p);
+}
+void operator delete[](void* p) noexcept {
+  demsph::verification::release(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  demsph::verification::release(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  demsph::verification::release(p);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+  demsph::verification::release(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+  demsph::verification::release(p);
+}

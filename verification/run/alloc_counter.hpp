@@ -10,8 +10,8 @@
 namespace demsph::verification {
 
 struct HeapStats {
-  std::size_t live = 0;    ///< bytes allocated and not yet freed [B]
-  std::size_t peak = 0;    ///< the largest `live` since the last resetPeak [B]
+  std::size_t live = 0;         ///< bytes allocated and not yet freed [B]
+  std::size_t peak = 0;         ///< the largest `live` since the last resetPeak [B]
   std::size_t allocations = 0;  ///< calls to operator new since the last resetPeak [-]
 };
 

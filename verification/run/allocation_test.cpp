@@ -1,8 +1,8 @@
-// "Geometry without allocation" (issue 17): once warm, the exact overlap of two grains, the closest-point search
-// and a whole DEM step allocate nothing on the heap. alloc_counter.cpp replaces this executable's operator new,
-// so every allocation through it (std containers, thread_local scratch growing) is counted; the expected count
-// is zero, which does not depend on the code. The workspace must not change a result either: a warm call
-// gives the same bits as a call with a fresh workspace.
+// "Geometry without allocation" (issue 17): once warm, the exact overlap of two grains, the closest-point
+// search and a whole DEM step allocate nothing on the heap. alloc_counter.cpp replaces this executable's
+// operator new, so every allocation through it (std containers, thread_local scratch growing) is counted; the
+// expected count is zero, which does not depend on the code. The workspace must not change a result either: a
+// warm call gives the same bits as a call with a fresh workspace.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -26,13 +26,16 @@ using g::Vec3;
 
 constexpr double kR = 5e-3;  // largest plane distance of the grains [m]
 
-g::ConvexPolyhedron grain(std::uint64_t seed) { return g::shapes::randomGrain({18, seed, kR, 0.7}); }
+g::ConvexPolyhedron grain(std::uint64_t seed) {
+  return g::shapes::randomGrain({18, seed, kR, 0.7});
+}
 
 /// The same bits (memcmp of the doubles: -0.0 and NaN patterns count too).
 bool sameBits(const g::OverlapResult& x, const g::OverlapResult& y) {
   auto same = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof a) == 0; };
-  return x.overlapping == y.overlapping && x.normalFromFaces == y.normalFromFaces && same(x.volume, y.volume) &&
-         same(x.depth, y.depth) && std::memcmp(x.centroid.data(), y.centroid.data(), 3 * sizeof(double)) == 0 &&
+  return x.overlapping == y.overlapping && x.normalFromFaces == y.normalFromFaces &&
+         same(x.volume, y.volume) && same(x.depth, y.depth) &&
+         std::memcmp(x.centroid.data(), y.centroid.data(), 3 * sizeof(double)) == 0 &&
          std::memcmp(x.normal.data(), y.normal.data(), 3 * sizeof(double)) == 0;
 }
 
@@ -42,7 +45,8 @@ std::vector<std::pair<g::ConvexPolyhedron, g::ConvexPolyhedron>> overlappingPair
   Rng rng(2718);
   std::vector<std::pair<g::ConvexPolyhedron, g::ConvexPolyhedron>> pairs;
   for (int i = 0; i < count; ++i) {
-    const g::ConvexPolyhedron a = grain(std::uint64_t(11 + i)).transformed(g::Pose{Vec3::Zero(), rng.rotation()});
+    const g::ConvexPolyhedron a =
+        grain(std::uint64_t(11 + i)).transformed(g::Pose{Vec3::Zero(), rng.rotation()});
     const Vec3 at = 1.3 * kR * rng.unitVector();
     pairs.emplace_back(a, grain(std::uint64_t(23 + i)).transformed(g::Pose{at, rng.rotation()}));
   }

@@ -26,9 +26,13 @@ namespace fs = std::filesystem;
 
 const fs::path kCase = sourcePath("data/cases/liggghts/couette_boundary_particles.json");
 
-json shipped() { return json::parse(readText(kCase)); }
+json shipped() {
+  return json::parse(readText(kCase));
+}
 
-CaseDef parse(const json& doc) { return parseCase(doc, "couette_boundary_particles.json", kCase.parent_path()); }
+CaseDef parse(const json& doc) {
+  return parseCase(doc, "couette_boundary_particles.json", kCase.parent_path());
+}
 
 void expectError(const json& doc, const std::vector<std::string>& parts) {
   const std::string message = caseErrorOf(doc);
@@ -36,7 +40,8 @@ void expectError(const json& doc, const std::vector<std::string>& parts) {
     EXPECT_TRUE(contains(message, part)) << "message: " << message << "\nexpected to contain: " << part;
 }
 
-// ---- the case keys -----------------------------------------------------------------------------------------
+// ---- the case keys
+// -----------------------------------------------------------------------------------------
 
 TEST(BoundaryParticleWalls, KeysAreReadAndTheSceneAppendsTheWallsLattices) {
   const CaseDef def = parse(shipped());
@@ -105,7 +110,8 @@ TEST(BoundaryParticleWalls, ProblemsAreErrorsNamingThePath) {
   expectError(doc, {"/fluid/walls", "boundary-particle walls are for fluid cases"});
 }
 
-// ---- the solver ----------------------------------------------------------------------------------------------
+// ---- the solver
+// ----------------------------------------------------------------------------------------------
 
 using Solver =
     sph::FluidSolver<kernels::CubicSpline, kernels::TaitEos, kernels::ArtificialViscosityLiggghts, double>;
@@ -114,8 +120,8 @@ using Solver =
 /// walls' reactions include a body-force balance) and a random initial velocity of the fluid.
 Solver shortSolver(std::size_t& fluidCount) {
   json doc = shipped();
-  for (json* box : {&doc["domain"]["box"], &doc["fluid"]["region"]["box"], &doc["fluid"]["walls"][0]["region"]["box"],
-                    &doc["fluid"]["walls"][1]["region"]["box"]})
+  for (json* box : {&doc["domain"]["box"], &doc["fluid"]["region"]["box"],
+                    &doc["fluid"]["walls"][0]["region"]["box"], &doc["fluid"]["walls"][1]["region"]["box"]})
     (*box)[1][0] = 10e-6;
   const CaseDef def = parse(doc);
   run::FluidScene scene = run::buildFluidScene(def);
@@ -124,7 +130,8 @@ Solver shortSolver(std::size_t& fluidCount) {
     seed = seed * 1664525u + 1013904223u;
     return double(seed) / 4294967296.0 - 0.5;
   };
-  for (std::size_t i = 0; i < scene.fluidCount; ++i) scene.initial.v[i] += Eigen::Vector3d(uniform(), uniform(), uniform());
+  for (std::size_t i = 0; i < scene.fluidCount; ++i)
+    scene.initial.v[i] += Eigen::Vector3d(uniform(), uniform(), uniform());
   fluidCount = scene.fluidCount;
   scene.params.gravity = Eigen::Vector3d(1e6, 0.0, 0.0);
   return Solver(scene.params, kernels::ArtificialViscosityLiggghts::Params{11.289, 0.0, -1.0}, scene.domain,
@@ -176,7 +183,8 @@ TEST(BoundaryParticleWalls, WallsKeepTheirVelocityAndTakeTheFluidsReactions) {
   }
 }
 
-// ---- the Couette flow against LIGGGHTS ------------------------------------------------------------------------
+// ---- the Couette flow against LIGGGHTS
+// ------------------------------------------------------------------------
 
 // The shipped case (5 µs): the fluid's force on each wall, mean of the last 1 µs, against LIGGGHTS 3.8 on the
 // exported deck (data/reference/liggghts_couette_boundary_particles.json, recorded by the live cross-check
@@ -208,7 +216,8 @@ TEST(BoundaryParticleWallsPaper, CouetteForceAndProfileAgreeWithLiggghts) {
     }
     if (m.name == "velocity_profile") {
       ASSERT_EQ(m.mean.size(), profile.size());
-      for (std::size_t b = 0; b < profile.size(); ++b) EXPECT_NEAR(m.mean[b], profile[b], 0.05) << "bin " << b;
+      for (std::size_t b = 0; b < profile.size(); ++b)
+        EXPECT_NEAR(m.mean[b], profile[b], 0.05) << "bin " << b;
       ++checked;
     }
     if (m.name == "density") {
@@ -217,7 +226,8 @@ TEST(BoundaryParticleWallsPaper, CouetteForceAndProfileAgreeWithLiggghts) {
       ++checked;
     }
   }
-  EXPECT_EQ(checked, 4) << "the case lost one of the monitors lower_force, upper_force, velocity_profile, density";
+  EXPECT_EQ(checked, 4)
+      << "the case lost one of the monitors lower_force, upper_force, velocity_profile, density";
   fs::remove_all(dir);
 }
 

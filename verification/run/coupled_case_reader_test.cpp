@@ -103,7 +103,8 @@ TEST(CoupledCaseFormat, EveryWallCouplingOfTheRegistryIsAName) {
 }
 
 TEST(CoupledCaseFormat, TheCouplingTorqueIsSymmetricStressUnlessTheCaseSaysMorris) {
-  EXPECT_EQ(parseInline(fluidOverTiledPlate()).model.couplingTorque, kernels::CouplingTorque::SymmetricStress);
+  EXPECT_EQ(parseInline(fluidOverTiledPlate()).model.couplingTorque,
+            kernels::CouplingTorque::SymmetricStress);
   for (const auto& [name, value] : {std::pair{"symmetric_stress", kernels::CouplingTorque::SymmetricStress},
                                     std::pair{"morris", kernels::CouplingTorque::Morris}}) {
     json doc = fluidOverTiledPlate();
@@ -146,11 +147,11 @@ TEST(CoupledCaseFormat, ACaseWithAFluidAndBodiesAcceptsEveryMonitorType) {
 TEST(CoupledCaseFormat, AnUnknownMonitorTypeInACoupledCaseListsBothSets) {
   json doc = fluidOverTiledPlate();
   doc["monitors"] = {{"q", {{"type", "pressure"}}}};
-  expectError(doc,
-              {"/monitors/q/type: expected a monitor type, one of \"kinetic_energy\", \"total_momentum\", "
-               "\"density_range\", \"max_mach\", \"velocity_profile\", \"pressure_profile\", \"body_position\", "
-               "\"body_velocity\", \"body_angular_velocity\", \"body_force\", \"body_torque\", "
-               "\"contact_count\", found \"pressure\""});
+  expectError(
+      doc, {"/monitors/q/type: expected a monitor type, one of \"kinetic_energy\", \"total_momentum\", "
+            "\"density_range\", \"max_mach\", \"velocity_profile\", \"pressure_profile\", \"body_position\", "
+            "\"body_velocity\", \"body_angular_velocity\", \"body_force\", \"body_torque\", "
+            "\"contact_count\", found \"pressure\""});
 }
 
 TEST(CoupledCaseFormat, OneSidedCasesKeepTheirMonitorErrors) {
@@ -312,12 +313,14 @@ TEST(CoupledCaseErrors, ShippedBadCasesFailWithTheirFileAndPath) {
   }
 }
 
-// ---- fluid.initial_density ---------------------------------------------------------------------------------
+// ---- fluid.initial_density
+// ---------------------------------------------------------------------------------
 
 // "hydrostatic": every particle starts at the density in balance with gravity below the fluid region's upper
 // face, ρ = ρ0 exp(ρ0 g d / B) for the Tait χ = 1 fluid of buoyancy_cube.json (dp/dd = ρ g; the EOS-level
 // derivation is checked in eos_test). The closed form here is independent of the EOS code; tolerance 1e-12
-// relative (a few roundings of exp and the depth). The bottom layer (d = 19.5 µm, g = 1e6) is 0.22 % above ρ0.
+// relative (a few roundings of exp and the depth). The bottom layer (d = 19.5 µm, g = 1e6) is 0.22 % above
+// ρ0.
 TEST(CoupledCaseFormat, HydrostaticInitialDensityFollowsTheColumn) {
   const std::filesystem::path file = sourcePath("data/cases/paper/buoyancy_cube.json");
   const CaseDef def = readCase(file);
@@ -346,7 +349,8 @@ TEST(CoupledCaseErrors, HydrostaticInitialDensityNeedsGravityAlongOneClosedAxis)
   json doc = json::parse(std::ifstream(sourcePath("data/cases/paper/buoyancy_cube.json")));
   json bad = doc;
   bad["gravity"] = {0.0, 0.0, 0.0};
-  expectError(bad, {"/fluid/initial_density", "needs gravity along exactly one axis", "/gravity is [0, 0, 0]"});
+  expectError(bad,
+              {"/fluid/initial_density", "needs gravity along exactly one axis", "/gravity is [0, 0, 0]"});
   bad = doc;
   bad["gravity"] = {1.0, -1e7, 0.0};
   expectError(bad, {"/fluid/initial_density", "exactly one axis"});
@@ -387,7 +391,8 @@ TEST(CoupledCaseErrors, AReferenceNeedsOneNumberPerColumnAndASource) {
   expectError(doc, {"/monitors/plate_force/reference/tolerance", "unknown key"});
 }
 
-// ---- the shipped paper cases -------------------------------------------------------------------------------
+// ---- the shipped paper cases
+// -------------------------------------------------------------------------------
 
 TEST(CoupledCaseFormat, EveryPaperCaseReadsAndBuildsItsScene) {
   int count = 0;
@@ -423,7 +428,8 @@ TEST(CoupledCaseFormat, EveryPaperCaseReadsAndBuildsItsScene) {
   EXPECT_GE(count, 9);  // five Couette cases, two icosahedra, buoyancy, settling
 }
 
-// ---- the Stokes suite's keys: a pressure profile, and a mean pressure gradient that carries the weight ------
+// ---- the Stokes suite's keys: a pressure profile, and a mean pressure gradient that carries the weight
+// ------
 
 /// A free grain in a fully periodic box under gravity, with the mean pressure gradient (settling_grain.json's
 /// set-up, smaller).

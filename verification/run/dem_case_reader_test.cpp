@@ -153,9 +153,11 @@ TEST(DemCaseErrors, MaterialValuesOutOfRangeAreRejected) {
       "/bodies/0/material/G: unknown key; allowed keys here are \"E\", \"nu\", \"damping\", \"restitution\", "
       "\"friction\"");
   doc["bodies"][0]["material"] = {{"E", 1e8}, {"nu", 0.3}, {"restitution", 0}};
-  expectError(doc, "/bodies/0/material/restitution: expected a coefficient of restitution in (0, 1], found 0");
+  expectError(doc,
+              "/bodies/0/material/restitution: expected a coefficient of restitution in (0, 1], found 0");
   doc["bodies"][0]["material"] = {{"E", 1e8}, {"nu", 0.3}, {"restitution", 1.5}};
-  expectError(doc, "/bodies/0/material/restitution: expected a coefficient of restitution in (0, 1], found 1.5");
+  expectError(doc,
+              "/bodies/0/material/restitution: expected a coefficient of restitution in (0, 1], found 1.5");
   doc["bodies"][0]["material"] = "glass";
   expectError(doc, "/bodies/0/material: expected a material object");
 }
@@ -199,9 +201,10 @@ TEST(DemCaseErrors, ModelAndDemSectionsAreChecked) {
               "inline.json: /model/detector: expected one of \"halfspace_overlap\", \"bounding_sphere\", "
               "\"single_plane\", found \"gjk\"");
   doc["model"] = {{"normal_law", "hooke"}};
-  expectError(doc,
-              "/model/normal_law: expected one of \"generalized_hertz\", \"linear_volume\", \"hertz_liggghts\", "
-              "found \"hooke\"");
+  expectError(
+      doc,
+      "/model/normal_law: expected one of \"generalized_hertz\", \"linear_volume\", \"hertz_liggghts\", "
+      "found \"hooke\"");
   doc["model"] = {{"friction", "coulomb"}};
   expectError(doc, "/model/friction: expected one of \"smoothed_coulomb\", \"none\", found \"coulomb\"");
   doc = ballOnFloor();
@@ -227,9 +230,10 @@ TEST(DemCaseErrors, EachLawTakesOnlyItsOwnDamping) {
   EXPECT_EQ(parseInline(doc).bodies[1].material->restitution, 0.9);
   EXPECT_EQ(parseInline(doc).bodies[0].material->restitution, 1.0);  // the default: undamped
   doc["bodies"][0]["material"]["damping"] = 0.2;
-  expectError(doc,
-              "inline.json: /bodies/0/material/damping: the normal law \"hertz_liggghts\" takes no damping c; it "
-              "damps through \"restitution\" e (LIGGGHTS' coefficient of restitution); found damping 0.2 s/m");
+  expectError(
+      doc,
+      "inline.json: /bodies/0/material/damping: the normal law \"hertz_liggghts\" takes no damping c; it "
+      "damps through \"restitution\" e (LIGGGHTS' coefficient of restitution); found damping 0.2 s/m");
 }
 
 TEST(DemCaseFormat, ASphereIsReadWithItsRadius) {

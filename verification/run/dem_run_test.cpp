@@ -416,7 +416,8 @@ TEST(DemRunTimeStep, AStepAboveTheContactLimitIsRefusedAndTheAutomaticStepIsWith
   const double mass = 0.5 * 2500 * 1e-9, r = 0.5 * 0.5e-3 * std::sqrt(3.0), a = 1e-3;
   const double Estar = 1e8 / (2 * (1 - 0.09));
   const double sphere = 2.8683 * std::pow(mass * mass / (r * Estar * Estar * 10.0), 0.2);
-  const double face = std::numbers::pi * std::sqrt(mass / (Estar * 4.0 / (3.0 * std::sqrt(std::numbers::pi)) * a));
+  const double face =
+      std::numbers::pi * std::sqrt(mass / (Estar * 4.0 / (3.0 * std::sqrt(std::numbers::pi)) * a));
   EXPECT_LT(face, sphere);
   EXPECT_NEAR(automatic.summary.dtContact, std::min(sphere, face) / 50, 1e-12 * automatic.summary.dtContact);
   doc["time"]["dt"] = 1.3 * automatic.summary.dtContact;
@@ -483,18 +484,18 @@ TEST(DemRunRefuses, CasesTheDemCannotRun) {
   // A true sphere meets only spheres, and is DEM-only (the fluid couples to polyhedra).
   json mixed = twoCubes();
   mixed["bodies"][1]["shape"] = {{"type", "sphere"}, {"radius", 1e-3}};
-  EXPECT_TRUE(contains(caseErrorOfRun(parseInline(mixed)),
-                       "inline.json: /bodies/0/shape: body \"" + mixed["bodies"][0]["name"].get<std::string>() +
-                           "\" is a polyhedron (\"cube\") and body \"" +
-                           mixed["bodies"][1]["name"].get<std::string>() +
-                           "\" a \"sphere\": demsph's sphere contact is exact between two spheres only"))
+  EXPECT_TRUE(contains(
+      caseErrorOfRun(parseInline(mixed)),
+      "inline.json: /bodies/0/shape: body \"" + mixed["bodies"][0]["name"].get<std::string>() +
+          "\" is a polyhedron (\"cube\") and body \"" + mixed["bodies"][1]["name"].get<std::string>() +
+          "\" a \"sphere\": demsph's sphere contact is exact between two spheres only"))
       << caseErrorOfRun(parseInline(mixed));
   json wet = json::parse(readText(sourcePath("data/cases/sph/fluid_with_body.json")));
   wet["bodies"][0]["shape"] = {{"type", "sphere"}, {"radius", 1e-6}};
   wet["bodies"][0]["material"] = material();
-  EXPECT_TRUE(contains(caseErrorOfRun(parseInline(wet)),
-                       "inline.json: /bodies/0/shape: body \"" + wet["bodies"][0]["name"].get<std::string>() +
-                           "\" is a \"sphere\", which is DEM-only"))
+  EXPECT_TRUE(contains(caseErrorOfRun(parseInline(wet)), "inline.json: /bodies/0/shape: body \"" +
+                                                             wet["bodies"][0]["name"].get<std::string>() +
+                                                             "\" is a \"sphere\", which is DEM-only"))
       << caseErrorOfRun(parseInline(wet));
   // With a dt, a case without free bodies runs (the prescribed body moves) and the limit is "none": null.
   json doc = twoCubes();

@@ -63,7 +63,9 @@ TEST(FluidCaseFormat, MinimalFluidCaseGetsTheDocumentedDefaults) {
 
 TEST(FluidCaseFormat, EveryKeyIsRead) {
   json doc = base();
-  doc["model"] = {{"kernel", "wendland_c2"}, {"eos", "linear"}, {"viscosity", "artificial_liggghts"},
+  doc["model"] = {{"kernel", "wendland_c2"},
+                  {"eos", "linear"},
+                  {"viscosity", "artificial_liggghts"},
                   {"scalar", "float"}};
   doc["fluid"].erase("viscosity");
   doc["fluid"]["eos"] = {{"sound_speed", 50.0}, {"chi", 7.0}};
@@ -133,9 +135,11 @@ TEST(FluidCaseFormat, ShearWaveWavelengthDefaultsToTheDomainLengthAndLinearShear
   json doc = base();
   doc["domain"]["box"] = {{0.0, -2e-6, 0.0}, {10e-6, 10e-6, 10e-6}};
   doc["domain"]["periodic"] = {"x", "z"};
-  doc["fluid"]["initial_velocity"] = {{"type", "shear_wave"}, {"amplitude", 1.0}, {"component", "x"}, {"axis", "y"}};
+  doc["fluid"]["initial_velocity"] = {
+      {"type", "shear_wave"}, {"amplitude", 1.0}, {"component", "x"}, {"axis", "y"}};
   EXPECT_EQ(std::get<ShearWaveVelocity>(parseInline(doc).fluid->initialVelocity).wavelength, 12e-6);
-  doc["fluid"]["initial_velocity"] = {{"type", "linear_shear"}, {"rate", 1e5}, {"component", "x"}, {"axis", "y"}};
+  doc["fluid"]["initial_velocity"] = {
+      {"type", "linear_shear"}, {"rate", 1e5}, {"component", "x"}, {"axis", "y"}};
   const auto shear = std::get<LinearShearVelocity>(parseInline(doc).fluid->initialVelocity);
   EXPECT_EQ(shear.rate, 1e5);
   EXPECT_DOUBLE_EQ(shear.origin, 4e-6);  // (−2 + 10)/2 µm
@@ -203,7 +207,8 @@ TEST(FluidCaseFormat, EveryShippedFluidCaseReadsAndEveryBadOneFails) {
 }
 
 TEST(FluidCaseFormat, DocumentedFluidExampleIsTheShippedShearWave) {
-  // The second ```json block of docs/case-format.md is data/cases/sph/shear_wave.json without its description.
+  // The second ```json block of docs/case-format.md is data/cases/sph/shear_wave.json without its
+  // description.
   std::ifstream doc(sourcePath("docs/case-format.md"));
   ASSERT_TRUE(doc);
   std::string line, text;
@@ -229,12 +234,16 @@ TEST(FluidCaseFormat, DocumentedFluidExampleIsTheShippedShearWave) {
 TEST(FluidCaseErrors, UnknownKeysNameTheirPathAndTheAllowedKeys) {
   json doc = base();
   doc["fluid"]["colour"] = "blue";
-  expectError(doc, "inline.json: /fluid/colour: unknown key; allowed keys here are \"density\", \"viscosity\", "
-                   "\"eos\", \"spacing\", \"h_ratio\", \"artificial_viscosity\", \"region\", \"initial_velocity\"");
+  expectError(
+      doc,
+      "inline.json: /fluid/colour: unknown key; allowed keys here are \"density\", \"viscosity\", "
+      "\"eos\", \"spacing\", \"h_ratio\", \"artificial_viscosity\", \"region\", \"initial_velocity\"");
   doc = base();
   doc["walls"] = json::array();
-  expectError(doc, "inline.json: /walls: unknown key; allowed keys here are \"name\", \"description\", \"bodies\", "
-                   "\"model\", \"dem\", \"fluid\", \"domain\", \"gravity\", \"time\", \"output\", \"monitors\"");
+  expectError(
+      doc,
+      "inline.json: /walls: unknown key; allowed keys here are \"name\", \"description\", \"bodies\", "
+      "\"model\", \"dem\", \"fluid\", \"domain\", \"gravity\", \"time\", \"output\", \"monitors\"");
   for (const char* section : {"model", "domain", "time", "output"}) {
     doc = base();
     doc[section]["extra"] = 1;
@@ -248,8 +257,9 @@ TEST(FluidCaseErrors, UnknownKeysNameTheirPathAndTheAllowedKeys) {
 TEST(FluidCaseErrors, ModelNamesOutsideTheRegistryListTheRegistry) {
   json doc = base();
   doc["model"]["kernel"] = "gaussian";
-  expectError(doc, "inline.json: /model/kernel: expected one of \"cubic_spline\", \"quintic_spline\", "
-                   "\"wendland_c2\", found \"gaussian\"");
+  expectError(doc,
+              "inline.json: /model/kernel: expected one of \"cubic_spline\", \"quintic_spline\", "
+              "\"wendland_c2\", found \"gaussian\"");
   doc = base();
   doc["model"]["eos"] = "stiffened";
   expectError(doc, "/model/eos: expected one of \"tait\", \"linear\", found \"stiffened\"");
@@ -292,16 +302,18 @@ TEST(FluidCaseErrors, ViscosityKeysMatchTheViscosityModel) {
   expectError(doc, "/fluid/viscosity: missing (required key for the model viscosity \"morris\")");
   doc = base();
   doc["fluid"]["artificial_viscosity"] = {{"alpha", 1.0}};
-  expectError(doc, "/fluid/artificial_viscosity: \"artificial_viscosity\" is read by the model viscosity "
-                   "\"artificial_liggghts\" only; the model viscosity is \"morris\"");
+  expectError(doc,
+              "/fluid/artificial_viscosity: \"artificial_viscosity\" is read by the model viscosity "
+              "\"artificial_liggghts\" only; the model viscosity is \"morris\"");
   doc = base();
   doc["model"]["viscosity"] = "artificial_liggghts";
   doc["fluid"]["artificial_viscosity"] = {{"alpha", 1.0}};
   expectError(doc, "/fluid/viscosity: \"viscosity\" (η) is read by the model viscosity \"morris\" only");
   doc["fluid"].erase("viscosity");
   doc["fluid"].erase("artificial_viscosity");
-  expectError(doc, "/fluid/artificial_viscosity: missing (required key for the model viscosity "
-                   "\"artificial_liggghts\")");
+  expectError(doc,
+              "/fluid/artificial_viscosity: missing (required key for the model viscosity "
+              "\"artificial_liggghts\")");
   doc["fluid"]["artificial_viscosity"] = {{"beta", 1.0}};
   expectError(doc, "/fluid/artificial_viscosity/alpha: missing (required key)");
   doc["fluid"]["artificial_viscosity"] = {{"alpha", 1.0}, {"beta", -1.0}};
@@ -316,7 +328,9 @@ TEST(FluidCaseErrors, ViscosityKeysMatchTheViscosityModel) {
 TEST(FluidCaseErrors, EosTakesExactlyOneOfBAndSoundSpeed) {
   json doc = base();
   doc["fluid"]["eos"] = {{"B", 1e7}, {"sound_speed", 94.0}};
-  expectError(doc, "inline.json: /fluid/eos: expected exactly one of \"B\" [Pa] or \"sound_speed\" [m/s], found both");
+  expectError(
+      doc,
+      "inline.json: /fluid/eos: expected exactly one of \"B\" [Pa] or \"sound_speed\" [m/s], found both");
   doc["fluid"]["eos"] = {{"chi", 7.0}};
   expectError(doc, "/fluid/eos: expected exactly one of \"B\" [Pa] or \"sound_speed\" [m/s], found neither");
   doc["fluid"]["eos"] = {{"B", -1.0}};
@@ -336,11 +350,13 @@ TEST(FluidCaseErrors, RegionAndDomainBoxesAreChecked) {
   doc["fluid"]["region"]["box"] = {0.0, 0.0, 0.0};
   expectError(doc, "/fluid/region/box: expected a box [[x0,y0,z0],[x1,y1,z1]], found [0.0,0.0,0.0]");
   doc["fluid"]["region"]["box"] = {{0.0, 0.0, 0.0}, {1e-5, 0.0, 1e-5}};
-  expectError(doc, "/fluid/region/box: expected a box [[x0,y0,z0],[x1,y1,z1]] with x1 > x0, y1 > y0, z1 > z0, "
-                   "found [[0.0,0.0,0.0],[1e-05,0.0,1e-05]] (empty along y)");
+  expectError(doc,
+              "/fluid/region/box: expected a box [[x0,y0,z0],[x1,y1,z1]] with x1 > x0, y1 > y0, z1 > z0, "
+              "found [[0.0,0.0,0.0],[1e-05,0.0,1e-05]] (empty along y)");
   doc["fluid"]["region"]["box"] = {{0.0, 0.0, 0.0}, {1e-5, 1e-5, 1.1e-5}};
-  expectError(doc, "/fluid/region/box: the fluid region [[0,0,0],[1e-05,1e-05,1.1e-05]] does not fit the domain "
-                   "[[0,0,0],[1e-05,1e-05,1e-05]] along z");
+  expectError(doc,
+              "/fluid/region/box: the fluid region [[0,0,0],[1e-05,1e-05,1.1e-05]] does not fit the domain "
+              "[[0,0,0],[1e-05,1e-05,1e-05]] along z");
   doc["fluid"]["region"]["box"] = {{0.0, 0.0, 0.0}, {1e-5, 1e-5, 0.5e-6}};
   expectError(doc, "/fluid/region/box: the fluid region is thinner than one spacing along z");
   doc = base();
@@ -359,38 +375,46 @@ TEST(FluidCaseErrors, RegionAndDomainBoxesAreChecked) {
 TEST(FluidCaseErrors, APeriodicLatticeIsAWholeNumberOfSpacingsAndAtLeastThreeSupportsLong) {
   json doc = base();
   doc["fluid"]["spacing"] = 0.95e-6;  // 10 µm / 0.95 µm = 10.53 layers
-  expectError(doc, "inline.json: /fluid/spacing: along the periodic axis x the fluid fills the domain, whose "
-                   "length 1e-05 m is 10.5263 spacings: a periodic lattice needs a whole number");
+  expectError(doc,
+              "inline.json: /fluid/spacing: along the periodic axis x the fluid fills the domain, whose "
+              "length 1e-05 m is 10.5263 spacings: a periodic lattice needs a whole number");
   // The same region that does not span the periodic axis is a slab with free surfaces: accepted.
   doc["fluid"]["region"]["box"] = {{0.0, 0.0, 0.0}, {9.5e-6, 9.5e-6, 9.5e-6}};
   EXPECT_NO_THROW(parseInline(doc));
   // Cubic spline, h = 1.5 l: 3 supports are 9 l; a box of 8 spacings is too short to be periodic.
   doc = periodicFluidCase(8, 10, 10, 1e-7);
-  expectError(doc, "inline.json: /domain/box: along the periodic axis x the domain is 8e-06 m long, shorter "
-                   "than 3 kernel supports (3 × 2 h = 9e-06 m");
+  expectError(doc,
+              "inline.json: /domain/box: along the periodic axis x the domain is 8e-06 m long, shorter "
+              "than 3 kernel supports (3 × 2 h = 9e-06 m");
   doc["domain"]["periodic"] = {"y", "z"};  // open along x: fine
   EXPECT_NO_THROW(parseInline(doc));
   doc = base();
   doc["model"]["kernel"] = "quintic_spline";  // support 3h: 13.5 l
-  expectError(doc, "/domain/box: along the periodic axis x the domain is 1e-05 m long, shorter than 3 kernel "
-                   "supports (3 × 3 h = 1.35e-05 m");
+  expectError(doc,
+              "/domain/box: along the periodic axis x the domain is 1e-05 m long, shorter than 3 kernel "
+              "supports (3 × 3 h = 1.35e-05 m");
 }
 
 TEST(FluidCaseErrors, InitialVelocityIsChecked) {
   json doc = base();
   doc["fluid"]["initial_velocity"] = {{"type", "vortex"}};
-  expectError(doc, "/fluid/initial_velocity/type: expected an initial velocity type, one of \"uniform\", "
-                   "\"shear_wave\", \"linear_shear\", found \"vortex\"");
-  doc["fluid"]["initial_velocity"] = {{"type", "shear_wave"}, {"amplitude", 1.0}, {"component", "x"}, {"axis", "x"}};
-  expectError(doc, "/fluid/initial_velocity/axis: expected an axis other than the component \"x\" (the velocity "
-                   "varies across the flow), found \"x\"");
+  expectError(doc,
+              "/fluid/initial_velocity/type: expected an initial velocity type, one of \"uniform\", "
+              "\"shear_wave\", \"linear_shear\", found \"vortex\"");
+  doc["fluid"]["initial_velocity"] = {
+      {"type", "shear_wave"}, {"amplitude", 1.0}, {"component", "x"}, {"axis", "x"}};
+  expectError(doc,
+              "/fluid/initial_velocity/axis: expected an axis other than the component \"x\" (the velocity "
+              "varies across the flow), found \"x\"");
   doc["fluid"]["initial_velocity"] = {{"type", "shear_wave"}, {"component", "x"}, {"axis", "y"}};
   expectError(doc, "/fluid/initial_velocity/amplitude: missing (required key)");
-  doc["fluid"]["initial_velocity"] = {{"type", "shear_wave"}, {"amplitude", 1.0}, {"component", "x"},
-                                      {"axis", "y"}, {"wavelength", -1.0}};
+  doc["fluid"]["initial_velocity"] = {
+      {"type", "shear_wave"}, {"amplitude", 1.0}, {"component", "x"}, {"axis", "y"}, {"wavelength", -1.0}};
   expectError(doc, "/fluid/initial_velocity/wavelength: expected a positive finite number, found -1.0");
-  doc["fluid"]["initial_velocity"] = {{"type", "linear_shear"}, {"rate", 1.0}, {"component", "q"}, {"axis", "y"}};
-  expectError(doc, "/fluid/initial_velocity/component: expected an axis, one of \"x\", \"y\", \"z\", found \"q\"");
+  doc["fluid"]["initial_velocity"] = {
+      {"type", "linear_shear"}, {"rate", 1.0}, {"component", "q"}, {"axis", "y"}};
+  expectError(doc,
+              "/fluid/initial_velocity/component: expected an axis, one of \"x\", \"y\", \"z\", found \"q\"");
   doc["fluid"]["initial_velocity"] = {{"type", "uniform"}, {"value", {1.0, 2.0, 3.0}}, {"rate", 1.0}};
   expectError(doc, "/fluid/initial_velocity/rate: unknown key; allowed keys here are \"type\", \"value\"");
 }
@@ -405,7 +429,9 @@ TEST(FluidCaseErrors, TimeAndOutputAreChecked) {
   doc = base();
   doc["time"]["dt"] = 1e-9;
   doc["time"]["safety_factor"] = 0.5;
-  expectError(doc, "/time/safety_factor: \"safety_factor\" scales the automatic step only; give it or \"dt\", not both");
+  expectError(
+      doc,
+      "/time/safety_factor: \"safety_factor\" scales the automatic step only; give it or \"dt\", not both");
   doc = base();
   doc["time"]["allow_unstable_dt"] = "yes";
   expectError(doc, "/time/allow_unstable_dt: expected true or false, found \"yes\"");
@@ -423,15 +449,19 @@ TEST(FluidCaseErrors, TimeAndOutputAreChecked) {
 TEST(FluidCaseErrors, MonitorsAreChecked) {
   json doc = base();
   doc["monitors"] = {{"e", {{"type", "enstrophy"}}}};
-  expectError(doc, "/monitors/e/type: expected a monitor type, one of \"kinetic_energy\", \"total_momentum\", "
-                   "\"density_range\", \"max_mach\", \"velocity_profile\", \"pressure_profile\", \"wall_force\", "
-                   "found \"enstrophy\"");
+  expectError(doc,
+              "/monitors/e/type: expected a monitor type, one of \"kinetic_energy\", \"total_momentum\", "
+              "\"density_range\", \"max_mach\", \"velocity_profile\", \"pressure_profile\", \"wall_force\", "
+              "found \"enstrophy\"");
   doc["monitors"] = {{"e-1", {{"type", "kinetic_energy"}}}};
-  expectError(doc, "/monitors/e-1: a monitor name (a series.csv column) must be letters, digits and '_', found \"e-1\"");
+  expectError(
+      doc,
+      "/monitors/e-1: a monitor name (a series.csv column) must be letters, digits and '_', found \"e-1\"");
   doc["monitors"] = {{"p", {{"type", "total_momentum"}}}, {"p_x", {{"type", "kinetic_energy"}}}};
   expectError(doc, "/monitors/p_x: its series.csv column \"p_x\" is already /monitors/p");
   doc["monitors"] = {{"time", {{"type", "kinetic_energy"}}}};
-  expectError(doc, "/monitors/time: a monitor may not be named \"time\": series.csv's first column is the time");
+  expectError(doc,
+              "/monitors/time: a monitor may not be named \"time\": series.csv's first column is the time");
   doc["monitors"] = {{"e", {{"type", "kinetic_energy"}, {"window", 0}}}};
   expectError(doc, "/monitors/e/window: expected a fraction of the run in (0, 1], found 0");
   doc["monitors"] = {{"e", {{"type", "kinetic_energy"}, {"axis", "x"}}}};

@@ -100,12 +100,18 @@ class MiniXmlParser {
       const std::size_t semi = raw.find(';', i);
       if (semi == std::string_view::npos) throw std::runtime_error("XML: unterminated entity");
       const std::string_view e = raw.substr(i + 1, semi - i - 1);
-      if (e == "amp") out += '&';
-      else if (e == "lt") out += '<';
-      else if (e == "gt") out += '>';
-      else if (e == "quot") out += '"';
-      else if (e == "apos") out += '\'';
-      else throw std::runtime_error("XML: unknown entity &" + std::string(e) + ";");
+      if (e == "amp")
+        out += '&';
+      else if (e == "lt")
+        out += '<';
+      else if (e == "gt")
+        out += '>';
+      else if (e == "quot")
+        out += '"';
+      else if (e == "apos")
+        out += '\'';
+      else
+        throw std::runtime_error("XML: unknown entity &" + std::string(e) + ";");
       i = semi;
     }
     return out;
@@ -134,7 +140,8 @@ class MiniXmlParser {
       const char quote = s_[pos_++];
       const std::size_t end = s_.find(quote, pos_);
       if (end == std::string_view::npos) fail("unterminated attribute value");
-      if (!e.attributes.emplace(key, decode(s_.substr(pos_, end - pos_))).second) fail("repeated attribute " + key);
+      if (!e.attributes.emplace(key, decode(s_.substr(pos_, end - pos_))).second)
+        fail("repeated attribute " + key);
       pos_ = end + 1;
     }
     for (;;) {

@@ -15,14 +15,16 @@ namespace {
 using nlohmann::json;
 
 /// An open box of 5³ particles in linear shear (no periodic axis, so every kernel support fits), two steps.
-json tinyCase(std::string_view kernel, std::string_view eos, std::string_view viscosity, std::string_view scalar) {
+json tinyCase(std::string_view kernel, std::string_view eos, std::string_view viscosity,
+              std::string_view scalar) {
   const double l = 1e-6;
   const json box = {{0.0, 0.0, 0.0}, {5 * l, 5 * l, 5 * l}};
-  json fluid = {{"density", 1130.0},
-                {"eos", {{"B", 1e7}}},
-                {"spacing", l},
-                {"region", {{"box", box}}},
-                {"initial_velocity", {{"type", "linear_shear"}, {"rate", 1e5}, {"component", "x"}, {"axis", "y"}}}};
+  json fluid = {
+      {"density", 1130.0},
+      {"eos", {{"B", 1e7}}},
+      {"spacing", l},
+      {"region", {{"box", box}}},
+      {"initial_velocity", {{"type", "linear_shear"}, {"rate", 1e5}, {"component", "x"}, {"axis", "y"}}}};
   if (viscosity == "morris") {
     fluid["viscosity"] = 0.09;
   } else {
@@ -50,12 +52,14 @@ TEST(RunDispatch, EveryModelCombinationReachesItsOwnInstantiation) {
           std::ostringstream label;
           label << kernel << '/' << eos << '/' << viscosity << '/' << scalar;
           SCOPED_TRACE(label.str());
-          std::string tag = "_";  // (not "_" + to_string(): GCC 12 warns falsely there, -Wrestrict, PR 105329)
+          std::string tag =
+              "_";  // (not "_" + to_string(): GCC 12 warns falsely there, -Wrestrict, PR 105329)
           tag += std::to_string(combinations);
           const auto dir = freshDir(tag);
           std::ostringstream log;
           run::RunOptions options{dir, true, 2.0, &log};
-          const run::RunResult result = run::runCase(parseInline(tinyCase(kernel, eos, viscosity, scalar)), options);
+          const run::RunResult result =
+              run::runCase(parseInline(tinyCase(kernel, eos, viscosity, scalar)), options);
           EXPECT_FALSE(result.unstable) << result.summary.diagnostic;
           EXPECT_EQ(result.summary.kernel, kernel);
           EXPECT_EQ(result.summary.eos, eos);

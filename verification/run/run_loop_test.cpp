@@ -44,7 +44,8 @@ std::vector<std::vector<std::string>> readCsv(const fs::path& file) {
 /// A small periodic shear wave u_x = U sin(2π y / L_y), U = 1 m/s.
 json shearWave(int nx, int ny, int nz, double end) {
   json doc = periodicFluidCase(nx, ny, nz, end);
-  doc["fluid"]["initial_velocity"] = {{"type", "shear_wave"}, {"amplitude", 1.0}, {"component", "x"}, {"axis", "y"}};
+  doc["fluid"]["initial_velocity"] = {
+      {"type", "shear_wave"}, {"amplitude", 1.0}, {"component", "x"}, {"axis", "y"}};
   return doc;
 }
 
@@ -74,7 +75,8 @@ TEST(RunOutputFiles, SeriesHasTimeThenOneColumnPerMonitorComponentAndOneRowPerOu
   const double mass = 1000 * 1130.0 * 1e-18;
   EXPECT_EQ(std::stod(rows[1][6]), 1130.0);
   EXPECT_EQ(std::stod(rows[1][7]), 1130.0);
-  EXPECT_NEAR(std::stod(rows[1][1]), 0.25 * mass, 1e-12 * mass);  // exact for a whole number of lattice layers
+  EXPECT_NEAR(std::stod(rows[1][1]), 0.25 * mass,
+              1e-12 * mass);  // exact for a whole number of lattice layers
 
   // The collection lists every .vtp of the folder, in order, with its time, and each file reads back.
   const XmlElement pvd = parseXml(readText(dir / "fluid.pvd"));
@@ -94,8 +96,9 @@ TEST(RunOutputFiles, SeriesHasTimeThenOneColumnPerMonitorComponentAndOneRowPerOu
   const auto summary = nlohmann::ordered_json::parse(readText(dir / "summary.json"));
   std::vector<std::string> keys;
   for (const auto& [key, value] : summary.items()) keys.push_back(key);
-  EXPECT_EQ(keys, (std::vector<std::string>{"case", "model", "steps", "sim_time", "wall_seconds", "threads",
-                                            "particles", "dt", "dt_limits", "max_mach", "status", "monitors"}));
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"case", "model", "steps", "sim_time", "wall_seconds", "threads",
+                                      "particles", "dt", "dt_limits", "max_mach", "status", "monitors"}));
   EXPECT_EQ(summary["status"], "ok");
   EXPECT_EQ(summary["sim_time"], 1e-8);
   EXPECT_EQ(summary["monitors"]["p"]["unit"], "kg m/s");
@@ -132,7 +135,8 @@ TEST_P(RunDeterminism, SameCaseGivesBitIdenticalOutput) {
   const run::RunResult ra = runQuiet(parseInline(doc), a, log);
   const run::RunResult rb = runQuiet(parseInline(doc), b, log);
   ASSERT_EQ(ra.outputs, 5u);
-  for (const std::string name : {"series.csv", "fluid.pvd", "fluid_000000.vtp", "fluid_000002.vtp", "fluid_000004.vtp"}) {
+  for (const std::string name :
+       {"series.csv", "fluid.pvd", "fluid_000000.vtp", "fluid_000002.vtp", "fluid_000004.vtp"}) {
     EXPECT_EQ(readText(a / name), readText(b / name)) << name;
   }
   json sa = json::parse(readText(a / "summary.json")), sb = json::parse(readText(b / "summary.json"));
@@ -181,8 +185,9 @@ TEST(RunTimeStep, AStepAboveTheStabilityLimitIsRefusedWithTheLimitItsPartsAndThe
   } catch (const cases::CaseError& e) {
     const std::string message = e.what();
     // h = 1.5 µm, c = sqrt(B/ρ0) = 94.07 m/s, ν = η/ρ0 = 7.965e-5 m²/s: acoustic 3.986 ns, viscous 3.531 ns.
-    EXPECT_TRUE(contains(message, "refused_dt.json: /time/dt: dt = 7.063e-09 s is 2 × the stability limit "
-                                  "3.531e-09 s at t = 0"))
+    EXPECT_TRUE(contains(message,
+                         "refused_dt.json: /time/dt: dt = 7.063e-09 s is 2 × the stability limit "
+                         "3.531e-09 s at t = 0"))
         << message;
     EXPECT_TRUE(contains(message, "acoustic 0.25 h/(c + max|v|) = 3.986e-09 s")) << message;
     EXPECT_TRUE(contains(message, "viscous 0.125 h²/ν = 3.531e-09 s")) << message;
@@ -198,7 +203,8 @@ TEST(RunTimeStep, AStepAboveTheStabilityLimitIsRefusedWithTheLimitItsPartsAndThe
     runQuiet(parseInline(doc), dir, log);
     FAIL() << "expected a CaseError";
   } catch (const cases::CaseError& e) {
-    EXPECT_TRUE(contains(e.what(), "inline.json: /time/safety_factor: the automatic step safety_factor × limit"))
+    EXPECT_TRUE(
+        contains(e.what(), "inline.json: /time/safety_factor: the automatic step safety_factor × limit"))
         << e.what();
   }
   doc["time"]["safety_factor"] = 1.15;  // just above the margin of 1.1: refused too
@@ -216,7 +222,8 @@ TEST(RunWarnings, MachAboveOneTenthIsWarnedOnceWithTimeAndValue) {
   const run::RunResult result = runQuiet(def, dir, log);
   ASSERT_FALSE(result.unstable);
   const std::string text = log.str();
-  EXPECT_TRUE(contains(text, "demsph: warning: Mach number max|v|/c = 0.2126 > 0.1 at t = 0 s (step 0)")) << text;
+  EXPECT_TRUE(contains(text, "demsph: warning: Mach number max|v|/c = 0.2126 > 0.1 at t = 0 s (step 0)"))
+      << text;
   EXPECT_EQ(text.find("Mach number"), text.rfind("Mach number"));  // once
   // A uniform flow on a periodic lattice is Galilean-invariant: |v| stays 20 m/s, c = 94.07 m/s.
   EXPECT_NEAR(result.summary.maxMach, 20.0 / 94.07, 1e-9);
@@ -228,7 +235,8 @@ TEST(RunProgress, ProgressLinesGoToTheLogAndQuietSilencesThem) {
   const fs::path dir = freshDir();
   std::ostringstream loud, quiet;
   run::runCase(def, run::RunOptions{dir, false, 0.0, &loud});  // progress from the first step
-  EXPECT_TRUE(std::regex_search(loud.str(), std::regex(R"(demsph: step 1, t = \S+ s of 1e-08 s \([0-9]+ %\), \S+ steps/s, ETA \S+ s)")))
+  EXPECT_TRUE(std::regex_search(
+      loud.str(), std::regex(R"(demsph: step 1, t = \S+ s of 1e-08 s \([0-9]+ %\), \S+ steps/s, ETA \S+ s)")))
       << loud.str();
   EXPECT_TRUE(contains(loud.str(), "demsph: done: ")) << loud.str();
   run::runCase(def, run::RunOptions{dir, true, 0.0, &quiet});
@@ -250,8 +258,8 @@ TEST(RunRefuses, ACoupledCaseWithABodyWithoutMaterial) {
 
 TEST(RunPhysics, ShearWaveKineticEnergyDecaysAtTwiceTheViscousRate) {
   // u_x = U sin(k y) decays as exp(−ν k² t) (ν = η/ρ0), so E(t)/E(0) = exp(−2 ν k² t). L = λ = 24 l, t ≈ 0.55
-  // decay times (28 steps). Tolerance 2 %: SPH with h = 1.5 l resolves λ = 16 h to about 1 % in the decay rate
-  // (measured 0.6 %), and the weakly compressible fluid adds O(Ma²) = 1e-4.
+  // decay times (28 steps). Tolerance 2 %: SPH with h = 1.5 l resolves λ = 16 h to about 1 % in the decay
+  // rate (measured 0.6 %), and the weakly compressible fluid adds O(Ma²) = 1e-4.
   json doc = shearWave(10, 24, 10, 1e-7);
   doc["monitors"] = {{"e", {{"type", "kinetic_energy"}}}, {"p", {{"type", "total_momentum"}}}};
   const fs::path dir = freshDir();

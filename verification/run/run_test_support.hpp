@@ -2,6 +2,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cctype>
 #include <filesystem>
@@ -12,7 +13,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-#include <unistd.h>
 
 #include "cases/case_reader.hpp"
 
@@ -37,7 +37,9 @@ inline std::string readText(const std::filesystem::path& file) {
 /// Whether `text` holds "nan", "inf" or "infinity" (any case) as a word: how a non-finite number is written.
 inline bool hasNonFiniteToken(std::string text) {
   for (char& c : text) c = char(std::tolower(static_cast<unsigned char>(c)));
-  auto letter = [&](std::size_t i) { return i < text.size() && std::isalpha(static_cast<unsigned char>(text[i])); };
+  auto letter = [&](std::size_t i) {
+    return i < text.size() && std::isalpha(static_cast<unsigned char>(text[i]));
+  };
   for (const std::string token : {"nan", "inf", "infinity"}) {
     for (std::size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + 1)) {
       if ((at == 0 || !letter(at - 1)) && !letter(at + token.size())) return true;
@@ -62,7 +64,8 @@ inline std::map<std::string, std::vector<double>> readSeries(const std::filesyst
   std::map<std::string, std::vector<double>> columns;
   while (std::getline(in, line)) {
     std::istringstream row(line);
-    for (std::size_t i = 0; std::getline(row, cell, ','); ++i) columns[names.at(i)].push_back(std::stod(cell));
+    for (std::size_t i = 0; std::getline(row, cell, ','); ++i)
+      columns[names.at(i)].push_back(std::stod(cell));
   }
   return columns;
 }

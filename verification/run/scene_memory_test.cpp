@@ -12,8 +12,8 @@
 
 #include "run/alloc_counter.hpp"
 #include "run/scene_paths.hpp"
-#include "sph/parallel.hpp"
 #include "run_test_support.hpp"
+#include "sph/parallel.hpp"
 
 namespace demsph::verification {
 namespace {
@@ -51,7 +51,8 @@ void expectSameRun(const run::RunResult& own, const run::RunResult& coupled) {
       if (a.name != b.name || a.name == "energy") continue;  // kinetic_energy: the bodies' vs the fluid's
       ASSERT_EQ(a.final.size(), b.final.size()) << a.name;
       for (std::size_t k = 0; k < a.final.size(); ++k)
-        EXPECT_NEAR(a.final[k], b.final[k], 1e-12 * std::max(std::abs(a.final[k]), std::abs(b.final[k])) + 1e-300)
+        EXPECT_NEAR(a.final[k], b.final[k],
+                    1e-12 * std::max(std::abs(a.final[k]), std::abs(b.final[k])) + 1e-300)
             << a.name << "[" << k << "]";
     }
   }

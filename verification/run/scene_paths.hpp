@@ -1,10 +1,11 @@
 // One scene through its own path and through the full coupled path with the absent physics empty ("model
-// only what a scene requires", issue 7; benchmarks/scene_bench.cpp and verification/run/scene_memory_test.cpp).
+// only what a scene requires", issue 7; benchmarks/scene_bench.cpp and
+// verification/run/scene_memory_test.cpp).
 //   fluidSceneDoc, demSceneDoc, coupledSceneDoc: the three scenes (shipped cases, shortened, no VTK);
 //   fluidAsCoupled: a fluid-only case as a coupled scene without bodies;
 //   demAsCoupled:   a DEM-only case as a coupled scene whose fluid has no particles, its parameters chosen so
-//                   that its step limits never bind (spacing 0.1 m, B = 0.01 Pa: 0.25 h/c = 12 s, 0.125 h²/ν =
-//                   3e8 s), so that both paths take the same steps;
+//                   that its step limits never bind (spacing 0.1 m, B = 0.01 Pa: 0.25 h/c = 12 s, 0.125 h²/ν
+//                   = 3e8 s), so that both paths take the same steps;
 //   runOwnPath, runCoupledPath: a built scene through runModel, runDem or runCoupled, the template arguments
 //                   from the scene's model as run::runCase chooses them (the scene is built outside, so that
 //                   a measurement sees the run only).

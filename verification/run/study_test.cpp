@@ -3,6 +3,8 @@
 // rel_error |value − reference|/|reference| recomputed here; an unstable run is a row, and the study goes on;
 // every problem of a study file, and a setting the case reader refuses, is an error naming the file, the JSON
 // path or the run.
+#include "run/study.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include <sstream>
 
 #include "cases/case_reader.hpp"
-#include "run/study.hpp"
 #include "run_test_support.hpp"
 
 namespace demsph::verification {
@@ -95,7 +96,9 @@ TEST(Study, RunsTheProductOfTheAxesAndMeasuresEachFromItsOwnSummary) {
   std::istringstream csv(readText(dir / "out" / "study.csv"));
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "run,kernel,h,status,steps,sim_time_s,wall_s,cost,particle_steps_per_s,value,reference,rel_error");
+  EXPECT_EQ(
+      line,
+      "run,kernel,h,status,steps,sim_time_s,wall_s,cost,particle_steps_per_s,value,reference,rel_error");
   std::getline(csv, line);
   EXPECT_EQ(line.substr(0, 22), "0,cubic_spline,1.2,ok,");
   int rows = 1;
@@ -120,7 +123,8 @@ TEST(Study, AnUnstableRunIsARowAndTheStudyGoesOn) {
                      {"set", {{"/time/dt", 1e-7}, {"/time/allow_unstable_dt", true}, {"/time/end", 1e-6}}}},
                     {{"label", "auto"}, {"set", {{"/time/safety_factor", 1.0}}}}}}}};
   std::ostringstream log;
-  const std::vector<run::StudyRun> runs = run::runStudy(run::readStudy(writeStudy(dir, doc)), dir / "out", log);
+  const std::vector<run::StudyRun> runs =
+      run::runStudy(run::readStudy(writeStudy(dir, doc)), dir / "out", log);
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_EQ(runs[0].status, "unstable");
   EXPECT_FALSE(runs[0].diagnostic.empty());
@@ -134,17 +138,18 @@ TEST(Study, AnUnstableRunIsARowAndTheStudyGoesOn) {
 /// A true sphere falling freely under g = 9.81 m/s² for 10 ms, its velocity sampled every 1 ms, written into
 /// `dir` as free_fall.json.
 fs::path writeFreeFall(const fs::path& dir) {
-  const json doc = {{"name", "free_fall"},
-                    {"bodies",
-                     {{{"name", "ball"},
-                       {"shape", {{"type", "sphere"}, {"radius", 1e-3}}},
-                       {"position", {0.0, 0.0, 0.0}},
-                       {"density", 2500},
-                       {"material", {{"E", 1e8}, {"nu", 0.3}}}}}},
-                    {"gravity", {0.0, 0.0, -9.81}},
-                    {"time", {{"end", 0.01}, {"dt", 1e-4}, {"allow_unstable_dt", true}}},  // no contact to resolve
-                    {"output", {{"interval", 1e-3}, {"vtk", false}}},
-                    {"monitors", {{"v", {{"type", "body_velocity"}, {"body", "ball"}, {"window", 0.5}}}}}};
+  const json doc = {
+      {"name", "free_fall"},
+      {"bodies",
+       {{{"name", "ball"},
+         {"shape", {{"type", "sphere"}, {"radius", 1e-3}}},
+         {"position", {0.0, 0.0, 0.0}},
+         {"density", 2500},
+         {"material", {{"E", 1e8}, {"nu", 0.3}}}}}},
+      {"gravity", {0.0, 0.0, -9.81}},
+      {"time", {{"end", 0.01}, {"dt", 1e-4}, {"allow_unstable_dt", true}}},  // no contact to resolve
+      {"output", {{"interval", 1e-3}, {"vtk", false}}},
+      {"monitors", {{"v", {{"type", "body_velocity"}, {"body", "ball"}, {"window", 0.5}}}}}};
   const fs::path file = dir / "free_fall.json";
   std::ofstream(file) << doc.dump(2);
   return file;
@@ -152,7 +157,8 @@ fs::path writeFreeFall(const fs::path& dir) {
 
 TEST(Study, TheSlopeStatisticIsTheLeastSquaresRateOfTheSeriesOverTheWindow) {
   // Velocity Verlet integrates a constant force exactly: v_z(t_n) = −g t_n at every step, so the slope of
-  // the sampled v_z over the last half (6 rows, t = 5 … 10 ms) is −g to round-off (1e-12 relative), at any step.
+  // the sampled v_z over the last half (6 rows, t = 5 … 10 ms) is −g to round-off (1e-12 relative), at any
+  // step.
   const fs::path dir = freshDir();
   writeFreeFall(dir);
   const json doc = {{"name", "fall"},
@@ -163,7 +169,8 @@ TEST(Study, TheSlopeStatisticIsTheLeastSquaresRateOfTheSeriesOverTheWindow) {
                     {"reference", {{"value", -9.81}, {"source", "g"}}},
                     {"axes", {{{"name", "dt"}, {"pointer", "/time/dt"}, {"values", {1e-4, 2.5e-5}}}}}};
   std::ostringstream log;
-  const std::vector<run::StudyRun> runs = run::runStudy(run::readStudy(writeStudy(dir, doc)), dir / "out", log);
+  const std::vector<run::StudyRun> runs =
+      run::runStudy(run::readStudy(writeStudy(dir, doc)), dir / "out", log);
   ASSERT_EQ(runs.size(), 2u);
   for (const run::StudyRun& r : runs) {
     EXPECT_NEAR(r.value, -9.81, 1e-12 * 9.81);
@@ -176,12 +183,15 @@ TEST(Study, TheSlopeStatisticIsTheLeastSquaresRateOfTheSeriesOverTheWindow) {
   one["axes"][0]["values"] = {1e-4};
   one["set"] = {{"/output/interval", 0.01}};
   std::string message = studyErrorOf(dir, one, true);
-  EXPECT_TRUE(contains(message, ": /statistic: run 0 (dt=0.0001): \"slope\" needs at least 2 output times in "
-                                "monitor \"v\"'s window")) << message;
+  EXPECT_TRUE(contains(message,
+                       ": /statistic: run 0 (dt=0.0001): \"slope\" needs at least 2 output times in "
+                       "monitor \"v\"'s window"))
+      << message;
   json unreferenced = doc;
   unreferenced.erase("reference");
   message = studyErrorOf(dir, unreferenced, true);
-  EXPECT_TRUE(contains(message, ": /reference: missing: the statistic \"slope\" needs the study's own reference"))
+  EXPECT_TRUE(
+      contains(message, ": /reference: missing: the statistic \"slope\" needs the study's own reference"))
       << message;
   fs::remove_all(dir);
 }
@@ -234,14 +244,18 @@ TEST(StudyErrors, EachNamesTheFileAndThePathOrTheRun) {
   // component it does not have, a monitor without a reference.
   doc = studyDoc();
   doc["axes"][0]["values"][1] = "cubic";
-  expectError(doc, file + ": run 2 (kernel=cubic, h=1.2): " + (dir / "shear_wave.json").string() +
-                       ": /model/kernel: expected one of", true);
+  expectError(doc,
+              file + ": run 2 (kernel=cubic, h=1.2): " + (dir / "shear_wave.json").string() +
+                  ": /model/kernel: expected one of",
+              true);
   doc = studyDoc();
   doc["monitor"] = "force";
-  expectError(doc, file + ": /monitor: run 0 (kernel=cubic_spline, h=1.2): the case has no monitor \"force\"", true);
+  expectError(doc, file + ": /monitor: run 0 (kernel=cubic_spline, h=1.2): the case has no monitor \"force\"",
+              true);
   doc = studyDoc();
   doc["component"] = 3;
-  expectError(doc, file + ": /component: monitor \"energy\" has 1 value(s), so component 3 does not exist", true);
+  expectError(doc, file + ": /component: monitor \"energy\" has 1 value(s), so component 3 does not exist",
+              true);
   doc = studyDoc();
   doc.erase("reference");
   expectError(doc, file + ": /reference: missing: monitor \"energy\" of the case has no \"reference\"", true);

@@ -27,8 +27,8 @@
 #include <string>
 
 #include "cases/json_reader.hpp"
-#include "run/run_case.hpp"
 #include "run/mini_xml.hpp"
+#include "run/run_case.hpp"
 #include "run/run_test_support.hpp"
 #include "sph/parallel.hpp"
 
@@ -89,7 +89,8 @@ std::uint64_t stateBitsHash(const std::string& vtkText) {
         mix(&x, sizeof x);
       }
       if (r.ec != std::errc()) {
-        ADD_FAILURE() << "not a number in DataArray " << name << ": " << std::string(p, std::min(end, p + 20));
+        ADD_FAILURE() << "not a number in DataArray " << name << ": "
+                      << std::string(p, std::min(end, p + 20));
         return 0;
       }
       p = r.ptr;
@@ -101,18 +102,18 @@ std::uint64_t stateBitsHash(const std::string& vtkText) {
 }
 
 struct Outcome {
-  std::map<std::string, std::uint64_t> hashes;  ///< per output file but summary.json
+  std::map<std::string, std::uint64_t> hashes;       ///< per output file but summary.json
   std::map<std::string, std::uint64_t> stateHashes;  ///< per VTK file: stateBitsHash
-  json summary;                                 ///< without wall_seconds and threads
-  std::uint32_t threads = 0;                    ///< as summary.json records them
+  json summary;                                      ///< without wall_seconds and threads
+  std::uint32_t threads = 0;                         ///< as summary.json records them
 };
 
 Outcome runOn(int threads, const json& doc, const std::string& file, const std::string& tag) {
   const sph::ScopedThreads use(threads);
   const fs::path dir = freshDir(tag);
   std::ostringstream log;
-  const run::RunResult r =
-      run::runCase(cases::parseCase(doc, file, sourcePath("data/cases").string()), run::RunOptions{dir, true, 1e9, &log});
+  const run::RunResult r = run::runCase(cases::parseCase(doc, file, sourcePath("data/cases").string()),
+                                        run::RunOptions{dir, true, 1e9, &log});
   EXPECT_FALSE(r.unstable) << r.summary.diagnostic;
   Outcome o;
   for (const auto& e : fs::directory_iterator(dir)) {
@@ -146,7 +147,9 @@ Outcome expectSameOnOneAndTwoThreads(const json& doc, const std::string& file, c
   return one;
 }
 
-json shipped(const std::string& relative) { return cases::loadJsonFile(sourcePath(relative)); }
+json shipped(const std::string& relative) {
+  return cases::loadJsonFile(sourcePath(relative));
+}
 
 TEST(Threads, AFluidRunIsTheSameOnOneAndTwoThreads) {
   json doc = shipped("data/cases/sph/shear_wave.json");
@@ -155,7 +158,8 @@ TEST(Threads, AFluidRunIsTheSameOnOneAndTwoThreads) {
   expectSameOnOneAndTwoThreads(doc, "shear_wave.json", "fluid_000002.vtp");
 }
 
-// ---- the pinned hash of a coupled run's final state, one per scalar type -----------------------------------
+// ---- the pinned hash of a coupled run's final state, one per scalar type
+// -----------------------------------
 //
 // The case: the coupled run above (the paper's free icosahedron between a fixed and a moving plate, 7888
 // particles, 801 bodies), 6 steps, in double and in float (model.scalar). The hash: stateBitsHash of the last
@@ -164,14 +168,14 @@ TEST(Threads, AFluidRunIsTheSameOnOneAndTwoThreads) {
 // order. A run on one thread and one on two must both give the pinned value.
 //
 // Why pinned: the thread test above only says that the two thread counts agree with each other; this one also
-// says that the numbers are those of yesterday. A change of any operation's order, of a constant's rounding, of
-// a kernel's or the coupling's formula, or of the state's initialisation changes the bits, and the test fails.
-// That must happen only when the numerics change on purpose: a refactoring, an optimisation or a clean-up that
-// is meant to leave the results alone must leave this hash alone. The build sets no -ffast-math and no -march
-// (baseline x86-64 has no FMA instruction to contract a*b+c into), so every operation is one IEEE rounding
-// whatever the optimisation level; the hash is that of the compiler and C library it was pinned with (GCC 12,
-// glibc 2.36, Debian 12, x86-64): another one may round std::exp or std::pow differently, and then the hash
-// is re-pinned for it (or the test told which platform it pins).
+// says that the numbers are those of yesterday. A change of any operation's order, of a constant's rounding,
+// of a kernel's or the coupling's formula, or of the state's initialisation changes the bits, and the test
+// fails. That must happen only when the numerics change on purpose: a refactoring, an optimisation or a
+// clean-up that is meant to leave the results alone must leave this hash alone. The build sets no -ffast-math
+// and no -march (baseline x86-64 has no FMA instruction to contract a*b+c into), so every operation is one
+// IEEE rounding whatever the optimisation level; the hash is that of the compiler and C library it was pinned
+// with (GCC 12, glibc 2.36, Debian 12, x86-64): another one may round std::exp or std::pow differently, and
+// then the hash is re-pinned for it (or the test told which platform it pins).
 //
 // How to re-pin (only after a deliberate change of the numerics, said in the commit message with what
 // changed and by how much in the physics tests): run
@@ -182,7 +186,8 @@ struct PinnedCase {
   const char* scalar;
   std::uint64_t hash;
 };
-constexpr PinnedCase kPinnedStateHash[] = {{"double", 0x747d67326d76e85bull}, {"float", 0xc2cb0623b137d371ull}};
+constexpr PinnedCase kPinnedStateHash[] = {{"double", 0x747d67326d76e85bull},
+                                           {"float", 0xc2cb0623b137d371ull}};
 
 std::uint64_t combined(const Outcome& o, const std::string& fluid, const std::string& bodies) {
   std::uint64_t h = 14695981039346656037ull;

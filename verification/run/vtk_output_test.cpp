@@ -28,7 +28,8 @@ std::vector<Real> numbers(const std::string& text) {
   while (in >> token) {
     Real x{};
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), x);
-    if (ec != std::errc() || end != token.data() + token.size()) throw std::runtime_error("not a number: " + token);
+    if (ec != std::errc() || end != token.data() + token.size())
+      throw std::runtime_error("not a number: " + token);
     out.push_back(x);
   }
   return out;
@@ -56,7 +57,8 @@ Particles<Real> sample(std::size_t n) {
     s.p.push_back(draw());
   }
   s.x[0] = {Real(0), Real(-0.0), std::numeric_limits<Real>::denorm_min()};
-  s.v[0] = {std::numeric_limits<Real>::max(), std::numeric_limits<Real>::lowest(), std::numeric_limits<Real>::min()};
+  s.v[0] = {std::numeric_limits<Real>::max(), std::numeric_limits<Real>::lowest(),
+            std::numeric_limits<Real>::min()};
   return s;
 }
 

@@ -2,8 +2,8 @@
 //   Tait   p = B((ρ/ρ0)^χ − 1),   linear  p = c²(ρ − ρ0),   c² = χB/ρ0.
 // Every member of kernels::EquationsOfState: zero pressure at the reference density, tension below it,
 // c² = dp/dρ at ρ0 by finite difference, and the paper's PEG300 speed of sound. Tait against its closed form
-// (long double std::pow) at χ = 1, 7 and a generic χ; the linear EOS is Tait's tangent at ρ0 with the quadratic
-// remainder ½ p''(ρ0) δρ².
+// (long double std::pow) at χ = 1, 7 and a generic χ; the linear EOS is Tait's tangent at ρ0 with the
+// quadratic remainder ½ p''(ρ0) δρ².
 #include <gtest/gtest.h>
 
 #include <boost/mp11.hpp>
@@ -46,11 +46,12 @@ struct RegistryNames {
 
 template <class T>
 class EquationOfState : public ::testing::Test {};
-using EosScalarTypes = mp::mp_rename<mp::mp_product<mp::mp_list, k::EquationsOfState, k::Scalars>, ::testing::Types>;
+using EosScalarTypes =
+    mp::mp_rename<mp::mp_product<mp::mp_list, k::EquationsOfState, k::Scalars>, ::testing::Types>;
 TYPED_TEST_SUITE(EquationOfState, EosScalarTypes, RegistryNames);
 
-// p(ρ0) = 0 (exactly: (ρ0/ρ0)^χ = 1 and ρ0 − ρ0 = 0 are exact; tolerance 4 ε B for an implementation that rounds
-// ρ/ρ0), p < 0 below ρ0 (tension) and p > 0 above, strictly increasing (a stable, compressible fluid).
+// p(ρ0) = 0 (exactly: (ρ0/ρ0)^χ = 1 and ρ0 − ρ0 = 0 are exact; tolerance 4 ε B for an implementation that
+// rounds ρ/ρ0), p < 0 below ρ0 (tension) and p > 0 above, strictly increasing (a stable, compressible fluid).
 TYPED_TEST(EquationOfState, VanishesAtReferenceDensityAndIncreasesThroughIt) {
   using Eos = mp::mp_first<TypeParam>;
   using Real = mp::mp_second<TypeParam>;
@@ -72,9 +73,9 @@ TYPED_TEST(EquationOfState, VanishesAtReferenceDensityAndIncreasesThroughIt) {
 }
 
 // The speed of sound is the slope of the EOS at ρ0: c² = dp/dρ, by a central difference with δρ = 1e-3 ρ0
-// (double) / 3e-2 ρ0 (float). Truncation: Tait p''' δρ²/6 relative to c² is (χ−1)(χ−2)(δρ/ρ0)²/6 <= 5e-6 (χ = 7,
-// double) and 4.5e-3 (float); rounding ε B/δρ relative to c² is ε ρ0/(χ δρ) <= 2.2e-13 (double) and 4e-6 (float).
-// Tolerances 1e-5 (double) and 1e-2 (float) relative.
+// (double) / 3e-2 ρ0 (float). Truncation: Tait p''' δρ²/6 relative to c² is (χ−1)(χ−2)(δρ/ρ0)²/6 <= 5e-6 (χ =
+// 7, double) and 4.5e-3 (float); rounding ε B/δρ relative to c² is ε ρ0/(χ δρ) <= 2.2e-13 (double) and 4e-6
+// (float). Tolerances 1e-5 (double) and 1e-2 (float) relative.
 TYPED_TEST(EquationOfState, SoundSpeedSquaredIsSlopeAtReferenceDensity) {
   using Eos = mp::mp_first<TypeParam>;
   using Real = mp::mp_second<TypeParam>;
@@ -83,7 +84,8 @@ TYPED_TEST(EquationOfState, SoundSpeedSquaredIsSlopeAtReferenceDensity) {
   for (const Params& p : {kPeg300, kWaterLike}) {
     const double drho = rel * p.rho0;
     const double slope =
-        (double(Eos::pressure(p, Real(p.rho0 + drho))) - double(Eos::pressure(p, Real(p.rho0 - drho)))) / (2 * drho);
+        (double(Eos::pressure(p, Real(p.rho0 + drho))) - double(Eos::pressure(p, Real(p.rho0 - drho)))) /
+        (2 * drho);
     const double c = Eos::soundSpeed(p);
     EXPECT_NEAR(slope / (c * c), 1.0, tol) << "χ = " << p.chi;
   }
@@ -101,9 +103,9 @@ TYPED_TEST(EquationOfState, SoundSpeedOfPaperFluid) {
 }
 
 // Tait against B((ρ/ρ0)^χ − 1) evaluated with long double std::pow, at χ = 1, 7 (the special-cased paths) and
-// χ = 3.5 (the general path), ρ/ρ0 in [0.8, 1.2]. The result's condition number is ~ χ (ρ/ρ0)^χ/|(ρ/ρ0)^χ − 1|:
-// the absolute error is bounded by (χ + 4) ε B (ρ/ρ0)^χ (a few roundings of the ratio and the powers), tolerance
-// twice that. Near ρ0 this is the cancellation of the form itself, not of the implementation.
+// χ = 3.5 (the general path), ρ/ρ0 in [0.8, 1.2]. The result's condition number is ~ χ (ρ/ρ0)^χ/|(ρ/ρ0)^χ −
+// 1|: the absolute error is bounded by (χ + 4) ε B (ρ/ρ0)^χ (a few roundings of the ratio and the powers),
+// tolerance twice that. Near ρ0 this is the cancellation of the form itself, not of the implementation.
 template <class Real>
 void expectTaitClosedForm(const Params& p) {
   const double eps = std::numeric_limits<Real>::epsilon();
@@ -130,10 +132,10 @@ TEST(TaitEos, MatchesClosedFormAtChiOneSevenAndGeneric) {
 }
 
 // The linear EOS is Tait's tangent at ρ0: p_lin(ρ) = c²(ρ − ρ0) with c² = χB/ρ0 = Tait's dp/dρ(ρ0) (finite
-// difference, δρ = 1e-4 ρ0: truncation (χ−1)(χ−2)(δρ/ρ0)²/6 = 5e-8, rounding ε ρ0/(χ δρ) = 3e-13; tolerance 1e-7
-// relative). The remainder p_Tait − p_lin = ½ p''(ρ0) δρ² (1 + (χ−2)δρ/(3ρ0) + …), p'' = χ(χ−1)B/ρ0²: at
-// δρ = ±1e-3 ρ0 the next term is 1.7e-3 relative (χ = 7); tolerance 3e-3 relative. At χ = 1 Tait is linear and
-// the two agree to round-off (a few roundings of O(B) values: tolerance 16 ε B).
+// difference, δρ = 1e-4 ρ0: truncation (χ−1)(χ−2)(δρ/ρ0)²/6 = 5e-8, rounding ε ρ0/(χ δρ) = 3e-13; tolerance
+// 1e-7 relative). The remainder p_Tait − p_lin = ½ p''(ρ0) δρ² (1 + (χ−2)δρ/(3ρ0) + …), p'' = χ(χ−1)B/ρ0²: at
+// δρ = ±1e-3 ρ0 the next term is 1.7e-3 relative (χ = 7); tolerance 3e-3 relative. At χ = 1 Tait is linear
+// and the two agree to round-off (a few roundings of O(B) values: tolerance 16 ε B).
 TEST(LinearEos, IsTangentOfTaitAtReferenceDensity) {
   for (const Params& p : {kPeg300, kWaterLike}) {
     const double d = 1e-4 * p.rho0;
@@ -144,7 +146,8 @@ TEST(LinearEos, IsTangentOfTaitAtReferenceDensity) {
     EXPECT_NEAR(linearSlope / (p.chi * p.B / p.rho0), 1.0, 1e-12) << "χ = " << p.chi;
     for (double s : {-1.0, 1.0}) {
       const double drho = s * 1e-3 * p.rho0;
-      const double remainder = k::TaitEos::pressure(p, p.rho0 + drho) - k::LinearEos::pressure(p, p.rho0 + drho);
+      const double remainder =
+          k::TaitEos::pressure(p, p.rho0 + drho) - k::LinearEos::pressure(p, p.rho0 + drho);
       const double second = 0.5 * p.chi * (p.chi - 1) * p.B / (p.rho0 * p.rho0) * drho * drho;
       if (p.chi == 1.0) {
         EXPECT_NEAR(remainder, 0.0, 16 * kEps * p.B);
@@ -154,8 +157,8 @@ TEST(LinearEos, IsTangentOfTaitAtReferenceDensity) {
     }
   }
   for (double rel : {-0.2, -0.01, 0.05, 0.2})
-    EXPECT_NEAR(k::LinearEos::pressure(kPeg300, 1130.0 * (1 + rel)), k::TaitEos::pressure(kPeg300, 1130.0 * (1 + rel)),
-                16 * kEps * kPeg300.B);
+    EXPECT_NEAR(k::LinearEos::pressure(kPeg300, 1130.0 * (1 + rel)),
+                k::TaitEos::pressure(kPeg300, 1130.0 * (1 + rel)), 16 * kEps * kPeg300.B);
 }
 
 // The hydrostatic initial density (fluid.initial_density "hydrostatic") balances gravity: ρ(0) = ρ0 and
@@ -193,7 +196,8 @@ TEST(EquationOfStateInverse, DensityInvertsPressure) {
       for (double f : {-0.9, -0.3, -1e-6, 0.0, 1e-6, 0.2, 0.5}) {
         const double pressure = f * p.B;
         const double rho = Eos::density(p, pressure);
-        EXPECT_NEAR((Eos::pressure(p, rho) - pressure) / p.B, 0.0, 1e-12) << Eos::name << ", χ = " << p.chi << ", p/B = " << f;
+        EXPECT_NEAR((Eos::pressure(p, rho) - pressure) / p.B, 0.0, 1e-12)
+            << Eos::name << ", χ = " << p.chi << ", p/B = " << f;
       }
       EXPECT_EQ(Eos::density(p, 0.0), p.rho0);
     }

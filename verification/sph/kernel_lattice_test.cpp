@@ -6,10 +6,11 @@
 //   * the number of neighbours inside the support at h = 1.5 l, counted against sums of r₃(n);
 //   * B-splines at integer h/l are exact partitions of unity in 1D (a closed form).
 // Lattice errors are aliasing errors: by Poisson summation l^D Σ_b W = Σ_k Ŵ(2πk/l) with Ŵ(0) = 1, so the
-// deviation is the kernel's Fourier transform at the reciprocal lattice vectors; it shrinks with smoother kernels
-// and larger h/l. The bounds below are per kernel, from the values measured here (printed by the tests) and the
-// literature size of the cubic spline's error (1e-3 … 1e-2 at h = 1.5 l); a wrong σ_D (e.g. the 2D constant in
-// 3D: 43 % off for the cubic, 33 % for Wendland) or a wrong scaling with h violates them by far.
+// deviation is the kernel's Fourier transform at the reciprocal lattice vectors; it shrinks with smoother
+// kernels and larger h/l. The bounds below are per kernel, from the values measured here (printed by the
+// tests) and the literature size of the cubic spline's error (1e-3 … 1e-2 at h = 1.5 l); a wrong σ_D (e.g.
+// the 2D constant in 3D: 43 % off for the cubic, 33 % for Wendland) or a wrong scaling with h violates them
+// by far.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -33,10 +34,10 @@ template <class K>
 struct LatticeReference;
 // Measured |l^D Σ W − 1| (1D/2D/3D, h/l = 1.2/1.5/2.0; see the report table): cubic <= 4.1e-3 (1D at 1.5 l),
 // bound 1e-2 (the literature range); quintic <= 2e-4 with the exact σ, bound 1e-3 (the C⁴ quintic aliases
-// ~10× less than the cubic); Wendland C2 <= 1.8e-2 (2D/3D at 1.2 l: it is known to need h >~ 1.5 l), bound 4e-2.
-// Measured |M − I| of the gradient consistency matrix (3D): cubic <= 1.8e-2 (h = 1.2 l), quintic <= 9.3e-4,
-// Wendland <= 1.5e-2; bounds 3e-2, 2e-3, 3e-2.
-// Neighbours inside the support at h = 1.5 l: lattice points with 0 < i² + j² + k² < (support·1.5)²:
+// ~10× less than the cubic); Wendland C2 <= 1.8e-2 (2D/3D at 1.2 l: it is known to need h >~ 1.5 l), bound
+// 4e-2. Measured |M − I| of the gradient consistency matrix (3D): cubic <= 1.8e-2 (h = 1.2 l), quintic
+// <= 9.3e-4, Wendland <= 1.5e-2; bounds 3e-2, 2e-3, 3e-2. Neighbours inside the support at h = 1.5 l: lattice
+// points with 0 < i² + j² + k² < (support·1.5)²:
 //   support 2h = 3 l:   Σ_{n=1..8}  r₃(n) = 6+12+8+6+24+24+0+12 = 92   (r₃ = OEIS A005875)
 //   support 3h = 4.5 l: Σ_{n=1..20} r₃(n) = 92 + 30+24+24+8+24+48+0+6+48+36+24+24 = 388
 template <>
@@ -85,7 +86,8 @@ void forEachLatticeOffset(int dim, int reach, F&& f) {
 
 template <class T>
 class KernelOnLattice : public ::testing::Test {};
-using KernelScalarTypes = mp::mp_rename<mp::mp_product<mp::mp_list, k::SmoothingKernels, k::Scalars>, ::testing::Types>;
+using KernelScalarTypes =
+    mp::mp_rename<mp::mp_product<mp::mp_list, k::SmoothingKernels, k::Scalars>, ::testing::Types>;
 TYPED_TEST_SUITE(KernelOnLattice, KernelScalarTypes, RegistryNames);
 
 constexpr double kSpacing = 1e-6;  // l [m], the paper's 1 µm
@@ -103,8 +105,8 @@ TYPED_TEST(KernelOnLattice, IsPartitionOfUnityInTheBulk) {
         sum += volume * k::kernelW<K>(r, h, dim);
       });
       const double error = double(sum) - 1.0;
-      std::printf("[lattice sum] %-15s %-6s h/l = %.1f  %dD  l^D ΣW − 1 = %+.3e\n", std::string(K::name).c_str(),
-                  std::string(k::nameOf<Real>()).c_str(), hOverL, dim, error);
+      std::printf("[lattice sum] %-15s %-6s h/l = %.1f  %dD  l^D ΣW − 1 = %+.3e\n",
+                  std::string(K::name).c_str(), std::string(k::nameOf<Real>()).c_str(), hOverL, dim, error);
       EXPECT_LE(std::abs(error), LatticeReference<K>::sumBound) << "h/l = " << hOverL << ", dim " << dim;
     }
   }
@@ -136,11 +138,12 @@ TYPED_TEST(KernelOnLattice, GradientIsConsistentAndBalancedInTheBulk) {
       momentAbs += volume * xba.norm() * grad.norm();
       ++terms;
     });
-    const double diagError = (moment.diagonal().template cast<double>() - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff();
+    const double diagError =
+        (moment.diagonal().template cast<double>() - Eigen::Vector3d::Ones()).cwiseAbs().maxCoeff();
     Eigen::Matrix<double, 3, 3> off = moment.template cast<double>();
     off.diagonal().setZero();
-    std::printf("[gradient moment] %-15s %-6s h/l = %.1f  max|M_kk − 1| = %.3e\n", std::string(K::name).c_str(),
-                std::string(k::nameOf<Real>()).c_str(), hOverL, diagError);
+    std::printf("[gradient moment] %-15s %-6s h/l = %.1f  max|M_kk − 1| = %.3e\n",
+                std::string(K::name).c_str(), std::string(k::nameOf<Real>()).c_str(), hOverL, diagError);
     EXPECT_LE(diagError, LatticeReference<K>::momentBound) << "h/l = " << hOverL;
     EXPECT_LE(off.cwiseAbs().maxCoeff(), terms * double(eps) * double(momentAbs)) << "h/l = " << hOverL;
     EXPECT_LE(double(gradSum.norm()), terms * double(eps) * double(gradAbs)) << "h/l = " << hOverL;
@@ -150,8 +153,8 @@ TYPED_TEST(KernelOnLattice, GradientIsConsistentAndBalancedInTheBulk) {
 }
 
 // Lattice neighbours with W > 0 at h = 1.5 l (lattice units: exact integer distances), against the r₃ sums in
-// LatticeReference. The paper's "about 113" is the continuum estimate (4/3)π(2h/l)³ = 36π = 113.1 for the cubic;
-// the lattice has 92 points strictly inside and 30 more exactly on the sphere r = 3 l, where W = 0.
+// LatticeReference. The paper's "about 113" is the continuum estimate (4/3)π(2h/l)³ = 36π = 113.1 for the
+// cubic; the lattice has 92 points strictly inside and 30 more exactly on the sphere r = 3 l, where W = 0.
 TYPED_TEST(KernelOnLattice, CountsNeighboursInsideSupportAtPaperSmoothingLength) {
   using K = mp::mp_first<TypeParam>;
   using Real = mp::mp_second<TypeParam>;
@@ -180,8 +183,8 @@ TEST(CubicSplineOnLattice, PaperNeighbourEstimateLiesBetweenOpenAndClosedLattice
 
 // The B-spline kernels at integer h/l are exact partitions of unity in 1D: their Fourier transforms
 // (sinc⁴ and sinc⁶ of kh/2) vanish at every reciprocal lattice vector 2πn/l when h/l is an integer, so the
-// aliasing sum is exactly Ŵ(0) = 1 (e.g. cubic, h = l: (2/3)(1 + 2·¼) = 1). Tolerance 1e-14: round-off of O(10)
-// terms.
+// aliasing sum is exactly Ŵ(0) = 1 (e.g. cubic, h = l: (2/3)(1 + 2·¼) = 1). Tolerance 1e-14: round-off of
+// O(10) terms.
 template <class K>
 double oneDimensionalLatticeSum(int hOverL) {
   double sum = 0;
@@ -192,7 +195,8 @@ double oneDimensionalLatticeSum(int hOverL) {
 TEST(BSplineOnLattice, IsExactPartitionOfUnityInOneDimensionAtIntegerSmoothingRatio) {
   for (int hOverL : {1, 2, 3}) {
     EXPECT_NEAR(oneDimensionalLatticeSum<k::CubicSpline>(hOverL), 1.0, 1e-14) << "cubic, h/l = " << hOverL;
-    EXPECT_NEAR(oneDimensionalLatticeSum<k::QuinticSpline>(hOverL), 1.0, 1e-14) << "quintic, h/l = " << hOverL;
+    EXPECT_NEAR(oneDimensionalLatticeSum<k::QuinticSpline>(hOverL), 1.0, 1e-14)
+        << "quintic, h/l = " << hOverL;
   }
 }
 

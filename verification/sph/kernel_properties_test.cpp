@@ -30,22 +30,23 @@ namespace mp = boost::mp11;
 using std::numbers::pi;
 
 // ------------------------------------------------------------------------------------ reference constants
-// Test-side reference data per kernel. σ_D is the exact normalisation 1/∫ S_D q^(D−1) f dq (S_1 = 2, S_2 = 2π,
-// S_3 = 4π), worked out by exact integration of the polynomial pieces (Beta integrals
-// ∫_0^a q^n (a−q)^m dq = a^(n+m+1) n! m!/(n+m+1)!), independently of the headers:
+// Test-side reference data per kernel. σ_D is the exact normalisation 1/∫ S_D q^(D−1) f dq (S_1 = 2, S_2 =
+// 2π, S_3 = 4π), worked out by exact integration of the polynomial pieces (Beta integrals ∫_0^a q^n (a−q)^m
+// dq = a^(n+m+1) n! m!/(n+m+1)!), independently of the headers:
 //   cubic   ∫_0^2 f = 3/4, ∫ q f = 7/20, ∫ q² f = 1/4          → σ = 2/3, 10/(7π), 1/π
 //   quintic ∫_0^3 f = 60, ∫ q f = 239/7, ∫ q² f = 30            → σ = 1/120, 7/(478π), 1/(120π)
-//   wendland (x = q/2) 1D: 2·2∫(1−x)³(3x+1)dx = 8/5; 2D: 2π·4(4/105 + 1/30) = 4π/7; 3D: 4π·8(1/70 + 1/105) = 16π/21
+//   wendland (x = q/2) 1D: 2·2∫(1−x)³(3x+1)dx = 8/5; 2D: 2π·4(4/105 + 1/30) = 4π/7; 3D: 4π·8(1/70 + 1/105) =
+//   16π/21
 //                                                                → σ = 5/8, 7/(4π), 21/(16π)
-// The quintic 3D value differs from the 3/(359π) quoted in kernels/smoothing/quintic_spline.hpp (and widely in
-// the literature): 120π·3/(359π) = 360/359, the quoted constant over-normalises by 0.28 %.
+// The quintic 3D value differs from the 3/(359π) quoted in kernels/smoothing/quintic_spline.hpp (and widely
+// in the literature): 120π·3/(359π) = 360/359, the quoted constant over-normalises by 0.28 %.
 template <class K>
 struct KernelReference;
 
 template <>
 struct KernelReference<k::CubicSpline> {
   static constexpr std::array<double, 3> sigma{2.0 / 3.0, 10.0 / (7.0 * pi), 1.0 / pi};
-  static constexpr double f0 = 1.0;                       // f(0) = 1 (Eq. 8)
+  static constexpr double f0 = 1.0;                        // f(0) = 1 (Eq. 8)
   static constexpr std::array<double, 2> knots{1.0, 2.0};  // piece boundaries, the last one the support
 };
 template <>
@@ -61,10 +62,12 @@ struct KernelReference<k::WendlandC2> {
   static constexpr std::array<double, 1> knots{2.0};
 };
 
-double surfaceMeasure(int dim) { return dim == 1 ? 2.0 : dim == 2 ? 2.0 * pi : 4.0 * pi; }
+double surfaceMeasure(int dim) {
+  return dim == 1 ? 2.0 : dim == 2 ? 2.0 * pi : 4.0 * pi;
+}
 
-/// ∫_0^support g(q) dq, one Gauss–Kronrod (61 points, adaptive) per polynomial piece: exact to round-off for the
-/// piecewise polynomials of degree <= 8 integrated here.
+/// ∫_0^support g(q) dq, one Gauss–Kronrod (61 points, adaptive) per polynomial piece: exact to round-off for
+/// the piecewise polynomials of degree <= 8 integrated here.
 template <class K, class G>
 double integrateOverSupport(G g) {
   static_assert(KernelReference<K>::knots.back() == K::support, "the last knot is the support");
@@ -80,7 +83,8 @@ double integrateOverSupport(G g) {
 template <class K>
 double maxAbsF(int dim) {
   double m = 0.0;
-  for (int i = 0; i <= 4000; ++i) m = std::max(m, std::abs(K::template f<double>(K::support * i / 4000.0, dim)));
+  for (int i = 0; i <= 4000; ++i)
+    m = std::max(m, std::abs(K::template f<double>(K::support * i / 4000.0, dim)));
   return m;
 }
 
@@ -110,8 +114,9 @@ class KernelShape : public ::testing::Test {};
 using KernelTypes = mp::mp_rename<k::SmoothingKernels, ::testing::Types>;
 TYPED_TEST_SUITE(KernelShape, KernelTypes, RegistryNames);
 
-// ∫ W dV = σ_D ∫ S_D q^(D−1) f(q) dq = 1. Tolerance 1e-12: the quadrature is exact for these polynomial pieces,
-// what is left is round-off (~1e-15 × the O(10²) terms of the quintic); a wrong constant is off by >= 1e-3.
+// ∫ W dV = σ_D ∫ S_D q^(D−1) f(q) dq = 1. Tolerance 1e-12: the quadrature is exact for these polynomial
+// pieces, what is left is round-off (~1e-15 × the O(10²) terms of the quintic); a wrong constant is off by >=
+// 1e-3.
 TYPED_TEST(KernelShape, IntegratesToOneInOneTwoAndThreeDimensions) {
   using K = TypeParam;
   for (int dim = 1; dim <= 3; ++dim) {
@@ -123,7 +128,8 @@ TYPED_TEST(KernelShape, IntegratesToOneInOneTwoAndThreeDimensions) {
   }
 }
 
-// σ_D and f(0) against the exact constants above (relative 1e-15: both are a few correctly rounded operations).
+// σ_D and f(0) against the exact constants above (relative 1e-15: both are a few correctly rounded
+// operations).
 TYPED_TEST(KernelShape, SigmaAndCentralValueMatchExactConstants) {
   using K = TypeParam;
   using Ref = KernelReference<K>;
@@ -134,9 +140,10 @@ TYPED_TEST(KernelShape, SigmaAndCentralValueMatchExactConstants) {
   }
 }
 
-// Compact support: f and f' are exactly zero at and beyond the support (a branch, no rounding), and f tends to
-// zero continuously from inside: by the mean value theorem |f(s − δ)| <= δ max|f'|; with f ∈ C² it is O(δ³), so
-// the bound δ² max|f| (δ = 1e-4) holds for a C² kernel and fails for one that jumps or kinks at the support.
+// Compact support: f and f' are exactly zero at and beyond the support (a branch, no rounding), and f tends
+// to zero continuously from inside: by the mean value theorem |f(s − δ)| <= δ max|f'|; with f ∈ C² it is
+// O(δ³), so the bound δ² max|f| (δ = 1e-4) holds for a C² kernel and fails for one that jumps or kinks at the
+// support.
 TYPED_TEST(KernelShape, VanishesWithItsSlopeAtAndBeyondSupport) {
   using K = TypeParam;
   const double s = K::support;
@@ -152,8 +159,9 @@ TYPED_TEST(KernelShape, VanishesWithItsSlopeAtAndBeyondSupport) {
   }
 }
 
-// W >= 0 everywhere and non-increasing in q (f' <= 0): a bell-shaped weight, so the pressure term is repulsive.
-// f'(0) = 0 (|f'(0)| <= 1e-14 f(0): the cancelling terms of the quintic are O(400)): ∇W is continuous at r = 0.
+// W >= 0 everywhere and non-increasing in q (f' <= 0): a bell-shaped weight, so the pressure term is
+// repulsive. f'(0) = 0 (|f'(0)| <= 1e-14 f(0): the cancelling terms of the quintic are O(400)): ∇W is
+// continuous at r = 0.
 TYPED_TEST(KernelShape, IsNonNegativeNonIncreasingAndFlatAtOrigin) {
   using K = TypeParam;
   for (int dim = 1; dim <= 3; ++dim) {
@@ -173,8 +181,9 @@ TYPED_TEST(KernelShape, IsNonNegativeNonIncreasingAndFlatAtOrigin) {
 }
 
 // Integration by parts: ∫ q f'(q) S_D q^(D−1) dq = −D ∫ f S_D q^(D−1) dq (the radial form of ∫ r·∇W dV = −D;
-// ∫∇W dV itself is zero by symmetry and tests nothing). The ratio does not involve σ, so it checks dfdq against f
-// alone. Tolerance 1e-12: exact quadrature, round-off only; an f' off by a factor or a term fails by O(1).
+// ∫∇W dV itself is zero by symmetry and tests nothing). The ratio does not involve σ, so it checks dfdq
+// against f alone. Tolerance 1e-12: exact quadrature, round-off only; an f' off by a factor or a term fails
+// by O(1).
 TYPED_TEST(KernelShape, SlopeSatisfiesIntegrationByPartsIdentity) {
   using K = TypeParam;
   for (int dim = 1; dim <= 3; ++dim) {
@@ -201,7 +210,8 @@ TYPED_TEST(KernelShape, SlopeMatchesCentralFiniteDifference) {
     double worst = 0.0, worstQ = 0.0;
     for (int i = 1; i <= 5000; ++i) {
       const double q = 1.25 * K::support * i / 5000.0;
-      const double fd = (K::template f<double>(q + delta, dim) - K::template f<double>(q - delta, dim)) / (2 * delta);
+      const double fd =
+          (K::template f<double>(q + delta, dim) - K::template f<double>(q - delta, dim)) / (2 * delta);
       const double err = std::abs(K::template dfdq<double>(q, dim) - fd);
       if (err > worst) worst = err, worstQ = q;
     }
@@ -211,9 +221,9 @@ TYPED_TEST(KernelShape, SlopeMatchesCentralFiniteDifference) {
 
 // f, f' and f'' continuous at every knot (the three kernels are C² or smoother). With δ = 1e-9 a continuous f
 // changes across the knot by <= 2δ max|f'| ~ 2e-9 max|f| and f' by <= 2δ max|f''| (max|f''| <= 5 max|f|, the
-// Wendland's f''(0) = −5), so 1e-7 max|f| bounds both. f'' from one-sided differences of f' with δ₂ = 1e-6: the
-// two sides differ by <= δ₂ max|f'''| + 4ε max|f'|/δ₂ <= 1.5e-5 max|f|; tolerance 1e-4 max|f|. A jump in f''
-// (a C¹ kernel) is O(max|f|).
+// Wendland's f''(0) = −5), so 1e-7 max|f| bounds both. f'' from one-sided differences of f' with δ₂ = 1e-6:
+// the two sides differ by <= δ₂ max|f'''| + 4ε max|f'|/δ₂ <= 1.5e-5 max|f|; tolerance 1e-4 max|f|. A jump in
+// f'' (a C¹ kernel) is O(max|f|).
 TYPED_TEST(KernelShape, IsTwiceContinuouslyDifferentiableAtKnots) {
   using K = TypeParam;
   for (int dim = 1; dim <= 3; ++dim) {
@@ -221,7 +231,8 @@ TYPED_TEST(KernelShape, IsTwiceContinuouslyDifferentiableAtKnots) {
     for (double knot : KernelReference<K>::knots) {
       const double d1 = 1e-9;
       const double jumpF = K::template f<double>(knot + d1, dim) - K::template f<double>(knot - d1, dim);
-      const double jumpDf = K::template dfdq<double>(knot + d1, dim) - K::template dfdq<double>(knot - d1, dim);
+      const double jumpDf =
+          K::template dfdq<double>(knot + d1, dim) - K::template dfdq<double>(knot - d1, dim);
       EXPECT_LE(std::abs(jumpF), 1e-7 * m0) << "f at knot " << knot << ", dim " << dim;
       EXPECT_LE(std::abs(jumpDf), 1e-7 * m0) << "f' at knot " << knot << ", dim " << dim;
       const double d2 = 1e-6;
@@ -233,8 +244,8 @@ TYPED_TEST(KernelShape, IsTwiceContinuouslyDifferentiableAtKnots) {
   }
 }
 
-// The dimensional kernel: ∫ W(r, h) S_D r^(D−1) dr = 1 for any h (the 1/h^D scaling), and kernelDWdr equals the
-// central difference of kernelW in r (step 1e-5 h; same error budget as above, scaled by σ/h^(D+1)).
+// The dimensional kernel: ∫ W(r, h) S_D r^(D−1) dr = 1 for any h (the 1/h^D scaling), and kernelDWdr equals
+// the central difference of kernelW in r (step 1e-5 h; same error budget as above, scaled by σ/h^(D+1)).
 TYPED_TEST(KernelShape, DimensionalKernelIsNormalisedForAnySmoothingLength) {
   using K = TypeParam;
   for (double h : {1.5e-6, 0.37, 3.0}) {
@@ -242,8 +253,8 @@ TYPED_TEST(KernelShape, DimensionalKernelIsNormalisedForAnySmoothingLength) {
       double a = 0.0, total = 0.0;
       for (double b : KernelReference<K>::knots) {
         total += boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
-            [&](double r) { return surfaceMeasure(dim) * std::pow(r, dim - 1) * k::kernelW<K>(r, h, dim); }, a * h,
-            b * h, 10, 1e-15);
+            [&](double r) { return surfaceMeasure(dim) * std::pow(r, dim - 1) * k::kernelW<K>(r, h, dim); },
+            a * h, b * h, 10, 1e-15);
         a = b;
       }
       EXPECT_NEAR(total, 1.0, 1e-12) << "h = " << h << ", dim " << dim;
@@ -275,15 +286,17 @@ TYPED_TEST(KernelInFloat, AgreesWithDoubleToFloatRounding) {
     double worstF = 0.0, worstDf = 0.0;
     for (int i = 0; i <= 20000; ++i) {
       const float q = float(1.25 * K::support * i / 20000.0);
-      worstF = std::max(worstF, std::abs(double(K::template f<float>(q, dim)) - K::template f<double>(q, dim)));
-      worstDf =
-          std::max(worstDf, std::abs(double(K::template dfdq<float>(q, dim)) - K::template dfdq<double>(q, dim)));
+      worstF =
+          std::max(worstF, std::abs(double(K::template f<float>(q, dim)) - K::template f<double>(q, dim)));
+      worstDf = std::max(
+          worstDf, std::abs(double(K::template dfdq<float>(q, dim)) - K::template dfdq<double>(q, dim)));
     }
     EXPECT_LE(worstF, 32 * epsF * m0) << "dim " << dim;
     EXPECT_LE(worstDf, 32 * epsF * m0) << "dim " << dim;
     // σ_D in float is σ_D in double rounded (a division or two: 2 ε_f); its value is checked in double above.
     const double sigmaD = K::template sigma<double>(dim);
-    EXPECT_NEAR(double(K::template sigma<float>(dim)), sigmaD, 2 * epsF * sigmaD) << "σ_" << dim << " in float";
+    EXPECT_NEAR(double(K::template sigma<float>(dim)), sigmaD, 2 * epsF * sigmaD)
+        << "σ_" << dim << " in float";
   }
 }
 

@@ -1,23 +1,28 @@
-// The SPH neighbour search (reference/sph/neighbour_search.hpp) against its brute-force oracle, pair for pair.
-// Contract (from the header): CellList::forEachPair visits every unordered pair {i, j}, i != j, with |d| < cutoff
-// exactly once, as f(i, j, d, r2) with d = minimumImage(x_i − x_j) and r2 = |d|², in any order; periodic axes of
-// length >= 3 cutoffs, shorter ones make build() throw std::invalid_argument naming the axis; along open axes
-// particles may lie outside the box. The tests hold for any correct implementation of that contract:
+// The SPH neighbour search (reference/sph/neighbour_search.hpp) against its brute-force oracle, pair for
+// pair. Contract (from the header): CellList::forEachPair visits every unordered pair {i, j}, i != j, with
+// |d| < cutoff exactly once, as f(i, j, d, r2) with d = minimumImage(x_i − x_j) and r2 = |d|², in any order;
+// periodic axes of length >= 3 cutoffs, shorter ones make build() throw std::invalid_argument naming the
+// axis; along open axes particles may lie outside the box. The tests hold for any correct implementation of
+// that contract:
 //   * the same set of unordered pairs as forEachPairBruteForce, none twice, none with i = j (for each stencil
 //     reach 1, 2, 3 when CellList::build takes one: cells of cutoff/reach, a stencil of reach cells);
 //   * the same d (sign-flipped when the cell list reports (j, i)) and r2, to round-off (8 ε of the coordinate
-//     scale); only a pair whose r2 lies within that round-off of cutoff² may be found by one and not the other;
-//   * on: seeded random positions in boxes periodic in each of the 8 subsets of axes, three cutoffs each, with the
+//     scale); only a pair whose r2 lies within that round-off of cutoff² may be found by one and not the
+//     other;
+//   * on: seeded random positions in boxes periodic in each of the 8 subsets of axes, three cutoffs each,
+//   with the
 //     pair count checked against its expectation (so the sample is representative); simple cubic lattices at
 //     h = 1.5 l, cutoff 2h just below and just above the 3 l shell (92 and 122 neighbours per particle), and
-//     exactly on it (integer arithmetic: the strict < is checked); particles outside open boxes (clamped into edge
-//     cells, including a far cluster); unwrapped positions along periodic axes (the minimum-image fallback of
-//     neighbour_search_impl.hpp); boxes of exactly 3 cells along periodic axes; open axes of 1 and 2 cells;
-//     coincident particles; reuse of one CellList; the exception for short periodic axes.
+//     exactly on it (integer arithmetic: the strict < is checked); particles outside open boxes (clamped into
+//     edge cells, including a far cluster); unwrapped positions along periodic axes (the minimum-image
+//     fallback of neighbour_search_impl.hpp); boxes of exactly 3 cells along periodic axes; open axes of 1
+//     and 2 cells; coincident particles; reuse of one CellList; the exception for short periodic axes.
 // Typed over kernels::Scalars (double, float). The suite CellListMatchesBruteForceSlow (label `slow`,
 // verification/slow_mode.hpp) repeats the sampled tests with 8× the particles (3200 random ones: 64× the
 // brute-force work), larger lattices with every offset and side of the shell.
 // The default sizes keep a Debug+ASan run, where the O(N²) oracle costs ~2 µs a pair, within half a minute.
+#include "sph/neighbour_search.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -33,9 +38,8 @@
 #include <vector>
 
 #include "kernels/registry.hpp"
-#include "sph/domain.hpp"
 #include "slow_mode.hpp"
-#include "sph/neighbour_search.hpp"
+#include "sph/domain.hpp"
 
 namespace demsph::verification {
 namespace {
@@ -46,7 +50,9 @@ using sph::CellList;
 using sph::Domain;
 
 /// The number of particles relative to the default test: 8 in the slow one.
-int scale() { return slowRun() ? 8 : 1; }
+int scale() {
+  return slowRun() ? 8 : 1;
+}
 
 template <class Real>
 using Vec = sph::Vec3T<Real>;
@@ -68,10 +74,12 @@ struct Comparison {
   std::size_t selfVisits = 0, duplicates = 0, missing = 0, extra = 0, borderline = 0;
   std::size_t badSeparation = 0, badDistance = 0;
   double worstSeparation = 0, worstDistance = 0;  // [m], [m²]
-  std::string failedReaches;                       // the reaches with a duplicate, missing or extra pair
+  std::string failedReaches;                      // the reaches with a duplicate, missing or extra pair
 };
 
-std::array<bool, 3> periodicAxes(int mask) { return {bool(mask & 1), bool(mask & 2), bool(mask & 4)}; }
+std::array<bool, 3> periodicAxes(int mask) {
+  return {bool(mask & 1), bool(mask & 2), bool(mask & 4)};
+}
 std::string describe(const Domain& d) {
   std::string s = "periodic ";
   for (int k = 0; k < 3; ++k) s += d.periodic[k] ? "xyz"[k] : '-';
@@ -80,9 +88,8 @@ std::string describe(const Domain& d) {
 
 template <class Real>
 void sortByKey(std::vector<Visit<Real>>& v) {
-  std::sort(v.begin(), v.end(), [](const Visit<Real>& a, const Visit<Real>& b) {
-    return a.i != b.i ? a.i < b.i : a.j < b.j;
-  });
+  std::sort(v.begin(), v.end(),
+            [](const Visit<Real>& a, const Visit<Real>& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
 }
 
 /// CellList::build(x, domain, cutoff, reach) with cells of cutoff/reach and a stencil of `reach` cells
@@ -97,22 +104,26 @@ constexpr int kReaches = kHasReach<Real> ? 3 : 1;
 
 /// Build `list` on x (for each reach) and compare its pairs with the oracle's. Round-off scale: the largest
 /// coordinate or box length (a minimum-image shift or a cell-relative position is an operation at that
-/// magnitude). If `neighbours` is given, it receives the number of cell-list pairs of each particle (reach 1).
+/// magnitude). If `neighbours` is given, it receives the number of cell-list pairs of each particle (reach
+/// 1).
 template <class Real>
-Comparison compareWithOracle(CellList<Real>& list, const Positions<Real>& x, const Domain& domain, Real cutoff,
-                             std::vector<int>* neighbours = nullptr) {
+Comparison compareWithOracle(CellList<Real>& list, const Positions<Real>& x, const Domain& domain,
+                             Real cutoff, std::vector<int>* neighbours = nullptr) {
   Comparison c;
-  // Reused between calls: fresh multi-MB vectors per comparison cost more in page faults than the search itself.
+  // Reused between calls: fresh multi-MB vectors per comparison cost more in page faults than the search
+  // itself.
   static std::vector<Visit<Real>> cells, oracle;
   oracle.clear();
-  sph::forEachPairBruteForce<Real>(x, domain, cutoff, [&](std::size_t i, std::size_t j, const Vec<Real>& d, Real r2) {
-    oracle.push_back({i, j, d, r2});
-  });
+  sph::forEachPairBruteForce<Real>(x, domain, cutoff,
+                                   [&](std::size_t i, std::size_t j, const Vec<Real>& d, Real r2) {
+                                     oracle.push_back({i, j, d, r2});
+                                   });
   sortByKey(oracle);  // already in this order by contract; sorting costs little and assumes nothing
   c.oraclePairs = oracle.size();
 
   double scale = double(cutoff);
-  for (int k = 0; k < 3; ++k) scale = std::max({scale, std::abs(domain.lo[k]), std::abs(domain.hi[k]), domain.length()[k]});
+  for (int k = 0; k < 3; ++k)
+    scale = std::max({scale, std::abs(domain.lo[k]), std::abs(domain.hi[k]), domain.length()[k]});
   for (const Vec<Real>& p : x) scale = std::max(scale, double(p.cwiseAbs().maxCoeff()));
   const double eps = std::numeric_limits<Real>::epsilon();
   const double tolD = 8 * eps * scale;
@@ -179,14 +190,16 @@ Comparison compareWithOracle(CellList<Real>& list, const Positions<Real>& x, con
   return c;
 }
 
-/// The contract's assertions on one comparison. Borderline pairs (r2 within round-off of cutoff²) may go either
-/// way, but must stay a negligible fraction (<= 1e-3 of the pairs, +2, for each reach) so that they cannot hide a
-/// real miss.
+/// The contract's assertions on one comparison. Borderline pairs (r2 within round-off of cutoff²) may go
+/// either way, but must stay a negligible fraction (<= 1e-3 of the pairs, +2, for each reach) so that they
+/// cannot hide a real miss.
 void expectSamePairs(const Comparison& c) {
   EXPECT_EQ(c.selfVisits, 0u);
   EXPECT_EQ(c.duplicates, 0u) << "reaches with errors:" << c.failedReaches;
-  EXPECT_EQ(c.missing, 0u) << "of " << c.oraclePairs << " oracle pairs; reaches with errors:" << c.failedReaches;
-  EXPECT_EQ(c.extra, 0u) << "of " << c.cellPairs << " cell-list pairs; reaches with errors:" << c.failedReaches;
+  EXPECT_EQ(c.missing, 0u) << "of " << c.oraclePairs
+                           << " oracle pairs; reaches with errors:" << c.failedReaches;
+  EXPECT_EQ(c.extra, 0u) << "of " << c.cellPairs
+                         << " cell-list pairs; reaches with errors:" << c.failedReaches;
   EXPECT_LE(c.borderline, 2 + c.oraclePairs / 1000);
   EXPECT_EQ(c.badSeparation, 0u) << "worst |Δd| = " << c.worstSeparation;
   EXPECT_EQ(c.badDistance, 0u) << "worst |Δr2| = " << c.worstDistance;
@@ -222,24 +235,25 @@ Positions<Real> uniformIn(const Domain& d, int n, Random& random) {
 }
 
 /// Expected number of pairs of n independent uniform points closer than c: C(n, 2) P(|d| < c), with
-/// P V = ∫_{|u|<c} Π_{open axes k} (1 − a_k |u_k|) d³u, a_k = 1/L_k (the difference of two uniforms along an open
-/// axis has the triangular density (1 − |u|/L)/L; along a periodic one, with c < L/2, the minimum image is
-/// uniform). Expanding the product with the ball moments ∫1 = 4πc³/3, ∫|u_x| = πc⁴/2, ∫|u_x u_y| = 8c⁵/15,
+/// P V = ∫_{|u|<c} Π_{open axes k} (1 − a_k |u_k|) d³u, a_k = 1/L_k (the difference of two uniforms along an
+/// open axis has the triangular density (1 − |u|/L)/L; along a periodic one, with c < L/2, the minimum image
+/// is uniform). Expanding the product with the ball moments ∫1 = 4πc³/3, ∫|u_x| = πc⁴/2, ∫|u_x u_y| = 8c⁵/15,
 /// ∫|u_x u_y u_z| = c⁶/6 (spherical coordinates) gives it in closed form, exact for c <= L_k.
 double expectedPairs(const Domain& d, double c, int n) {
   std::array<double, 3> a{};
   for (int k = 0; k < 3; ++k) a[k] = d.periodic[k] ? 0.0 : 1.0 / d.length()[k];
   const double s1 = a[0] + a[1] + a[2], s2 = a[0] * a[1] + a[0] * a[2] + a[1] * a[2], s3 = a[0] * a[1] * a[2];
-  const double ball = 4.0 / 3.0 * std::numbers::pi * std::pow(c, 3) - std::numbers::pi / 2 * std::pow(c, 4) * s1 +
-                      8.0 / 15.0 * std::pow(c, 5) * s2 - std::pow(c, 6) / 6.0 * s3;
+  const double ball = 4.0 / 3.0 * std::numbers::pi * std::pow(c, 3) -
+                      std::numbers::pi / 2 * std::pow(c, 4) * s1 + 8.0 / 15.0 * std::pow(c, 5) * s2 -
+                      std::pow(c, 6) / 6.0 * s3;
   const Eigen::Vector3d len = d.length();
   return 0.5 * n * (n - 1.0) * ball / (len[0] * len[1] * len[2]);
 }
 
 /// Relative standard deviation of that pair count. The count is a U-statistic of the n points (Hoeffding):
 /// Var = C(n, 2) p (1 − p) + n(n−1)(n−2) Var(p(X)), p(X) the neighbour probability of a point at X, so
-/// (σ/E)² = 1/E + 4 Var(p(X))/(n p²). In a periodic box p(X) is constant; an open axis k removes from a point at
-/// distance t < c from a face the cap fraction g(t) = (c − t)²(2c + t)/(4c³), whose mean over the axis is
+/// (σ/E)² = 1/E + 4 Var(p(X))/(n p²). In a periodic box p(X) is constant; an open axis k removes from a point
+/// at distance t < c from a face the cap fraction g(t) = (c − t)²(2c + t)/(4c³), whose mean over the axis is
 /// 3ρ/8 and mean square 33ρ/280 (ρ = c/L_k; ∫_0^1 u⁴(3 − u)² du = 33/35): Var_k = 33ρ/280 − (3ρ/8)². The open
 /// axes add (to first order) their variances.
 double relativeSpreadOfPairs(const Domain& d, double c, int n, double expected) {
@@ -271,11 +285,11 @@ using ScalarTypes = mp::mp_rename<k::Scalars, ::testing::Types>;
 TYPED_TEST_SUITE(CellListMatchesBruteForce, ScalarTypes, RegistryNames);
 TYPED_TEST_SUITE(CellListMatchesBruteForceSlow, ScalarTypes, RegistryNames);
 
-// Random positions (seeded), box 1.0 × 1.3 × 0.8 m at a non-zero origin, every subset of periodic axes, cutoffs
-// 0.15, 0.19, 0.24 m (400 particles: mean 5 … 22 neighbours; 3200 in the slow variant: 43 … 176; 3.3 … 8.7
-// cells per axis, never an integer). Representative: the pair count is within 5σ of its expectation E (σ from
-// relativeSpreadOfPairs: 1/sqrt(E) in periodic boxes, plus the spread of the points' wall losses along open
-// axes), and E itself is >= 3 neighbours per particle.
+// Random positions (seeded), box 1.0 × 1.3 × 0.8 m at a non-zero origin, every subset of periodic axes,
+// cutoffs 0.15, 0.19, 0.24 m (400 particles: mean 5 … 22 neighbours; 3200 in the slow variant: 43 … 176; 3.3
+// … 8.7 cells per axis, never an integer). Representative: the pair count is within 5σ of its expectation E
+// (σ from relativeSpreadOfPairs: 1/sqrt(E) in periodic boxes, plus the spread of the points' wall losses
+// along open axes), and E itself is >= 3 neighbours per particle.
 DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, RandomPositionsInEveryPeriodicity) {
   using Real = TypeParam;
   const int n = 400 * scale();
@@ -290,21 +304,23 @@ DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, RandomPositionsInEveryPeri
       expectSamePairs(c);
       const double expected = expectedPairs(domain, cutoff, n);
       EXPECT_GE(2 * expected / n, 3.0);
-      EXPECT_NEAR(double(c.oraclePairs) / expected, 1.0, 5 * relativeSpreadOfPairs(domain, cutoff, n, expected))
+      EXPECT_NEAR(double(c.oraclePairs) / expected, 1.0,
+                  5 * relativeSpreadOfPairs(domain, cutoff, n, expected))
           << c.oraclePairs << " pairs, expected " << expected;
     }
   }
 }
 
-// Simple cubic lattice, spacing l = 1 µm, h = 1.5 l, cutoff 2h = 3 l moved off the 3 l shell by ±1e-4 relative
-// (round-off of a coordinate of ~10 l is ~10 ε ≈ 1.2e-6 relative in float). 9 or 10 sites along periodic axes
-// (the fewest for 3 cells of the cutoff), 7 along open ones (12 and 9 in the slow variant). Every particle has
-// Σ_{n=1..8} r₃(n) = 92 neighbours below the shell and 92 + r₃(9) = 122 above it where all its images exist:
-// the interior particles, >= 3 l from every open face (all of them in a fully periodic box); no particle has
-// more. Two lattice offsets: particles exactly on the cell faces (x = lo + i l) and between them
-// (x = lo + (i + ½) l). The default runs one offset and one side of the shell per subset (subset m: offset
-// ½ (m mod 2), above the shell if bit 1 of m is set: every combination of offset and side occurs, the fully
-// periodic box is above, the fully open one below); the slow variant runs all four for every subset.
+// Simple cubic lattice, spacing l = 1 µm, h = 1.5 l, cutoff 2h = 3 l moved off the 3 l shell by ±1e-4
+// relative (round-off of a coordinate of ~10 l is ~10 ε ≈ 1.2e-6 relative in float). 9 or 10 sites along
+// periodic axes (the fewest for 3 cells of the cutoff), 7 along open ones (12 and 9 in the slow variant).
+// Every particle has Σ_{n=1..8} r₃(n) = 92 neighbours below the shell and 92 + r₃(9) = 122 above it where all
+// its images exist: the interior particles, >= 3 l from every open face (all of them in a fully periodic
+// box); no particle has more. Two lattice offsets: particles exactly on the cell faces (x = lo + i l) and
+// between them (x = lo + (i + ½) l). The default runs one offset and one side of the shell per subset (subset
+// m: offset ½ (m mod 2), above the shell if bit 1 of m is set: every combination of offset and side occurs,
+// the fully periodic box is above, the fully open one below); the slow variant runs all four for every
+// subset.
 DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, SimpleCubicLatticeAtPaperSmoothingLength) {
   using Real = TypeParam;
   const double l = 1e-6;
@@ -337,7 +353,8 @@ DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, SimpleCubicLatticeAtPaperS
                 if (!periodic[k] && (idx[k] < 3 || idx[k] > side[k] - 4)) inside = false;
               interior.push_back(inside);
             }
-        SCOPED_TRACE(describe(domain) + ", offset " + std::to_string(offset) + ", cutoff/3l " + std::to_string(factor));
+        SCOPED_TRACE(describe(domain) + ", offset " + std::to_string(offset) + ", cutoff/3l " +
+                     std::to_string(factor));
         const Real cutoff = Real(3 * l * factor);
         std::vector<int> count;
         expectSamePairs(compareWithOracle<Real>(list, x, domain, cutoff, &count));
@@ -354,12 +371,12 @@ DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, SimpleCubicLatticeAtPaperS
   }
 }
 
-// Pairs exactly at the cutoff are not neighbours (|d| < cutoff, strictly). With integer coordinates, spacing 1 m,
-// cutoff 3 m, a periodic box of 9 m (exactly 3 cells) and an open one of 7 m, every coordinate, difference,
-// image shift and r2 is an exact small integer in either precision, so there is no round-off to forgive: the
-// pair sets must agree exactly (no borderline pairs), and every particle with all its images (all of them in
-// the periodic box, the centre (3, 3, 3) of the open one) has the 92 neighbours strictly inside the 3 l shell
-// (its 30 sites at r = 3 l excluded).
+// Pairs exactly at the cutoff are not neighbours (|d| < cutoff, strictly). With integer coordinates, spacing
+// 1 m, cutoff 3 m, a periodic box of 9 m (exactly 3 cells) and an open one of 7 m, every coordinate,
+// difference, image shift and r2 is an exact small integer in either precision, so there is no round-off to
+// forgive: the pair sets must agree exactly (no borderline pairs), and every particle with all its images
+// (all of them in the periodic box, the centre (3, 3, 3) of the open one) has the 92 neighbours strictly
+// inside the 3 l shell (its 30 sites at r = 3 l excluded).
 TYPED_TEST(CellListMatchesBruteForce, PairsExactlyAtCutoffAreExcluded) {
   using Real = TypeParam;
   CellList<Real> list;
@@ -385,9 +402,11 @@ TYPED_TEST(CellListMatchesBruteForce, PairsExactlyAtCutoffAreExcluded) {
   }
 }
 
-// Open axes: a third of the particles beyond the faces (up to 0.4 L out on either side) and a tight cluster of 20
-// particles 50 m outside, all clamped into edge cells; periodic axes keep their particles inside. Representative:
-// >= 20 % of the particles outside the box when some axis is open, and >= 3 neighbours per particle on average.
+// Open axes: a third of the particles beyond the faces (up to 0.4 L out on either side) and a tight cluster
+// of 20 particles 50 m outside, all clamped into edge cells; periodic axes keep their particles inside.
+// Representative:
+// >= 20 % of the particles outside the box when some axis is open, and >= 3 neighbours per particle on
+// average.
 DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, ParticlesOutsideOpenBoxes) {
   using Real = TypeParam;
   const int n = 400 * scale();
@@ -411,16 +430,18 @@ DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, ParticlesOutsideOpenBoxes)
       x.push_back(p);
     }
     Eigen::Vector3d far;
-    for (int k = 0; k < 3; ++k) far[k] = domain.periodic[k] ? 0.5 * (domain.lo[k] + domain.hi[k]) : domain.hi[k] + 50.0;
+    for (int k = 0; k < 3; ++k)
+      far[k] = domain.periodic[k] ? 0.5 * (domain.lo[k] + domain.hi[k]) : domain.hi[k] + 50.0;
     for (int i = 0; i < 20; ++i)
-      x.push_back((far + Eigen::Vector3d(random(-0.04, 0.04), random(-0.04, 0.04), random(-0.04, 0.04))).cast<Real>());
+      x.push_back((far + Eigen::Vector3d(random(-0.04, 0.04), random(-0.04, 0.04), random(-0.04, 0.04)))
+                      .cast<Real>());
     SCOPED_TRACE(describe(domain));
     const Comparison c = compareWithOracle<Real>(list, x, domain, Real(0.25));
     expectSamePairs(c);
     EXPECT_GE(outside, n / 5);
     EXPECT_GE(2.0 * c.oraclePairs / x.size(), 3.0);
-    // The far cluster (a cube of side 0.08 m: diameter 0.139 m < cutoff 0.25 m, 50 m from the rest) is a clique:
-    // exactly C(20, 2) = 190 pairs among its members.
+    // The far cluster (a cube of side 0.08 m: diameter 0.139 m < cutoff 0.25 m, 50 m from the rest) is a
+    // clique: exactly C(20, 2) = 190 pairs among its members.
     std::size_t clusterPairs = 0;
     list.forEachPair(x, [&](std::size_t i, std::size_t j, const Vec<Real>&, Real) {
       clusterPairs += i >= std::size_t(n) && j >= std::size_t(n);
@@ -459,9 +480,9 @@ DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, UnwrappedPositionsAlongPer
   }
 }
 
-// Periodic axes of exactly 3 cells (L = 3 cutoff, dyadic so the ratio is exact) and of 3.7 cutoffs, open axes of
-// 1 cell (L < cutoff, L = 1.5 cutoff) and 2 cells (2.5 cutoff): every neighbour cell is distinct or skipped.
-// Representative: >= 5 neighbours per particle.
+// Periodic axes of exactly 3 cells (L = 3 cutoff, dyadic so the ratio is exact) and of 3.7 cutoffs, open axes
+// of 1 cell (L < cutoff, L = 1.5 cutoff) and 2 cells (2.5 cutoff): every neighbour cell is distinct or
+// skipped. Representative: >= 5 neighbours per particle.
 DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, BoxesOfFewCellsPerAxis) {
   using Real = TypeParam;
   const double cutoff = 0.25;
@@ -473,10 +494,12 @@ DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, BoxesOfFewCellsPerAxis) {
     std::array<bool, 3> periodic;
   };
   std::vector<Case> cases;
-  for (int mask = 0; mask < 8; ++mask) cases.push_back({{0.75, 0.75, 1.3}, periodicAxes(mask)});  // 3 × 3 × 5.2
-  for (int mask = 0; mask < 8; ++mask) cases.push_back({{0.925, 0.75, 0.925}, periodicAxes(mask)});  // 3.7 × 3 × 3.7
-  cases.push_back({{0.2, 1.0, 1.0}, {false, true, true}});   // open x of one cell shorter than the cutoff
-  cases.push_back({{0.375, 1.0, 1.0}, {false, true, false}});  // open x of 1.5 cutoffs (one cell)
+  for (int mask = 0; mask < 8; ++mask)
+    cases.push_back({{0.75, 0.75, 1.3}, periodicAxes(mask)});  // 3 × 3 × 5.2
+  for (int mask = 0; mask < 8; ++mask)
+    cases.push_back({{0.925, 0.75, 0.925}, periodicAxes(mask)});  // 3.7 × 3 × 3.7
+  cases.push_back({{0.2, 1.0, 1.0}, {false, true, true}});       // open x of one cell shorter than the cutoff
+  cases.push_back({{0.375, 1.0, 1.0}, {false, true, false}});    // open x of 1.5 cutoffs (one cell)
   cases.push_back({{0.625, 0.625, 1.0}, {false, false, true}});  // open x, y of 2.5 cutoffs (two cells)
   for (const Case& cs : cases) {
     const Domain domain = makeDomain({-0.375, 0.5, -1.0}, cs.length, cs.periodic);
@@ -489,8 +512,9 @@ DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, BoxesOfFewCellsPerAxis) {
   }
 }
 
-// Degenerate inputs: no particle, one particle, two at a known separation (across the periodic face: the minimum
-// image, d = x_0 − x_1 = +0.2 m along x, not −0.8 m), and 40 coincident particles (C(40, 2) = 780 pairs with d = 0).
+// Degenerate inputs: no particle, one particle, two at a known separation (across the periodic face: the
+// minimum image, d = x_0 − x_1 = +0.2 m along x, not −0.8 m), and 40 coincident particles (C(40, 2) = 780
+// pairs with d = 0).
 TYPED_TEST(CellListMatchesBruteForce, DegenerateParticleSets) {
   using Real = TypeParam;
   const Domain domain = makeDomain({0, 0, 0}, {1, 1, 1}, {true, false, false});
@@ -501,7 +525,8 @@ TYPED_TEST(CellListMatchesBruteForce, DegenerateParticleSets) {
     expectSamePairs(c);
     EXPECT_EQ(c.cellPairs, 0u);
   }
-  const Positions<Real> two{Vec<Real>(Real(0.1), Real(0.5), Real(0.5)), Vec<Real>(Real(0.9), Real(0.5), Real(0.5))};
+  const Positions<Real> two{Vec<Real>(Real(0.1), Real(0.5), Real(0.5)),
+                            Vec<Real>(Real(0.9), Real(0.5), Real(0.5))};
   const Comparison c2 = compareWithOracle<Real>(list, two, domain, Real(0.3));
   expectSamePairs(c2);
   EXPECT_EQ(c2.cellPairs, 1u);
@@ -516,8 +541,8 @@ TYPED_TEST(CellListMatchesBruteForce, DegenerateParticleSets) {
   EXPECT_EQ(c3.cellPairs, 780u);
 }
 
-// One CellList rebuilt for different particle sets, boxes and cutoffs (a large case, a small one, the large one
-// again) gives the oracle's pairs every time: no state survives a build().
+// One CellList rebuilt for different particle sets, boxes and cutoffs (a large case, a small one, the large
+// one again) gives the oracle's pairs every time: no state survives a build().
 DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, RebuildForgetsPreviousState) {
   using Real = TypeParam;
   Random random(5);
@@ -534,8 +559,8 @@ DEMSPH_TYPED_TEST_AND_SLOW(CellListMatchesBruteForce, RebuildForgetsPreviousStat
   EXPECT_GE(second.cellPairs, 200u);
 }
 
-// build() refuses a periodic axis shorter than 3 cutoffs with std::invalid_argument naming the axis ("axis x" /
-// "axis 0" style), accepts exactly 3 cutoffs, and accepts any length along an open axis.
+// build() refuses a periodic axis shorter than 3 cutoffs with std::invalid_argument naming the axis ("axis x"
+// / "axis 0" style), accepts exactly 3 cutoffs, and accepts any length along an open axis.
 TYPED_TEST(CellListMatchesBruteForce, RejectsPeriodicAxisShorterThanThreeCutoffs) {
   using Real = TypeParam;
   const Real cutoff = Real(0.25);

@@ -1,7 +1,10 @@
 // The registry (kernels/registry.hpp): one Boost.Mp11 type list per axis, the JSON names of its members in
 // registry order, and the runtime bridge byName: name → std::variant of mp_identity tags → std::visit.
-// The expected names are the JSON vocabulary of the case files; byName must round-trip each of them to exactly
-// its type, and reject anything else with a message that lists the allowed names and repeats the one found.
+// The expected names are the JSON vocabulary of the case files; byName must round-trip each of them to
+// exactly its type, and reject anything else with a message that lists the allowed names and repeats the one
+// found.
+#include "kernels/registry.hpp"
+
 #include <gtest/gtest.h>
 
 #include <boost/mp11.hpp>
@@ -12,8 +15,6 @@
 #include <variant>
 #include <vector>
 
-#include "kernels/registry.hpp"
-
 namespace demsph::verification {
 namespace {
 
@@ -23,7 +24,8 @@ using Names = std::vector<std::string_view>;
 
 TEST(Registry, ListsTheJsonNamesOfEveryAxisInOrder) {
 #ifdef DEMSPH_TEST_DUMMY_VARIANT  // the test-only kernel of verification/variants/dummy_kernel.hpp, appended
-  EXPECT_EQ(k::names<k::SmoothingKernels>(), (Names{"cubic_spline", "quintic_spline", "wendland_c2", "dummy_kernel"}));
+  EXPECT_EQ(k::names<k::SmoothingKernels>(),
+            (Names{"cubic_spline", "quintic_spline", "wendland_c2", "dummy_kernel"}));
 #else
   EXPECT_EQ(k::names<k::SmoothingKernels>(), (Names{"cubic_spline", "quintic_spline", "wendland_c2"}));
 #endif
@@ -42,8 +44,8 @@ void expectRoundTrip() {
     const std::string_view name = k::nameOf<T>();
     const auto choice = k::byName<List>(name);
     EXPECT_EQ(choice.index(), position) << name;
-    const bool sameType = std::visit([](auto chosen) { return std::is_same_v<typename decltype(chosen)::type, T>; },
-                                     choice);
+    const bool sameType =
+        std::visit([](auto chosen) { return std::is_same_v<typename decltype(chosen)::type, T>; }, choice);
     EXPECT_TRUE(sameType) << name;
     ++position;
   });
@@ -56,13 +58,17 @@ TEST(Registry, ByNameRoundTripsEveryNameToItsType) {
   expectRoundTrip<k::Viscosities>();
   expectRoundTrip<k::Scalars>();
   // And the types are the ones the names promise (not only self-consistent).
-  EXPECT_TRUE(std::holds_alternative<mp::mp_identity<k::WendlandC2>>(k::byName<k::SmoothingKernels>("wendland_c2")));
-  EXPECT_TRUE(std::holds_alternative<mp::mp_identity<k::LinearEos>>(k::byName<k::EquationsOfState>("linear")));
-  EXPECT_TRUE(std::holds_alternative<mp::mp_identity<k::MorrisViscosity>>(k::byName<k::Viscosities>("morris")));
+  EXPECT_TRUE(
+      std::holds_alternative<mp::mp_identity<k::WendlandC2>>(k::byName<k::SmoothingKernels>("wendland_c2")));
+  EXPECT_TRUE(
+      std::holds_alternative<mp::mp_identity<k::LinearEos>>(k::byName<k::EquationsOfState>("linear")));
+  EXPECT_TRUE(
+      std::holds_alternative<mp::mp_identity<k::MorrisViscosity>>(k::byName<k::Viscosities>("morris")));
   EXPECT_TRUE(std::holds_alternative<mp::mp_identity<float>>(k::byName<k::Scalars>("float")));
 }
 
-/// byName<List>(bad) throws std::invalid_argument; its message contains every allowed name (quoted) and the bad one.
+/// byName<List>(bad) throws std::invalid_argument; its message contains every allowed name (quoted) and the
+/// bad one.
 template <class List>
 void expectRejected(std::string_view bad) {
   try {

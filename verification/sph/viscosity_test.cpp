@@ -2,9 +2,11 @@
 // Monaghan's artificial viscosity in the LIGGGHTS form. Every member of kernels::Viscosities:
 //   * Newton's third law pair by pair: m_a a_a(a←b) + m_b a_b(b←a) = 0, the Pair built both ways;
 //   * dissipation: m_a a_a·v_ab <= 0 (the pair's kinetic energy in the centre-of-mass frame never grows);
-//   * the continuum shear viscosity of the pair term (3D quadrature of the pair stress in simple shear) equals
+//   * the continuum shear viscosity of the pair term (3D quadrature of the pair stress in simple shear)
+//   equals
 //     kinematicViscosity() times the regularisation factor R of the 0.01 h² term (1D quadrature);
-//   * on the paper's lattice (h = 1.5 l) the pair stress gives kinematicViscosity() to the lattice's accuracy.
+//   * on the paper's lattice (h = 1.5 l) the pair stress gives kinematicViscosity() to the lattice's
+//   accuracy.
 // Then the specific forms: Morris linear in and along v_ab, against hand values; the artificial form zero for
 // receding pairs, along r_ab for approaching ones, against hand values, ν = α h c/20.
 #include <gtest/gtest.h>
@@ -58,7 +60,8 @@ typename V::Params linearParams() {
   return p;
 }
 
-Pair makePair(double mb, double rhoA, double rhoB, const Vec& rab, const Vec& vab, double h = kH, double c = kC) {
+Pair makePair(double mb, double rhoA, double rhoB, const Vec& rab, const Vec& vab, double h = kH,
+              double c = kC) {
   const double r = rab.norm();
   return Pair{mb, rhoA, rhoB, rab, vab, r, k::kernelDWdr<k::CubicSpline>(r, h), h, c};
 }
@@ -78,8 +81,8 @@ struct RegistryNames {
   }
 };
 
-/// Random pairs at the paper's scale: separations in (0.05, 2) h in random directions, velocities up to 1 m/s,
-/// densities within ±3 % of ρ0, masses within a factor 2 of ρ0 l³.
+/// Random pairs at the paper's scale: separations in (0.05, 2) h in random directions, velocities up to 1
+/// m/s, densities within ±3 % of ρ0, masses within a factor 2 of ρ0 l³.
 struct RandomPair {
   Pair ab;
   double ma;
@@ -133,8 +136,9 @@ TYPED_TEST(ViscousPairTerm, ConservesMomentumPairByPair) {
   }
 }
 
-// d/dt of the pair's kinetic energy, m_a a_a·v_a + m_b a_b·v_b = m_a a_a·v_ab, is never positive: a viscous term
-// only dissipates (sign test, exact; plus strictly negative for approaching pairs, which both forms damp).
+// d/dt of the pair's kinetic energy, m_a a_a·v_a + m_b a_b·v_b = m_a a_a·v_ab, is never positive: a viscous
+// term only dissipates (sign test, exact; plus strictly negative for approaching pairs, which both forms
+// damp).
 TYPED_TEST(ViscousPairTerm, DissipatesRelativeKineticEnergy) {
   using V = TypeParam;
   const auto params = paperParams<V>();
@@ -148,7 +152,8 @@ TYPED_TEST(ViscousPairTerm, DissipatesRelativeKineticEnergy) {
   EXPECT_EQ(approachingUndamped, 0);
 }
 
-/// The regularisation factor R = ∫ r³ W'(r) r²/(r² + 0.01h²) dr / ∫ r³ W'(r) dr of the cubic spline (both terms
+/// The regularisation factor R = ∫ r³ W'(r) r²/(r² + 0.01h²) dr / ∫ r³ W'(r) dr of the cubic spline (both
+/// terms
 // regularise r² by 0.01 h²): the continuum viscosity of the pair term is kinematicViscosity() · R.
 double regularisationFactor(double h) {
   auto piecewise = [&](auto g) {
@@ -156,8 +161,10 @@ double regularisationFactor(double h) {
     return GK::integrate(g, 0.0, h, 10, 1e-14) + GK::integrate(g, h, 2 * h, 10, 1e-14);
   };
   const double eta2 = 0.01 * h * h;
-  const double num = piecewise([&](double r) { return std::pow(r, 5) * k::kernelDWdr<k::CubicSpline>(r, h) / (r * r + eta2); });
-  const double den = piecewise([&](double r) { return std::pow(r, 3) * k::kernelDWdr<k::CubicSpline>(r, h); });
+  const double num = piecewise(
+      [&](double r) { return std::pow(r, 5) * k::kernelDWdr<k::CubicSpline>(r, h) / (r * r + eta2); });
+  const double den =
+      piecewise([&](double r) { return std::pow(r, 3) * k::kernelDWdr<k::CubicSpline>(r, h); });
   return num / den;
 }
 
@@ -168,19 +175,22 @@ Vec shearPairAcceleration(const typename V::Params& p, const Vec& s, double shea
 }
 
 // Simple shear v = γ̇ y x̂: the shear stress carried by the pairs across a plane y = const is
-//   σ_xy = (1/2V) Σ_pairs s_y F_x  →  ν = σ_xy/(ρ γ̇) = (1/(2 γ̇ l³)) ∫ s_y a_x(s) d³s   (a computed with m_b = ρ l³).
-// Continuum: a 3D product quadrature of the pair term — radial composite Gauss between the kernel's knots, Gauss
-// in cos θ (the integrand is a polynomial of degree <= 4 in it: exact), Gauss in φ on the four quadrants where
-// s_x s_y keeps its sign (the artificial term switches there). Expected: kinematicViscosity()·R; for Morris
-// ν = η/ρ, for the artificial form α h c/20 (Monaghan's α h c/10 in 3D, halved because only approaching pairs
-// act). Tolerance 1e-9 relative: quadrature of smooth pieces, measured agreement ~1e-15.
+//   σ_xy = (1/2V) Σ_pairs s_y F_x  →  ν = σ_xy/(ρ γ̇) = (1/(2 γ̇ l³)) ∫ s_y a_x(s) d³s   (a computed with m_b =
+//   ρ l³).
+// Continuum: a 3D product quadrature of the pair term — radial composite Gauss between the kernel's knots,
+// Gauss in cos θ (the integrand is a polynomial of degree <= 4 in it: exact), Gauss in φ on the four
+// quadrants where s_x s_y keeps its sign (the artificial term switches there). Expected:
+// kinematicViscosity()·R; for Morris ν = η/ρ, for the artificial form α h c/20 (Monaghan's α h c/10 in 3D,
+// halved because only approaching pairs act). Tolerance 1e-9 relative: quadrature of smooth pieces, measured
+// agreement ~1e-15.
 TYPED_TEST(ViscousPairTerm, ContinuumShearViscosityMatchesKinematicViscosity) {
   using V = TypeParam;
   const auto params = linearParams<V>();
   const double shearRate = 5e5;  // [1/s], the paper's 0.5 µs⁻¹
   const double volume = kSpacing * kSpacing * kSpacing;
-  using GaussMu = boost::math::quadrature::gauss<double, 5>;    // exact to degree 9
-  using GaussPhi = boost::math::quadrature::gauss<double, 10>;  // per quadrant, on cos²φ sin²φ-type integrands
+  using GaussMu = boost::math::quadrature::gauss<double, 5>;  // exact to degree 9
+  using GaussPhi =
+      boost::math::quadrature::gauss<double, 10>;  // per quadrant, on cos²φ sin²φ-type integrands
   auto angular = [&](double r) {
     double sum = 0;
     for (int quadrant = 0; quadrant < 4; ++quadrant) {
@@ -198,17 +208,20 @@ TYPED_TEST(ViscousPairTerm, ContinuumShearViscosityMatchesKinematicViscosity) {
     }
     return r * r * sum;
   };
-  // Radial: composite 10-point Gauss on 8 panels per kernel piece ([0, h], [h, 2h]); the integrand is analytic on
-  // each panel (its nearest singularity, r = ±0.1 i h from the regularisation, is far off the real panels except
-  // the first, where the integrand is O(r⁴) and contributes ~1e-5 of the total): relative error < 1e-12.
+  // Radial: composite 10-point Gauss on 8 panels per kernel piece ([0, h], [h, 2h]); the integrand is
+  // analytic on each panel (its nearest singularity, r = ±0.1 i h from the regularisation, is far off the
+  // real panels except the first, where the integrand is O(r⁴) and contributes ~1e-5 of the total): relative
+  // error < 1e-12.
   using GaussR = boost::math::quadrature::gauss<double, 10>;
   double integral = 0;
-  for (int panel = 0; panel < 16; ++panel) integral += GaussR::integrate(angular, panel * kH / 8, (panel + 1) * kH / 8);
+  for (int panel = 0; panel < 16; ++panel)
+    integral += GaussR::integrate(angular, panel * kH / 8, (panel + 1) * kH / 8);
   const double nu = integral / (2 * shearRate * volume);
   const double R = regularisationFactor(kH);
   const double nominal = V::kinematicViscosity(params, kRho, kH, kC);
-  std::printf("[continuum viscosity] %-20s ν = %.6e m²/s, kinematicViscosity = %.6e, R = %.6f, ratio/R − 1 = %.2e\n",
-              std::string(V::name).c_str(), nu, nominal, R, nu / (nominal * R) - 1);
+  std::printf(
+      "[continuum viscosity] %-20s ν = %.6e m²/s, kinematicViscosity = %.6e, R = %.6f, ratio/R − 1 = %.2e\n",
+      std::string(V::name).c_str(), nu, nominal, R, nu / (nominal * R) - 1);
   EXPECT_NEAR(nu / (nominal * R), 1.0, 1e-9);
   if constexpr (std::is_same_v<V, k::MorrisViscosity>) {
     // And kinematicViscosity() itself against ν = η/ρ0 by hand for PEG300: 0.09 Pa s / 1130 kg/m³ =
@@ -218,10 +231,10 @@ TYPED_TEST(ViscousPairTerm, ContinuumShearViscosityMatchesKinematicViscosity) {
   EXPECT_NEAR(R, 0.985, 0.015);  // the regularisation costs about 1 % (R = 0.9902): R in (0.97, 1)
 }
 
-// The same pair stress summed over a simple cubic lattice (spacing l, h = 1.5 l): ν_lattice = (1/2γ̇) Σ_s s_y a_x(s).
-// It differs from the continuum value by the lattice's anisotropy (the fourth moments Σ s_x² s_y² ≠ isotropic):
-// measured +1.1 % (Morris) and −3.1 % (artificial) relative to kinematicViscosity()·R; tolerance 5 %, which a
-// factor-2 error in kinematicViscosity (e.g. α h c/10) fails by far.
+// The same pair stress summed over a simple cubic lattice (spacing l, h = 1.5 l): ν_lattice = (1/2γ̇) Σ_s s_y
+// a_x(s). It differs from the continuum value by the lattice's anisotropy (the fourth moments Σ s_x² s_y² ≠
+// isotropic): measured +1.1 % (Morris) and −3.1 % (artificial) relative to kinematicViscosity()·R; tolerance
+// 5 %, which a factor-2 error in kinematicViscosity (e.g. α h c/10) fails by far.
 TYPED_TEST(ViscousPairTerm, LatticeShearViscosityMatchesKinematicViscosity) {
   using V = TypeParam;
   const auto params = linearParams<V>();
@@ -242,8 +255,8 @@ TYPED_TEST(ViscousPairTerm, LatticeShearViscosityMatchesKinematicViscosity) {
 }
 
 // ====================================================================================== Morris specifics
-// Morris is linear in v_ab and along it: a(αv₁ + βv₂) = α a(v₁) + β a(v₂) (round-off 8 ε of the magnitudes) and
-// |a × v̂| <= 4 ε |a| (a scalar times v_ab).
+// Morris is linear in v_ab and along it: a(αv₁ + βv₂) = α a(v₁) + β a(v₂) (round-off 8 ε of the magnitudes)
+// and |a × v̂| <= 4 ε |a| (a scalar times v_ab).
 TEST(MorrisViscosity, IsLinearInAndAlongRelativeVelocity) {
   const k::MorrisViscosity::Params p{kEta};
   for (const RandomPair& rp : randomPairs(500, false)) {
@@ -260,9 +273,10 @@ TEST(MorrisViscosity, IsLinearInAndAlongRelativeVelocity) {
   }
 }
 
-// One pair by hand. (1) Round numbers: m_b = 1, ρ_a = 2, ρ_b = 4, η = 0.5, r_ab = (3, 4, 0) (r = 5), dW/dr = −0.2,
-// h = 10 (0.01 h² = 1): a = 1·(0.5 + 0.5)·5·(−0.2)/(2·4·(25 + 1)) v_ab = −v_ab/208. (2) The paper's Eq. 19 with
-// Morris's regularisation, PEG300 at l = 1 µm, cubic spline, r = 1.2 µm (q = 0.8, f'(q) = −3q + 2.25q² = −0.96):
+// One pair by hand. (1) Round numbers: m_b = 1, ρ_a = 2, ρ_b = 4, η = 0.5, r_ab = (3, 4, 0) (r = 5), dW/dr =
+// −0.2, h = 10 (0.01 h² = 1): a = 1·(0.5 + 0.5)·5·(−0.2)/(2·4·(25 + 1)) v_ab = −v_ab/208. (2) The paper's Eq.
+// 19 with Morris's regularisation, PEG300 at l = 1 µm, cubic spline, r = 1.2 µm (q = 0.8, f'(q) = −3q
+// + 2.25q² = −0.96):
 //   a = m_b (η_a + η_b) v_ab (∂W/∂q)/(ρ_a ρ_b h r) · r²/(r² + 0.01 h²),  ∂W/∂q = f'(q)/(π h³);
 // evaluated separately (Python, double): scalar −7854496.291630298 s⁻¹. Tolerance 1e-13 relative (a dozen
 // roundings on either side).
@@ -286,7 +300,8 @@ TEST(MorrisViscosity, KinematicViscosityIsDynamicOverDensity) {
 }
 
 // ======================================================================== artificial viscosity specifics
-// Zero (exactly) for receding and tangential pairs (v_ab·r_ab >= 0), non-zero and along r_ab for approaching ones
+// Zero (exactly) for receding and tangential pairs (v_ab·r_ab >= 0), non-zero and along r_ab for approaching
+// ones
 // (|a × r̂| <= 4 ε |a|: a scalar times r_ab). Representative: about half of the random pairs approach.
 TEST(ArtificialViscosityLiggghts, ActsOnlyOnApproachingPairsAlongTheirSeparation) {
   const auto p = paperParams<k::ArtificialViscosityLiggghts>();
@@ -313,7 +328,8 @@ TEST(ArtificialViscosityLiggghts, ActsOnlyOnApproachingPairsAlongTheirSeparation
 // (v·r = −7), dW/dr = −0.2, η_art = 1 (explicit, and the default 0.01 h² = 1):
 //   μ = 10·(−7)/(25 + 1) = −35/13;  Π = (−α c μ + β μ²)·2/6;
 //   a = −m_b Π (dW/dr)/r r_ab = 0.04 Π (3, 4, 0).
-//   α = 1, β = 0: Π = 70/39 → a = (8.4, 11.2, 0)/39;   α = 1, β = 1: Π = 2135/507 → a = 0.04·2135/507 (3, 4, 0).
+//   α = 1, β = 0: Π = 70/39 → a = (8.4, 11.2, 0)/39;   α = 1, β = 1: Π = 2135/507 → a = 0.04·2135/507 (3, 4,
+//   0).
 // Tolerance 1e-15 relative (a few roundings).
 TEST(ArtificialViscosityLiggghts, MatchesHandEvaluatedPair) {
   const Pair pair{1.0, 2.0, 4.0, Vec(3, 4, 0), Vec(-1, -1, 0), 5.0, -0.2, 10.0, 2.0};
@@ -334,8 +350,8 @@ TEST(ArtificialViscosityLiggghts, KinematicViscosityIsAlphaHCOverTwenty) {
     for (double h : {1.5e-6, 3e-3})
       for (double c : {94.07, 10.0}) {
         const double expected = alpha * h * c / 20.0;
-        EXPECT_NEAR(k::ArtificialViscosityLiggghts::kinematicViscosity({alpha, 0.0, -1.0}, kRho, h, c), expected,
-                    1e-15 * expected);
+        EXPECT_NEAR(k::ArtificialViscosityLiggghts::kinematicViscosity({alpha, 0.0, -1.0}, kRho, h, c),
+                    expected, 1e-15 * expected);
       }
 }
 

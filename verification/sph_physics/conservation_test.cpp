@@ -29,7 +29,9 @@ namespace {
 
 constexpr double kSpacing = 1e-6;  // [m]
 /// The steps of the runs: 10, 400 in the slow tests.
-int steps() { return slowRun() ? 400 : 10; }
+int steps() {
+  return slowRun() ? 400 : 10;
+}
 
 template <class Kernel, class Real>
 using Solver = sph::FluidSolver<Kernel, kernels::TaitEos, kernels::MorrisViscosity, Real>;
@@ -85,7 +87,8 @@ DEMSPH_TYPED_TEST_AND_SLOW(Conservation, MassIsExact) {
   const Eigen::Vector3d extent = solver.domain().hi - solver.domain().lo;
   const double exact = PaperFluid::rho0 * extent.prod();
   const double total = double(solver.state().size()) * double(solver.state().mass);
-  const double tol = (std::is_same_v<Real, double> ? 5.0 * std::numeric_limits<double>::epsilon() : 6e-8) * exact;
+  const double tol =
+      (std::is_same_v<Real, double> ? 5.0 * std::numeric_limits<double>::epsilon() : 6e-8) * exact;
   EXPECT_NEAR(total, exact, tol);
 }
 

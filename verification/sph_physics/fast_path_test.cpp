@@ -138,10 +138,10 @@ struct SolverCase {
   using Viscosity = V;
   using Real = R;
 };
-// FastPathSlow and FastPathRunSlow (label `slow`): every kernel × viscosity × scalar. Default: the cubic spline
-// and Wendland C2 with the Morris viscosity (the fused loop) and the cubic spline with the artificial viscosity
-// (the generic loop), in both scalars; the runs over many steps with the cubic spline only (the reference loop
-// is slow in a Debug build).
+// FastPathSlow and FastPathRunSlow (label `slow`): every kernel × viscosity × scalar. Default: the cubic
+// spline and Wendland C2 with the Morris viscosity (the fused loop) and the cubic spline with the artificial
+// viscosity (the generic loop), in both scalars; the runs over many steps with the cubic spline only (the
+// reference loop is slow in a Debug build).
 using AllSolverCases = mp::mp_rename<
     mp::mp_product<SolverCase, kernels::SmoothingKernels, kernels::Viscosities, kernels::Scalars>,
     ::testing::Types>;

@@ -1,10 +1,10 @@
 // The density of a float run keeps the slow changes of a weakly compressible flow (FluidSolver::addDensity,
 // reference/sph/fluid_solver.hpp). A standing sound wave u_x = U sin(2π x/L) in a periodic box of PEG300 at
 // Mach ~1e-5: the half-step increments ½ dt dρ/dt (~4e-4 kg/m³) are a few half-ulps of ρ ≈ 1130 kg/m³
-// (half-ulp 6.1e-5) in float, so a plain float sum rounds every one of them. The density deviation δρ = ρ − ρ0
-// of the float run must follow the double run's: relative L2 difference below 2 % after 60 steps (what float
-// leaves after compensation: ρ is still stored to 1 ulp = 1.2e-4 kg/m³ of a δρ of ~7e-3, ≤ 1.8 %, and the
-// pressure is computed from that). Measured: 0.42 %; 13.6 % with the plain sum.
+// (half-ulp 6.1e-5) in float, so a plain float sum rounds every one of them. The density deviation δρ = ρ −
+// ρ0 of the float run must follow the double run's: relative L2 difference below 2 % after 60 steps (what
+// float leaves after compensation: ρ is still stored to 1 ulp = 1.2e-4 kg/m³ of a δρ of ~7e-3, ≤ 1.8 %, and
+// the pressure is computed from that). Measured: 0.42 %; 13.6 % with the plain sum.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +17,8 @@
 namespace demsph::verification {
 namespace {
 
-constexpr int kSteps = 60;  // t ≈ 1e-7 s: a third of a sound period, before the viscosity (ν k² t ≈ 0.3) damps it
+constexpr int kSteps =
+    60;  // t ≈ 1e-7 s: a third of a sound period, before the viscosity (ν k² t ≈ 0.3) damps it
 
 template <class Real>
 std::vector<double> densityDeviation(int steps, double U) {
@@ -47,7 +48,8 @@ TEST(FloatDensity, SlowCompressionIsNotLostToRounding) {
   const double rel = std::sqrt(num / den);
   std::cout << "float vs double density deviation: relative L2 difference " << rel << ", rms δρ "
             << std::sqrt(den / double(dd.size())) << " kg/m³\n";
-  EXPECT_GT(std::sqrt(den / double(dd.size())), 1e-3);  // the wave compresses the fluid by far more than an ulp
+  EXPECT_GT(std::sqrt(den / double(dd.size())),
+            1e-3);  // the wave compresses the fluid by far more than an ulp
   EXPECT_LT(rel, 0.02);
 }
 

@@ -81,8 +81,7 @@ DEMSPH_TYPED_TEST_AND_SLOW(ShearWave, AmplitudeFollowsTheLatticeSumOfTheMorrisOp
     // the sliding layers' second-order effect (measured: below 1.3e-6).
     EXPECT_NEAR(r.shapeResidual, 0.0, 1e-5);
     RecordProperty("error_vs_continuum_" + std::to_string(perWavelength), sci(r.error()));
-    RecordProperty("vs_lattice_sum_" + std::to_string(perWavelength),
-                         sci(r.measured / r.predicted - 1.0));
+    RecordProperty("vs_lattice_sum_" + std::to_string(perWavelength), sci(r.measured / r.predicted - 1.0));
     RecordProperty("shape_residual_" + std::to_string(perWavelength), sci(r.shapeResidual));
   }
 }
@@ -117,7 +116,7 @@ DEMSPH_TYPED_TEST_AND_SLOW(ShearWaveConvergence, ErrorFallsAtSecondOrderToTheLat
     EXPECT_LT(order, 2.5);
     EXPECT_NEAR(orderAbove, 2.0, 0.3);
     RecordProperty("order_" + std::to_string(resolutions[i]) + "_" + std::to_string(resolutions[i + 1]),
-                         sci(order));
+                   sci(order));
     RecordProperty(
         "order_above_plateau_" + std::to_string(resolutions[i]) + "_" + std::to_string(resolutions[i + 1]),
         sci(orderAbove));

@@ -39,9 +39,9 @@ inline std::string sci(double x) {
 }
 
 /// The default tests leave the quintic spline (support 3h: 3.5 × the pairs, 2.7 × the particles of the
-/// smallest periodic box) to the `slow` ones (suites *Slow, verification/slow_mode.hpp, over KernelScalarCases
-/// or KernelDoubleCases) where a test does not need every kernel.
-/// The cubic spline and Wendland C2 in both scalar types (slow: KernelScalarCases).
+/// smallest periodic box) to the `slow` ones (suites *Slow, verification/slow_mode.hpp, over
+/// KernelScalarCases or KernelDoubleCases) where a test does not need every kernel. The cubic spline and
+/// Wendland C2 in both scalar types (slow: KernelScalarCases).
 using DefaultKernelScalarCases =
     ::testing::Types<KernelScalar<kernels::CubicSpline, double>, KernelScalar<kernels::CubicSpline, float>,
                      KernelScalar<kernels::WendlandC2, double>, KernelScalar<kernels::WendlandC2, float>>;

@@ -3,7 +3,8 @@
 //  - the volume of a regular icosahedron of circumradius R from demsph::geometry against the closed form
 //    V = 5 (3 + √5) a³ / 12 with edge a = 4 R / √(10 + 2√5) (tolerance 1e-13 relative: the divergence-theorem
 //    sum over 20 faces rounds at a few ulp);
-//  - the cubic spline's 3-D normalisation 4π σ₃ ∫₀² f(q) q² dq = 1 by Boost.Math's Gauss–Legendre rule (exact for
+//  - the cubic spline's 3-D normalisation 4π σ₃ ∫₀² f(q) q² dq = 1 by Boost.Math's Gauss–Legendre rule (exact
+//  for
 //    the spline's polynomial pieces, so tolerance 1e-14);
 //  - the registry (kernels/registry.hpp) naming the paper's kernel "cubic_spline" first.
 #include <boost/math/quadrature/gauss.hpp>
