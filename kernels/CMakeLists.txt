@@ -11,5 +11,6 @@ target_link_libraries(demsph_kernels INTERFACE demsph_geometry Boost::headers Op
 option(DEMSPH_TEST_DUMMY_VARIANT "Add the test-only smoothing kernel verification/variants/dummy_kernel.hpp to the registry" OFF)
 if(DEMSPH_TEST_DUMMY_VARIANT)
   target_compile_definitions(demsph_kernels INTERFACE DEMSPH_TEST_DUMMY_VARIANT)
-  target_include_directories(demsph_kernels INTERFACE ${PROJECT_SOURCE_DIR}/verification)
+  # (a test build: not meant to be installed, so the path is the build tree's only)
+  target_include_directories(demsph_kernels INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/verification>)
 endif()

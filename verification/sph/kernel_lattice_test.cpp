@@ -23,38 +23,13 @@
 
 #include "kernels/registry.hpp"
 #include "kernels/smoothing/kernel.hpp"
+#include "sph/kernel_reference.hpp"
 
 namespace demsph::verification {
 namespace {
 
 namespace k = demsph::kernels;
 namespace mp = boost::mp11;
-
-template <class K>
-struct LatticeReference;
-// Measured |l^D Σ W − 1| (1D/2D/3D, h/l = 1.2/1.5/2.0; see the report table): cubic <= 4.1e-3 (1D at 1.5 l),
-// bound 1e-2 (the literature range); quintic <= 2e-4 with the exact σ, bound 1e-3 (the C⁴ quintic aliases
-// ~10× less than the cubic); Wendland C2 <= 1.8e-2 (2D/3D at 1.2 l: it is known to need h >~ 1.5 l), bound
-// 4e-2. Measured |M − I| of the gradient consistency matrix (3D): cubic <= 1.8e-2 (h = 1.2 l), quintic
-// <= 9.3e-4, Wendland <= 1.5e-2; bounds 3e-2, 2e-3, 3e-2. Neighbours inside the support at h = 1.5 l: lattice
-// points with 0 < i² + j² + k² < (support·1.5)²:
-//   support 2h = 3 l:   Σ_{n=1..8}  r₃(n) = 6+12+8+6+24+24+0+12 = 92   (r₃ = OEIS A005875)
-//   support 3h = 4.5 l: Σ_{n=1..20} r₃(n) = 92 + 30+24+24+8+24+48+0+6+48+36+24+24 = 388
-template <>
-struct LatticeReference<k::CubicSpline> {
-  static constexpr double sumBound = 1e-2, momentBound = 3e-2;
-  static constexpr int neighboursAt1p5 = 92;
-};
-template <>
-struct LatticeReference<k::QuinticSpline> {
-  static constexpr double sumBound = 1e-3, momentBound = 2e-3;
-  static constexpr int neighboursAt1p5 = 388;
-};
-template <>
-struct LatticeReference<k::WendlandC2> {
-  static constexpr double sumBound = 4e-2, momentBound = 3e-2;
-  static constexpr int neighboursAt1p5 = 92;
-};
 
 template <class T>
 std::string registryName() {

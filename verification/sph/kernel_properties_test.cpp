@@ -21,6 +21,7 @@
 
 #include "kernels/registry.hpp"
 #include "kernels/smoothing/kernel.hpp"
+#include "sph/kernel_reference.hpp"
 
 namespace demsph::verification {
 namespace {
@@ -28,39 +29,6 @@ namespace {
 namespace k = demsph::kernels;
 namespace mp = boost::mp11;
 using std::numbers::pi;
-
-// ------------------------------------------------------------------------------------ reference constants
-// Test-side reference data per kernel. σ_D is the exact normalisation 1/∫ S_D q^(D−1) f dq (S_1 = 2, S_2 =
-// 2π, S_3 = 4π), worked out by exact integration of the polynomial pieces (Beta integrals ∫_0^a q^n (a−q)^m
-// dq = a^(n+m+1) n! m!/(n+m+1)!), independently of the headers:
-//   cubic   ∫_0^2 f = 3/4, ∫ q f = 7/20, ∫ q² f = 1/4          → σ = 2/3, 10/(7π), 1/π
-//   quintic ∫_0^3 f = 60, ∫ q f = 239/7, ∫ q² f = 30            → σ = 1/120, 7/(478π), 1/(120π)
-//   wendland (x = q/2) 1D: 2·2∫(1−x)³(3x+1)dx = 8/5; 2D: 2π·4(4/105 + 1/30) = 4π/7; 3D: 4π·8(1/70 + 1/105) =
-//   16π/21
-//                                                                → σ = 5/8, 7/(4π), 21/(16π)
-// The quintic 3D value differs from the 3/(359π) quoted in kernels/smoothing/quintic_spline.hpp (and widely
-// in the literature): 120π·3/(359π) = 360/359, the quoted constant over-normalises by 0.28 %.
-template <class K>
-struct KernelReference;
-
-template <>
-struct KernelReference<k::CubicSpline> {
-  static constexpr std::array<double, 3> sigma{2.0 / 3.0, 10.0 / (7.0 * pi), 1.0 / pi};
-  static constexpr double f0 = 1.0;                        // f(0) = 1 (Eq. 8)
-  static constexpr std::array<double, 2> knots{1.0, 2.0};  // piece boundaries, the last one the support
-};
-template <>
-struct KernelReference<k::QuinticSpline> {
-  static constexpr std::array<double, 3> sigma{1.0 / 120.0, 7.0 / (478.0 * pi), 1.0 / (120.0 * pi)};
-  static constexpr double f0 = 66.0;  // 3⁵ − 6·2⁵ + 15 (Morris et al. 1997, Eq. 14)
-  static constexpr std::array<double, 3> knots{1.0, 2.0, 3.0};
-};
-template <>
-struct KernelReference<k::WendlandC2> {
-  static constexpr std::array<double, 3> sigma{5.0 / 8.0, 7.0 / (4.0 * pi), 21.0 / (16.0 * pi)};
-  static constexpr double f0 = 1.0;  // (1 − 0)⁴(0 + 1)
-  static constexpr std::array<double, 1> knots{2.0};
-};
 
 double surfaceMeasure(int dim) {
   return dim == 1 ? 2.0 : dim == 2 ? 2.0 * pi : 4.0 * pi;
