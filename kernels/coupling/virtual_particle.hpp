@@ -67,10 +67,13 @@ struct VirtualParticleWall {
     Eigen::Vector3d a = (wallRepulsion(f, r) / f.mass) * c.normal;
     if (r < K::support * h) {
       const double dWdr = p.sigmaVP * K::template dfdq<double>(r / h) / h;
-      // The Morris pair term (Eq. 18) with b the virtual particle: a's mass and density, at r_ab = δ n.
-      const MorrisViscosity::Pair<double> q{f.mass, c.density, c.density, r * c.normal, c.relativeVelocity,
-                                            r,      dWdr,      h,         0.0};
-      a += MorrisViscosity::acceleration(MorrisViscosity::Params{f.eta}, q);
+      // The Morris pair term (Eq. 18) with b the virtual particle (a's mass and density, r_ab = δ n, |n| =
+      // 1): 2 η m r W'(r) / (ρ² (r² + ε h²)) (v_a − v_b), ε = MorrisViscosity::kRegularisation. Written out
+      // rather than through MorrisViscosity::acceleration, whose r_ab·∇W = (δ n)·(n W') rounds differently
+      // from δ W' and changed the pinned state hash (thread_determinism_test) at round-off.
+      const double s = 2.0 * f.eta * f.mass * r * dWdr /
+                       (c.density * c.density * (r * r + MorrisViscosity::kRegularisation * h * h));
+      a += s * c.relativeVelocity;
     }
     return a;
   }

@@ -77,6 +77,10 @@ TEST(SceneMemory, ADemOnlySceneHoldsLessHeapOnItsOwnPathThanThroughTheCoupledPat
   const run::DemScene scene = run::buildDemScene(cases::parseCase(demSceneDoc(), "hertz_impact.json", "."));
   const run::CoupledScene coupled = demAsCoupled(demSceneDoc(), "hertz_impact.json");
   ASSERT_EQ(coupled.fluid.initial.size(), 0u);
+  // The overlap's thread_local workspace (geometry/overlap.hpp) is made by a thread's first overlap and kept
+  // for the process: a warm-up run makes it, so that neither measured run pays for it and their order does
+  // not matter (without it the path measured first carried it: 1.25 MB against 0.60 MB, 2026-12-22).
+  (void)measure([&](const run::RunOptions& o) { return runOwnPath(scene, o); });
   const Measured own = measure([&](const run::RunOptions& o) { return runOwnPath(scene, o); });
   const Measured full = measure([&](const run::RunOptions& o) { return runCoupledPath(coupled, o); });
   expectSameRun(own.result, full.result);
