@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench_sampling.hpp"
 #include "geometry/closest_point.hpp"
 #include "geometry/convex_polyhedron.hpp"
 #include "geometry/mass_properties.hpp"
@@ -57,38 +58,6 @@ geo::shapes::RandomGrainParams grainParams(int planes, std::uint64_t seed) {
   return p;
 }
 
-// Reproducible sampling: std::mt19937_64 is fully specified by the standard; the mapping to [0, 1) is ours,
-// so the poses do not depend on the standard library's implementation-defined distributions.
-class Sampler {
- public:
-  explicit Sampler(std::uint64_t seed) : engine_(seed) {}
-
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  std::size_t index(std::size_t n) {
-    return std::min(n - 1, static_cast<std::size_t>(uniform() * static_cast<double>(n)));
-  }
-
-  /// Uniform on the unit sphere (Archimedes: z uniform in [-1, 1]).
-  Vec3 unitVector() {
-    const double z = uniform(-1.0, 1.0);
-    const double phi = 2.0 * std::numbers::pi * uniform();
-    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    return {r * std::cos(phi), r * std::sin(phi), z};
-  }
-
-  /// Uniform rotation (Shoemake 1992, "Uniform random rotations", Graphics Gems III).
-  Quat rotation() {
-    const double u1 = uniform(), u2 = uniform(), u3 = uniform();
-    const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
-    const double t2 = 2.0 * std::numbers::pi * u2, t3 = 2.0 * std::numbers::pi * u3;
-    return Quat(b * std::cos(t3), a * std::sin(t2), a * std::cos(t2), b * std::sin(t3)).normalized();
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
-
 // Brute-force helpers used only to build the scenes (never timed).
 
 /// Support function h(u) = max_v u·v over the vertices.
@@ -96,23 +65,6 @@ double support(const ConvexPolyhedron& poly, const Vec3& u) {
   double h = -std::numeric_limits<double>::infinity();
   for (const Vec3& v : poly.vertices()) h = std::max(h, u.dot(v));
   return h;
-}
-
-/// The vertex that attains the support function h(u).
-Vec3 supportVertex(const ConvexPolyhedron& poly, const Vec3& u) {
-  const auto& vs = poly.vertices();
-  return *std::max_element(vs.begin(), vs.end(),
-                           [&](const Vec3& p, const Vec3& q) { return u.dot(p) < u.dot(q); });
-}
-
-/// Distance t at which the ray t·u from `origin` (inside the body) leaves it.
-double rayExit(const ConvexPolyhedron& poly, const Vec3& origin, const Vec3& u) {
-  double t = std::numeric_limits<double>::infinity();
-  for (const geo::Face& f : poly.faces()) {
-    const double nu = f.plane.normal.dot(u);
-    if (nu > 0.0) t = std::min(t, -f.plane.signedDistance(origin) / nu);
-  }
-  return t;
 }
 
 /// True when some face plane of `a` has every vertex of `b` strictly outside it (by `gap`).

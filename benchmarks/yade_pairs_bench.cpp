@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_sampling.hpp"
 #include "cases/case_reader.hpp"
 #include "geometry/convex_polyhedron.hpp"
 #include "geometry/mass_properties.hpp"
@@ -53,46 +54,6 @@ constexpr double kPairSpacing = 10e-6;   // x offset between neighbouring pairs 
 constexpr std::size_t kPairCount = 200;  // pairs in the set
 constexpr int kGrainPlanes = 18;         // the paper's grain
 const kernels::Material kMaterial{1e9, 0.3, 0.0, 0.0, 1.0};  // E [Pa], ν, c [s/m] = 0 (YADE's law has none)
-
-/// Reproducible sampling (as geometry_bench.cpp): mt19937_64 is fully specified, the mapping to [0, 1) is
-/// ours.
-class Sampler {
- public:
-  explicit Sampler(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  Vec3 unitVector() {
-    const double z = uniform(-1.0, 1.0);
-    const double phi = 2.0 * std::numbers::pi * uniform();
-    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    return {r * std::cos(phi), r * std::sin(phi), z};
-  }
-  Quat rotation() {  // Shoemake 1992
-    const double u1 = uniform(), u2 = uniform(), u3 = uniform();
-    const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
-    const double t2 = 2.0 * std::numbers::pi * u2, t3 = 2.0 * std::numbers::pi * u3;
-    return Quat(b * std::cos(t3), a * std::sin(t2), a * std::cos(t2), b * std::sin(t3)).normalized();
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
-
-/// Distance t at which the ray t·u from `origin` (inside the body) leaves it [m].
-double rayExit(const ConvexPolyhedron& poly, const Vec3& origin, const Vec3& u) {
-  double t = std::numeric_limits<double>::infinity();
-  for (const geo::Face& f : poly.faces()) {
-    const double nu = f.plane.normal.dot(u);
-    if (nu > 0.0) t = std::min(t, -f.plane.signedDistance(origin) / nu);
-  }
-  return t;
-}
-
-Vec3 supportVertex(const ConvexPolyhedron& poly, const Vec3& u) {
-  const auto& vs = poly.vertices();
-  return *std::max_element(vs.begin(), vs.end(),
-                           [&](const Vec3& p, const Vec3& q) { return u.dot(p) < u.dot(q); });
-}
 
 struct PairSet {
   std::vector<ConvexPolyhedron> a, b;  // world-placed bodies, pair i at x = i · kPairSpacing

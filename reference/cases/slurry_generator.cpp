@@ -23,11 +23,6 @@ namespace {
 /// bounding spheres hold more than the grains, so above 0.3 the placement would fail or take very long.
 constexpr double kMaxVolumeFraction = 0.3;
 
-/// [0, 1) from the top 53 bits, the mapping geometry/shapes.cpp uses (platform independent).
-double uniform01(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
-
 std::string num(double v) {
   return io::formatNumber(v, 6);
 }
@@ -175,7 +170,7 @@ nlohmann::json generateSlurryCase(const SlurrySpec& s, const std::string& fileNa
   while (true) {
     Grain g;
     g.seed = rng();
-    g.radius = s.radiusMin + (s.radiusMax - s.radiusMin) * uniform01(rng);
+    g.radius = s.radiusMin + (s.radiusMax - s.radiusMin) * geometry::shapes::uniform01(rng);
     std::vector<geometry::Plane> planes =
         geometry::shapes::randomGrainPlanes({s.planes, g.seed, g.radius, s.minRatio});
     const auto shape = geometry::ConvexPolyhedron::fromPlanes(planes, "grain");
@@ -201,8 +196,9 @@ nlohmann::json generateSlurryCase(const SlurrySpec& s, const std::string& fileNa
                  " m with the clearance: widen the gap or the box, or draw smaller grains");
     bool ok = false;
     for (int attempt = 0; attempt < s.maxAttempts && !ok; ++attempt) {
-      g.centre = Vec3(s.lengthX * uniform01(rng), yLow + (yHigh - yLow) * uniform01(rng),
-                      s.lengthZ * uniform01(rng));
+      g.centre = Vec3(s.lengthX * geometry::shapes::uniform01(rng),
+                      yLow + (yHigh - yLow) * geometry::shapes::uniform01(rng),
+                      s.lengthZ * geometry::shapes::uniform01(rng));
       ok = true;
       const auto mine = g.dilated.transformed(geometry::Pose{g.centre});
       for (std::size_t j = 0; j < placed.size() && ok; ++j) {

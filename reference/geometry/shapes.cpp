@@ -55,11 +55,6 @@ std::vector<Vec3> dodecahedronVertices() {
   return v;
 }
 
-/// Uniform double in [0, 1) from the top 53 bits: the same numbers on every platform.
-double uniform01(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
-
 Vec3 uniformDirection(std::mt19937_64& rng) {
   const double z = 2.0 * uniform01(rng) - 1.0;
   const double phi = 2.0 * std::numbers::pi * uniform01(rng);

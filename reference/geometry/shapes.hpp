@@ -3,10 +3,17 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
 
 #include "geometry/convex_polyhedron.hpp"
 
 namespace demsph::geometry::shapes {
+
+/// A uniform double in [0, 1) from the top 53 bits of one draw: the library's own mapping (the standard's
+/// distributions are implementation-defined), so a seed gives the same numbers on every platform.
+inline double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 ConvexPolyhedron box(const Vec3& size);              ///< edge lengths along x, y, z [m]
 ConvexPolyhedron cube(double edge);                  ///< [m]

@@ -24,6 +24,7 @@
 #include <sstream>
 
 #include "cases/case_reader.hpp"
+#include "coupling/icosahedron_stokes.hpp"
 #include "geometry/shapes.hpp"
 #include "run/run_case.hpp"
 #include "run/run_test_support.hpp"
@@ -38,15 +39,6 @@ constexpr double kEta = 0.09;         // PEG300 [Pa s]
 constexpr double kU = 5.0;            // the midplane velocity [m/s]
 constexpr double kShearRate = 0.5e6;  // γ̇ = 10 m/s / 20 µm [1/s]
 
-/// The icosahedron's Stokes radii (data/reference/icosahedron_stokes.json: boundary-element values) [m].
-struct StokesRadii {
-  double translational, rotational;
-};
-StokesRadii icosahedronRadii() {
-  const json d = json::parse(readText(sourcePath("data/reference/icosahedron_stokes.json")));
-  return {d["values"]["translational_radius"]["value"].get<double>(),
-          d["values"]["rotational_radius"]["value"].get<double>()};
-}
 /// Unbounded Stokes drag at the midplane speed, 6π η R_t U = 14.63 µN [N].
 double stokesDrag() {
   return 6.0 * std::numbers::pi * kEta * icosahedronRadii().translational * kU;

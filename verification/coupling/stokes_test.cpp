@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cases/case_reader.hpp"
+#include "coupling/icosahedron_stokes.hpp"
 #include "geometry/shapes.hpp"
 #include "run/run_case.hpp"
 #include "run/run_test_support.hpp"
@@ -28,16 +29,6 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 constexpr double kEta = 0.09, kRho0 = 1130.0;
-
-/// The icosahedron's Stokes radii (data/reference/icosahedron_stokes.json: boundary-element values).
-struct StokesRadii {
-  double translational, rotational;
-};
-StokesRadii icosahedronRadii() {
-  const json d = json::parse(readText(sourcePath("data/reference/icosahedron_stokes.json")));
-  return {d["values"]["translational_radius"]["value"].get<double>(),
-          d["values"]["rotational_radius"]["value"].get<double>()};
-}
 
 /// Hasimoto (1959): the drag of a simple cubic array of spheres of radius R and spacing L over Stokes' drag.
 double hasimotoK(double rOverL) {
