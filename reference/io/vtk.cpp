@@ -206,9 +206,13 @@ std::string bodiesVtpName(std::size_t index) {
 }
 
 void PvdCollection::add(double time, const std::string& dataFile) {
+  addParts(time, {&dataFile, 1});
+}
+
+void PvdCollection::addParts(double time, std::span<const std::string> parts) {
   if (!std::isfinite(time))
     throw OutputError(file_.string() + ": the time is not finite; refusing to write it");
-  entries_.push_back(Entry{time, dataFile});
+  for (std::size_t i = 0; i < parts.size(); ++i) entries_.push_back(Entry{time, i, parts[i]});
   writeFileAtomically(file_, text());
 }
 
@@ -218,8 +222,8 @@ std::string PvdCollection::text() const {
   out += "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
   out += "  <Collection>\n";
   for (const Entry& e : entries_) {
-    out += "    <DataSet timestep=\"" + formatNumber(e.time) + "\" group=\"\" part=\"0\" file=\"" +
-           xmlEscape(e.file) + "\"/>\n";
+    out += "    <DataSet timestep=\"" + formatNumber(e.time) + "\" group=\"\" part=\"" +
+           std::to_string(e.part) + "\" file=\"" + xmlEscape(e.file) + "\"/>\n";
   }
   out += "  </Collection>\n";
   out += "</VTKFile>\n";

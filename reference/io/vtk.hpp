@@ -1,6 +1,8 @@
 // VTK XML output for ParaView: one PolyData file per output (fluid_000000.vtp, ... or bodies_000000.vtp, ...)
-// and a collection (fluid.pvd, bodies.pvd) listing them with their times. ASCII, numbers written as the
-// shortest text that reads back exactly, in the solver's scalar type (Float64 for double, Float32 for float).
+// and a collection (fluid.pvd, bodies.pvd) listing them with their times; a coupled run adds scene.pvd, whose
+// every time lists both files as its parts 0 (fluid) and 1 (bodies), so that one file opens the whole scene.
+// ASCII, numbers written as the shortest text that reads back exactly, in the solver's scalar type (Float64
+// for double, Float32 for float).
 //
 // A fluid .vtp holds the particles as Points (their positions), one vertex cell per particle (Verts, so every
 // representation of ParaView shows them), the point data velocity [m/s] (3 components), density [kg/m³] and
@@ -61,18 +63,24 @@ void writeBodiesVtp(const std::filesystem::path& file, const SurfaceMesh& mesh, 
 std::string bodiesVtpName(std::size_t index);
 
 /// The .pvd collection: the data files and their times, rewritten whole on every add() so that it is valid
-/// while a run is going on and after it stops.
+/// while a run is going on and after it stops. A time may have several parts (one DataSet each, part="0",
+/// "1", ...: ParaView's PVD reader shows them together, as the blocks of one multiblock data set).
 class PvdCollection {
  public:
   explicit PvdCollection(std::filesystem::path file) : file_(std::move(file)) {}
-  /// Add `dataFile` (a name relative to the .pvd's folder) at `time` [s] and rewrite the collection.
+  /// Add `dataFile` (relative to the .pvd's folder) at `time` [s] as part 0 and rewrite the collection.
   void add(double time, const std::string& dataFile);
+  /// Add `parts` (names relative to the .pvd's folder) at `time` [s], parts[i] as part i, and rewrite the
+  /// collection once.
+  void addParts(double time, std::span<const std::string> parts);
   std::string text() const;
+  /// The number of DataSet entries (times × parts).
   std::size_t size() const { return entries_.size(); }
 
  private:
   struct Entry {
     double time;
+    std::size_t part;
     std::string file;
   };
   std::filesystem::path file_;

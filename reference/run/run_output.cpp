@@ -26,7 +26,7 @@ fs::path RunOutput::prepare(const fs::path& dir) {
                           (ec ? ": " + ec.message() : std::string(": a file of that name exists")));
   }
   static const std::regex kOwn(
-      R"(summary\.json|series\.csv|(fluid|bodies)\.pvd|(fluid|bodies)_[0-9]{6}\.vtp)");
+      R"(summary\.json|series\.csv|(fluid|bodies|scene)\.pvd|(fluid|bodies)_[0-9]{6}\.vtp)");
   std::vector<fs::path> stale;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     if (e.is_regular_file() && std::regex_match(e.path().filename().string(), kOwn))
@@ -43,7 +43,10 @@ RunOutput::RunOutput(const fs::path& dir, std::vector<std::string> columns, bool
     : dir_(prepare(dir)), series_(dir_ / "series.csv", std::move(columns)) {
   if (!vtk) return;
   pvd_.emplace(dir_ / (what == Vtk::Bodies ? "bodies.pvd" : "fluid.pvd"));
-  if (what == Vtk::Both) bodiesPvd_.emplace(dir_ / "bodies.pvd");
+  if (what == Vtk::Both) {
+    bodiesPvd_.emplace(dir_ / "bodies.pvd");
+    scenePvd_.emplace(dir_ / "scene.pvd");
+  }
 }
 
 void RunOutput::writeSummary(const io::RunSummary& summary) const {

@@ -46,12 +46,13 @@ io::SurfaceMesh surfaceMesh(const Solver& solver) {
 class RunOutput {
  public:
   /// What the VTK files show: the fluid particles (fluid_NNNNNN.vtp, fluid.pvd), the DEM bodies' surfaces
-  /// (bodies_NNNNNN.vtp, bodies.pvd), or both (a coupled run: two collections with the same times).
+  /// (bodies_NNNNNN.vtp, bodies.pvd), or both (a coupled run: the two collections with the same times, and
+  /// scene.pvd, which lists both files of every time as its parts 0 and 1).
   enum class Vtk { Fluid, Bodies, Both };
 
   /// Create `dir` if needed and remove what a previous run left there (summary.json, series.csv, fluid.pvd,
-  /// bodies.pvd and files named fluid_NNNNNN.vtp or bodies_NNNNNN.vtp; nothing else), then start series.csv
-  /// with `columns`.
+  /// bodies.pvd, scene.pvd and files named fluid_NNNNNN.vtp or bodies_NNNNNN.vtp; nothing else), then start
+  /// series.csv with `columns`.
   RunOutput(const std::filesystem::path& dir, std::vector<std::string> columns, bool vtk,
             Vtk what = Vtk::Fluid);
 
@@ -79,7 +80,7 @@ class RunOutput {
     ++count_;
   }
   /// One output time of a coupled run: a series.csv row and, with VTK, fluid_<count>.vtp and
-  /// bodies_<count>.vtp with their entries in fluid.pvd and bodies.pvd.
+  /// bodies_<count>.vtp with their entries in fluid.pvd, bodies.pvd and (both, as parts 0 and 1) scene.pvd.
   template <class Real, class MakeMesh>
   void writeBoth(double t, const sph::FluidState<Real>& s, MakeMesh&& mesh,
                  std::span<const double> monitorValues) {
@@ -90,6 +91,8 @@ class RunOutput {
       const std::string bodies = io::bodiesVtpName(count_);
       io::writeBodiesVtp(dir_ / bodies, mesh(), t);
       bodiesPvd_->add(t, bodies);
+      const std::string parts[] = {name, bodies};
+      scenePvd_->addParts(t, parts);
     }
     series_.row(t, monitorValues);
     ++count_;
@@ -106,6 +109,7 @@ class RunOutput {
   io::SeriesWriter series_;
   std::optional<io::PvdCollection> pvd_;
   std::optional<io::PvdCollection> bodiesPvd_;  ///< Vtk::Both only
+  std::optional<io::PvdCollection> scenePvd_;   ///< Vtk::Both only
   std::size_t count_ = 0;
 };
 

@@ -11,6 +11,9 @@ target_link_libraries(run_dispatch_test PRIVATE demsph_run)
 # Couette flow between two plates: momentum balance to round-off, the plate force against η A V / s.
 demsph_add_test(run_coupled_variants_test SOURCES coupled_variants_test.cpp)
 target_link_libraries(run_coupled_variants_test PRIVATE demsph_run)
+# A coupled run's scene.pvd: both files of every output time as parts 0 and 1, at fluid.pvd's times (< 1 s).
+demsph_add_test(run_scene_output_test SOURCES scene_output_test.cpp)
+target_link_libraries(run_scene_output_test PRIVATE demsph_run)
 demsph_add_test(run_loop_test SOURCES run_loop_test.cpp)
 target_link_libraries(run_loop_test PRIVATE demsph_run)
 # Threads do not change a run: a fluid, a coupled and a DEM case on 1 and 2 threads, outputs hashed (~5 s).

@@ -146,6 +146,36 @@ TEST(VtkOutput, CollectionListsEveryFileWithItsTime) {
   EXPECT_EQ(io::fluidVtpName(12), "fluid_000012.vtp");
 }
 
+// A collection of two parts per time (scene.pvd of a coupled run): after every addParts the file on disk is a
+// whole collection holding every time so far, each with part 0 and part 1 in that order and its own time.
+TEST(VtkOutput, CollectionOfPartsIsWholeAfterEveryAdd) {
+  const fs::path dir = freshDir();
+  io::PvdCollection pvd(dir / "scene.pvd");
+  const double times[] = {0.0, 1e-9, 2.5e-9};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string parts[] = {io::fluidVtpName(i), io::bodiesVtpName(i)};
+    pvd.addParts(times[i], parts);
+    const XmlElement root = parseXml(readText(dir / "scene.pvd"));
+    EXPECT_EQ(root.attr("type"), "Collection");
+    const auto sets = root.one("Collection").all("DataSet");
+    ASSERT_EQ(sets.size(), 2 * (i + 1));
+    EXPECT_EQ(pvd.size(), sets.size());
+    for (std::size_t k = 0; k <= i; ++k) {
+      EXPECT_EQ(sets[2 * k]->attr("part"), "0");
+      EXPECT_EQ(sets[2 * k]->attr("file"), io::fluidVtpName(k));
+      EXPECT_EQ(sets[2 * k + 1]->attr("part"), "1");
+      EXPECT_EQ(sets[2 * k + 1]->attr("file"), io::bodiesVtpName(k));
+      for (std::size_t j : {2 * k, 2 * k + 1})
+        EXPECT_EQ(numbers<double>(sets[j]->attr("timestep"))[0],
+                  times[k]);  // exact: shortest round-trip text
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir / "scene.pvd.tmp"));
+  const std::string bad[] = {"a.vtp", "b.vtp"};
+  EXPECT_THROW(pvd.addParts(std::numeric_limits<double>::quiet_NaN(), bad), io::OutputError);
+  EXPECT_EQ(parseXml(readText(dir / "scene.pvd")).one("Collection").all("DataSet").size(), 6u);
+}
+
 TEST(VtkOutput, NonFiniteValuesAreRefusedAndNothingIsWritten) {
   const fs::path dir = freshDir();
   auto s = sample<double>(5);
