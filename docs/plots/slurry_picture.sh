@@ -78,14 +78,17 @@ t_fluid=$(awk -v mode=time -f "$here/vtp_side_view.awk" "$run_dir/$fluid_vtp")
 [[ $t_fluid == "$(info time)" ]] ||
   { echo "$0: $fluid_vtp (t = $t_fluid s) and $bodies_vtp (t = $(info time) s) are not of one time" >&2; exit 1; }
 
-# The case's name and the monitors' reference from summary.json (a run stopped before its end has none: then the
-# folder's name and no reference line).
+# The case's name and the workpiece monitor's reference η A V / s [N] from summary.json (a run stopped before its
+# end has none: then from RUN_DIR/case.json, or the folder's name and no reference line).
 summary=$run_dir/summary.json
 case_name=$(basename "$run_dir")
 fref=0
 if [[ -f $summary ]]; then
   case_name=$(jq -r '.case' "$summary")
   fref=$(jq '.monitors.workpiece_force.reference.value[0] // 0' "$summary")
+elif [[ -f $run_dir/case.json ]]; then
+  case_name=$(jq -r '.name' "$run_dir/case.json")
+  fref=$(jq '.monitors.workpiece_force.reference.value[0] // 0' "$run_dir/case.json")
 fi
 n_fluid=$(wc -l <"$tmp/fluid.dat")
 title=$(printf '%s at t = %g ns: %s grains, %s fluid particles, seen along −z through the whole cell' "$case_name" \
