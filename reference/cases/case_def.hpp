@@ -374,10 +374,18 @@ struct WallForceMonitor {
 struct ContactCountMonitor {
   static constexpr const char* kType = "contact_count";  ///< contacts of the last force evaluation [-]
 };
+/// The power balance of a run with prescribed bodies (docs/case-format.md, docs/validation.md "Power
+/// balance"): the power the prescribed bodies put in, the viscous and contact dissipation, the fluid's
+/// compression power and the contacts' elastic power [W], and the kinetic energies of the fluid and of the
+/// free bodies [J] (columns NAME_input … NAME_kinetic_bodies, monitor_table.cpp).
+struct PowerBalanceMonitor {
+  static constexpr const char* kType = "power_balance";
+};
 using MonitorKind = std::variant<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor,
                                  MaxMachMonitor, VelocityProfileMonitor, PressureProfileMonitor,
                                  BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
-                                 BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor, WallForceMonitor>;
+                                 BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor, WallForceMonitor,
+                                 PowerBalanceMonitor>;
 
 /// An independent value a monitor's window mean is compared with (printed at the end of `run`, written to
 /// summary.json): one number per column, in the monitor's unit, and where it comes from.

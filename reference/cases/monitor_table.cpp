@@ -109,6 +109,7 @@ constexpr MonitorType kMonitorTypes[] = {
     row<BodyTorqueMonitor>(Bodies, kBodyKeys, Vector, "N m", parseBodyMonitor<BodyTorqueMonitor>),
     row<ContactCountMonitor>(Bodies, {}, Scalar, "-", parseBare<ContactCountMonitor>),
     row<WallForceMonitor>(Walls, kWallKeys, Vector, "N", parseWallForce),
+    row<PowerBalanceMonitor>(Bodies, {}, Power, "W (kinetic_*: J)", parseBare<PowerBalanceMonitor>),
 };
 
 constexpr bool inKindOrder() {
@@ -236,6 +237,11 @@ std::vector<std::string> monitorColumns(const MonitorDef& monitor) {
           monitor.kind);
       std::vector<std::string> columns;
       for (int i = 0; i < bins; ++i) columns.push_back(n + "_" + std::to_string(i));
+      return columns;
+    }
+    case Power: {
+      std::vector<std::string> columns;
+      for (std::string_view suffix : kPowerBalanceColumns) columns.push_back(n + "_" + std::string(suffix));
       return columns;
     }
   }

@@ -31,7 +31,13 @@ enum class MonitorColumns {
   Vector,  ///< NAME_x, NAME_y, NAME_z
   Range,   ///< NAME_min, NAME_max
   Bins,    ///< NAME_0 … NAME_<bins−1>
+  Power,   ///< NAME_input, NAME_viscous, NAME_contact, NAME_compression, NAME_contact_elastic,
+           ///< NAME_kinetic_fluid, NAME_kinetic_bodies (power_balance; kPowerBalanceColumns)
 };
+
+/// The column suffixes of a power_balance monitor, in order: five powers [W], then two energies [J].
+inline constexpr std::string_view kPowerBalanceColumns[] = {
+    "input", "viscous", "contact", "compression", "contact_elastic", "kinetic_fluid", "kinetic_bodies"};
 
 /// What the monitors of a case may name: whether it has a fluid, its bodies, its fluid's walls.
 struct MonitorContext {

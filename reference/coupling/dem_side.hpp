@@ -34,6 +34,9 @@ class DemSide {
   /// Broad-phase pairs (overlapping bounding spheres, one body free) of the last force evaluation [-].
   virtual std::size_t candidateCount() const = 0;
   virtual double kineticEnergy() const = 0;
+  /// The powers of the contacts of the last force evaluation [W] (dem::ContactPower; zero for a side
+  /// without contacts).
+  virtual dem::ContactPower contactPower() const { return {}; }
   virtual std::string_view detectorName() const = 0;
   virtual std::string_view lawName() const = 0;
   virtual std::string_view frictionName() const = 0;
@@ -59,6 +62,7 @@ class DemSideOf final : public DemSide {
   std::span<const dem::Contact> contacts() const override { return solver_.contacts(); }
   std::size_t candidateCount() const override { return solver_.candidateCount(); }
   double kineticEnergy() const override { return solver_.kineticEnergy(); }
+  dem::ContactPower contactPower() const override { return solver_.contactPower(); }
   std::string_view detectorName() const override { return kernels::nameOf<Detector>(); }
   std::string_view lawName() const override { return kernels::nameOf<Law>(); }
   std::string_view frictionName() const override { return kernels::nameOf<Friction>(); }

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "coupling/dem_side.hpp"
+#include "coupling/wall_power.hpp"
 #include "geometry/shell_particles.hpp"
 #include "kernels/coupling/coupling_torque.hpp"
 #include "kernels/coupling/dummy_particles.hpp"
@@ -138,6 +139,42 @@ class DummyParticleCoupling {
   /// The body dummy particle w belongs to [-].
   std::uint32_t bodyOf(std::size_t w) const { return bodyOf_[w]; }
   bool dry(std::size_t w) const { return dry_[w] != 0; }
+
+  /// The dummy particles' pair powers (wall_power.hpp) [W] for the pairs of the last apply, at the fluid's
+  /// and the bodies' present velocities, densities and pressures (the dummy particles' own state, p_w, ρ_w
+  /// and the no-slip velocity, is the last apply's). A pass apart from apply; serial.
+  WallPower wallPower(const DemSide& dem, const sph::FluidState<Real>& state) const {
+    const auto bodies = dem.bodies();
+    const double h = fluid_.h, m = fluid_.mass;
+    const kernels::MorrisViscosity::Params visc{fluid_.eta};
+    WallPower power;
+    const std::size_t n = std::min(state.size(), pairStart_.empty() ? 0 : pairStart_.size() - 1);
+    for (std::size_t a = 0; a < n; ++a) {
+      const double pa = double(state.p[a]), rhoA = double(state.rho[a]);
+      const Vec3 va = state.v[a].template cast<double>();
+      for (std::uint32_t k = pairStart_[a]; k < pairStart_[a + 1]; ++k) {
+        const std::uint32_t w = pairW_[k];
+        const dem::RigidBody& b = bodies[bodyOf_[w]].body;
+        const Vec3 vrel = va - (b.v + b.omega().cross(lever_[w]));
+        const Vec3& d = pairD_[k];
+        const double r = d.norm();
+        const double dWdr = kernels::kernelDWdr<Kernel>(r, h);
+        const double mw = rhoW_[w] * volume_[w];
+        const Vec3 aP = kernels::pressureAcceleration(mw, pa, rhoA, pW_[w], rhoW_[w], Vec3((dWdr / r) * d));
+        const kernels::MorrisViscosity::Pair<double> pv{mw, rhoA, rhoW_[w], d, Vec3(va - vNoSlip_[w]),
+                                                        r,  dWdr, h,        0.0};
+        power.viscous -= m * kernels::MorrisViscosity::acceleration(visc, pv).dot(vrel);
+        power.other -= m * aP.dot(vrel);
+      }
+    }
+    if (torqueModel_ == kernels::CouplingTorque::SymmetricStress)
+      for (std::size_t i = 0; i < bodies.size() && i < wetted_.size(); ++i)
+        if (wetted_[i])
+          power.viscous -= kernels::symmetricStressTorque(fluid_.eta, bodies[i].local.volume(),
+                                                          bodies[i].body.omega())
+                               .dot(bodies[i].body.omega());
+    return power;
+  }
 
  private:
   void place(std::span<const dem::DemBody> bodies) {

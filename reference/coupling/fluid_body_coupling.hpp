@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "coupling/dem_side.hpp"
+#include "coupling/wall_power.hpp"
 #include "geometry/closest_point.hpp"
 #include "kernels/coupling/coupling_torque.hpp"
 #include "kernels/coupling/virtual_particle.hpp"
@@ -352,6 +353,59 @@ class FluidBodyCoupling {
     std::size_t n = 0;
     for (const Group& g : groups_) n += g.grid.builds();
     return n;
+  }
+
+  /// The wall law's powers (wall_power.hpp) [W] at the fluid's and the bodies' present positions and
+  /// velocities (the bodies where the last apply had them): each particle's contacts found again as apply
+  /// finds them, the law evaluated twice, as it is and at zero relative velocity (its repulsion alone); the
+  /// difference is the viscous part. A pass apart from apply; serial.
+  WallPower wallPower(const DemSide& dem, const sph::FluidState<Real>& state) const {
+    const auto bodies = dem.bodies();
+    const double m = double(state.mass);
+    WallPower power;
+    if (groupedBodies_ != bodies.size()) return power;  // no apply yet
+    std::vector<Best> best;
+    for (std::size_t p = 0; p < state.size(); ++p) {
+      search(state.x[p].template cast<double>(), best);
+      for (const Best& b : best) {
+        const dem::RigidBody& body = bodies[b.body].body;
+        // The normal as contact() takes it.
+        Vec3 normal;
+        const Vec3 toParticle = b.particle - b.point;
+        if (b.signedDistance > 1e-12 * fluid_.spacing) {
+          normal = toParticle / b.signedDistance;
+        } else {
+          const double len = toParticle.norm();
+          if (len > 1e-12 * fluid_.spacing)
+            normal = -toParticle / len;
+          else if (b.faceNormal.squaredNorm() > 0.0)
+            normal = b.faceNormal;
+          else {
+            const Vec3 r = b.particle - body.x;
+            normal = r.norm() > 0.0 ? Vec3(r.normalized()) : Vec3::UnitY();
+          }
+        }
+        const Vec3 vSurface = body.v + body.omega().cross(Vec3(b.point - body.x));
+        kernels::WallContact c;
+        c.distance = std::max(b.signedDistance, minDistance_);
+        c.normal = normal;
+        c.relativeVelocity = state.v[p].template cast<double>() - vSurface;
+        c.density = double(state.rho[p]);
+        const Vec3 a = Wall::template acceleration<Kernel>(params_, c);
+        kernels::WallContact still = c;
+        still.relativeVelocity = Vec3::Zero();
+        const Vec3 aStill = Wall::template acceleration<Kernel>(params_, still);
+        power.viscous -= m * (a - aStill).dot(c.relativeVelocity);
+        power.other -= m * aStill.dot(c.relativeVelocity);
+      }
+    }
+    if (torqueModel_ == kernels::CouplingTorque::SymmetricStress)
+      for (std::size_t i = 0; i < bodies.size() && i < wetted_.size(); ++i)
+        if (wetted_[i])
+          power.viscous -= kernels::symmetricStressTorque(fluid_.eta, bodies[i].local.volume(),
+                                                          bodies[i].body.omega())
+                               .dot(bodies[i].body.omega());
+    return power;
   }
 
  private:

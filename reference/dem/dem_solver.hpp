@@ -78,6 +78,19 @@ struct Contact {
   Vec3 tangentialForce = Vec3::Zero();  ///< friction force on a [N]
 };
 
+/// The powers of the contacts of one force evaluation [W] (DemSolver::contactPower; the power_balance
+/// monitor, docs/validation.md "Power balance"). Each normal force is split into its elastic part Fe (the
+/// law at ḋ = 0) and the rest, the damping Fn − Fe (with the clip at Fn = 0 of the volume laws: all of the
+/// rest). The relative velocity (ḋ its normal part, v_t the rest) is the bodies' when it is called: after a
+/// step's second kick, the full-step velocity, with which the trapezoidal rule over the steps gives the
+/// step's kinetic energy change exactly (Velocity Verlet: −½dt F·v at the half step telescopes); the
+/// half-step rate the law saw would leave an O(dt/t_c) bias (8 % of the energy lost at t_c/50).
+struct ContactPower {
+  double damping = 0.0;   ///< Σ (Fn − Fe) ḋ: the energy the damping takes [W]
+  double friction = 0.0;  ///< Σ −F_t·v_t: the energy friction takes [W]
+  double elastic = 0.0;   ///< Σ Fe ḋ: the rate at which the contacts' elastic forces store energy [W]
+};
+
 /// The area of the largest face of a body's polyhedron [m²]; 0 for a true sphere (it has no face).
 inline double largestFaceArea(const DemBody& b) {
   if (b.isSphere()) return 0.0;
@@ -216,6 +229,31 @@ class DemSolver {
   }
   const DemParams& params() const {
     return params_;
+  }
+
+  /// The powers of the contacts of the last force evaluation (ContactPower) [W]: a pass over contacts() that
+  /// re-evaluates each law at ḋ = 0, apart from the force loop (which it leaves alone).
+  ContactPower contactPower() const {
+    ContactPower p;
+    for (const Contact& c : contacts_) {
+      const DemBody& A = bodies_[c.a];
+      const DemBody& B = bodies_[c.b];
+      const kernels::PairScale scale{A.radius(), B.radius(), A.contactMass(), B.contactMass()};
+      const kernels::ContactGeometry g{true, c.volume, c.point, c.normal, c.depth};
+      const double elastic = Law::force(Law::mix(A.material, B.material, scale), g, 0.0);
+      // v_A − v_B at the contact point now, B's lever by minimum image (b met through a periodic image).
+      const Vec3 vA = A.body.v + A.body.omega().cross(c.point - A.body.x);
+      const Vec3 vB = B.body.v + B.body.omega().cross(params_.box.minimumImage(B.body.x, c.point));
+      const Vec3 vrel = vA - vB;
+      const double rate = vrel.dot(c.normal);
+      p.damping += (c.normalForce - elastic) * rate;
+      p.elastic += elastic * rate;
+      if constexpr (!std::is_same_v<Friction, kernels::NoFriction>) {
+        const Vec3 vt = vrel - rate * c.normal;
+        p.friction -= c.tangentialForce.dot(vt);
+      }
+    }
+    return p;
   }
 
   /// Total kinetic energy of the free bodies, translational and rotational [J].

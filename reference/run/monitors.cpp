@@ -111,7 +111,14 @@ DemMonitorSet::DemMonitorSet(std::vector<cases::MonitorDef> monitors, const std:
   }
 }
 
-void DemMonitorSet::sample(double t, std::span<const dem::DemBody> bodies, std::size_t contacts) {
+bool MonitorSeries::hasPowerBalance() const {
+  return std::any_of(monitors_.begin(), monitors_.end(), [](const cases::MonitorDef& m) {
+    return std::holds_alternative<cases::PowerBalanceMonitor>(m.kind);
+  });
+}
+
+void DemMonitorSet::sample(double t, std::span<const dem::DemBody> bodies, std::size_t contacts,
+                           const PowerTerms& power) {
   double* row = newRow(t);
   for (std::size_t i = 0; i < monitors_.size(); ++i) {
     double* out = row + offsets_[i];
@@ -133,6 +140,23 @@ void DemMonitorSet::sample(double t, std::span<const dem::DemBody> bodies, std::
             out[0] = e;
           } else if constexpr (std::is_same_v<Kind, cases::ContactCountMonitor>) {
             out[0] = double(contacts);
+          } else if constexpr (std::is_same_v<Kind, cases::PowerBalanceMonitor>) {
+            // The columns of cases::kPowerBalanceColumns, in order (power_balance.hpp).
+            double input = 0.0, kinetic = 0.0;
+            for (const dem::DemBody& d : bodies) {
+              const dem::RigidBody& b = d.body;
+              if (b.motion == dem::Motion::Free)
+                kinetic += b.kineticEnergy();
+              else
+                input -= b.force.dot(b.v) + b.torque.dot(b.omega());
+            }
+            out[0] = input;
+            out[1] = power.viscous;
+            out[2] = power.contact.damping + power.contact.friction;
+            out[3] = power.compression;
+            out[4] = power.contact.elastic;
+            out[5] = power.kineticFluid;
+            out[6] = kinetic;
           } else if constexpr (std::is_same_v<Kind, cases::BodyPositionMonitor>) {
             put(mean([](const dem::RigidBody& b) { return b.x; }));
           } else if constexpr (std::is_same_v<Kind, cases::BodyVelocityMonitor>) {

@@ -19,6 +19,7 @@
 #include "cases/case_def.hpp"
 #include "dem/dem_solver.hpp"
 #include "io/summary.hpp"
+#include "run/power_balance.hpp"
 #include "sph/fluid_state.hpp"
 
 namespace demsph::run {
@@ -57,6 +58,9 @@ class MonitorSeries {
   std::optional<NonFinite> lastNonFinite() const;
   /// Forget the last sample.
   void dropLast();
+
+  /// Whether a power_balance monitor is among them (its terms are then computed for each sample).
+  bool hasPowerBalance() const;
 
  protected:
   /// Start the sample at time t [s]: the row to fill, columns().size() values (monitor i from offsets_[i]).
@@ -125,15 +129,18 @@ struct BodyGroup {
 /// The monitors of a DEM run: body_position, body_velocity, body_angular_velocity, body_force, body_torque
 /// (of the body group a monitor names: a group of several copies reports the mean position and velocity,
 /// the angular velocity of its first copy (they move together), the total force and the total torque about
-/// the mean position), contact_count, and kinetic_energy (Σ over the free bodies of ½ m v² + ½ L·ω).
+/// the mean position), contact_count, kinetic_energy (Σ over the free bodies of ½ m v² + ½ L·ω) and
+/// power_balance (its input power and the bodies' kinetic energy from the bodies, the rest from PowerTerms).
 class DemMonitorSet : public MonitorSeries {
  public:
   /// A body monitor's "body" is looked up in `groups` (std::invalid_argument if absent: the case reader
   /// has checked the names).
   DemMonitorSet(std::vector<cases::MonitorDef> monitors, const std::vector<BodyGroup>& groups);
 
-  /// Evaluate every monitor on the bodies and the contact count of the last force evaluation at time t [s].
-  void sample(double t, std::span<const dem::DemBody> bodies, std::size_t contacts);
+  /// Evaluate every monitor on the bodies and the contact count of the last force evaluation at time t [s];
+  /// `power`: the fluid's and the contacts' terms of a power_balance monitor (power_balance.hpp).
+  void sample(double t, std::span<const dem::DemBody> bodies, std::size_t contacts,
+              const PowerTerms& power = {});
 
  private:
   std::vector<std::vector<std::size_t>> members_;  ///< per monitor: the group's bodies (body monitors only)
@@ -148,9 +155,9 @@ class CoupledMonitorSet : public MonitorSeries {
 
   template <class Real>
   void sample(double t, const sph::FluidState<Real>& state, std::span<const dem::DemBody> bodies,
-              std::size_t contacts) {
+              std::size_t contacts, const PowerTerms& power = {}) {
     fluid_.sample(t, state);
-    dem_.sample(t, bodies, contacts);
+    dem_.sample(t, bodies, contacts, power);
     double* row = newRow(t);
     const auto f = fluid_.last(), d = dem_.last();
     for (std::size_t i = 0; i < monitors_.size(); ++i) {

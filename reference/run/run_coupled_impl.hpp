@@ -93,7 +93,14 @@ class CoupledRun {
     insideMax_ = std::max<std::uint64_t>(insideMax_, coupling_.insideCount());
     couplingMax_ = std::max<std::uint64_t>(couplingMax_, coupling_.contactCount());
   }
-  void sample(double t) { monitors_.sample(t, fluid_.state(), dem_->bodies(), dem_->contactCount()); }
+  void sample(double t) {
+    // power_balance: its terms in passes of their own, only when a case asks for it (power_balance.hpp).
+    PowerTerms power;
+    if (monitors_.hasPowerBalance())
+      power = powerTerms<Kernel>(fluid_.state(), scene_.fluid.domain, fluid_.h(),
+                                 scene_.fluid.fluid.viscosity.value(), coupling_, *dem_);
+    monitors_.sample(t, fluid_.state(), dem_->bodies(), dem_->contactCount(), power);
+  }
   void write(RunOutput& out, double t) const {
     out.writeBoth(
         t, fluid_.state(), [&] { return surfaceMesh(*dem_); }, monitors_.last());

@@ -47,7 +47,11 @@ class DemRun {
                    step);  // at t = 0: bodies may start deep in one another
     contactsMax_ = std::max<std::uint64_t>(contactsMax_, solver_.contacts().size());
   }
-  void sample(double t) { monitors_.sample(t, solver_.bodies(), solver_.contacts().size()); }
+  void sample(double t) {
+    PowerTerms power;  // power_balance: the contacts' powers (no fluid)
+    if (monitors_.hasPowerBalance()) power.contact = solver_.contactPower();
+    monitors_.sample(t, solver_.bodies(), solver_.contacts().size(), power);
+  }
   void write(RunOutput& out, double t) const {
     out.writeBodies(
         t, [&] { return surfaceMesh(solver_); }, monitors_.last());

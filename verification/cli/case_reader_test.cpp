@@ -177,6 +177,9 @@ TEST(MonitorTable, TheDocsListEveryMonitorTypeWithItsKeysColumnsAndSide) {
         return "`NAME_min`, `NAME_max`";
       case MonitorColumns::Bins:
         return "`NAME_0` … `NAME_<bins−1>`";
+      case MonitorColumns::Power:
+        return "`NAME_input`, `NAME_viscous`, `NAME_contact`, `NAME_compression`, `NAME_contact_elastic`, "
+               "`NAME_kinetic_fluid`, `NAME_kinetic_bodies`";
     }
     return "?";
   };

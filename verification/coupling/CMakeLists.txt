@@ -34,3 +34,7 @@ target_link_libraries(coupling_stokes_test PRIVATE demsph_run)
 # placements: 13 s in Release, label `long`).
 demsph_add_test(coupling_fluid_packing_test SOURCES fluid_packing_test.cpp LONG "TheFluidFillsTheBoxLessTheBodyAtAnyPlacement")
 target_link_libraries(coupling_fluid_packing_test PRIVATE demsph_run)
+# The power balance (the power_balance monitor): the shortened Couette with three wall couplings, the pair
+# sum on a lattice, damped collisions (~10 s in Release; the Couette runs: label `long`).
+demsph_add_test(coupling_power_balance_test SOURCES power_balance_test.cpp LONG "PowerBalanceCouette[.]")
+target_link_libraries(coupling_power_balance_test PRIVATE demsph_run)
