@@ -151,7 +151,7 @@ TEST(CoupledCaseFormat, AnUnknownMonitorTypeInACoupledCaseListsBothSets) {
       doc, {"/monitors/q/type: expected a monitor type, one of \"kinetic_energy\", \"total_momentum\", "
             "\"density_range\", \"max_mach\", \"velocity_profile\", \"pressure_profile\", \"body_position\", "
             "\"body_velocity\", \"body_angular_velocity\", \"body_force\", \"body_torque\", "
-            "\"contact_count\", found \"pressure\""});
+            "\"contact_count\", \"power_balance\", found \"pressure\""});
 }
 
 TEST(CoupledCaseFormat, OneSidedCasesKeepTheirMonitorErrors) {
