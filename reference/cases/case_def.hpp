@@ -381,11 +381,11 @@ struct ContactCountMonitor {
 struct PowerBalanceMonitor {
   static constexpr const char* kType = "power_balance";
 };
-using MonitorKind = std::variant<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor,
-                                 MaxMachMonitor, VelocityProfileMonitor, PressureProfileMonitor,
-                                 BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
-                                 BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor, WallForceMonitor,
-                                 PowerBalanceMonitor>;
+using MonitorKind =
+    std::variant<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor, MaxMachMonitor,
+                 VelocityProfileMonitor, PressureProfileMonitor, BodyPositionMonitor, BodyVelocityMonitor,
+                 BodyAngularVelocityMonitor, BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor,
+                 WallForceMonitor, PowerBalanceMonitor>;
 
 /// An independent value a monitor's window mean is compared with (printed at the end of `run`, written to
 /// summary.json): one number per column, in the monitor's unit, and where it comes from.

@@ -161,7 +161,7 @@ class DummyParticleCoupling {
         const double dWdr = kernels::kernelDWdr<Kernel>(r, h);
         const double mw = rhoW_[w] * volume_[w];
         const Vec3 aP = kernels::pressureAcceleration(mw, pa, rhoA, pW_[w], rhoW_[w], Vec3((dWdr / r) * d));
-        const kernels::MorrisViscosity::Pair<double> pv{mw, rhoA, rhoW_[w], d, Vec3(va - vNoSlip_[w]),
+        const kernels::MorrisViscosity::Pair<double> pv{mw, rhoA, rhoW_[w], d,  Vec3(va - vNoSlip_[w]),
                                                         r,  dWdr, h,        0.0};
         power.viscous -= m * kernels::MorrisViscosity::acceleration(visc, pv).dot(vrel);
         power.other -= m * aP.dot(vrel);
@@ -170,9 +170,9 @@ class DummyParticleCoupling {
     if (torqueModel_ == kernels::CouplingTorque::SymmetricStress)
       for (std::size_t i = 0; i < bodies.size() && i < wetted_.size(); ++i)
         if (wetted_[i])
-          power.viscous -= kernels::symmetricStressTorque(fluid_.eta, bodies[i].local.volume(),
-                                                          bodies[i].body.omega())
-                               .dot(bodies[i].body.omega());
+          power.viscous -=
+              kernels::symmetricStressTorque(fluid_.eta, bodies[i].local.volume(), bodies[i].body.omega())
+                  .dot(bodies[i].body.omega());
     return power;
   }
 

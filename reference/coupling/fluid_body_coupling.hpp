@@ -402,9 +402,9 @@ class FluidBodyCoupling {
     if (torqueModel_ == kernels::CouplingTorque::SymmetricStress)
       for (std::size_t i = 0; i < bodies.size() && i < wetted_.size(); ++i)
         if (wetted_[i])
-          power.viscous -= kernels::symmetricStressTorque(fluid_.eta, bodies[i].local.volume(),
-                                                          bodies[i].body.omega())
-                               .dot(bodies[i].body.omega());
+          power.viscous -=
+              kernels::symmetricStressTorque(fluid_.eta, bodies[i].local.volume(), bodies[i].body.omega())
+                  .dot(bodies[i].body.omega());
     return power;
   }
 

@@ -11,7 +11,7 @@ namespace demsph::coupling {
 /// The wall terms' powers [W]: the energy per unit time they take from the fluid and the bodies together.
 struct WallPower {
   double viscous = 0.0;  ///< Σ −m a^visc·(v_a − v_s) (+ 2 η V |ω|² per wetted body with symmetric_stress)
-  double other = 0.0;    ///< Σ −m (a − a^visc)·(v_a − v_s)
+  double other = 0.0;  ///< Σ −m (a − a^visc)·(v_a − v_s)
 };
 
 }  // namespace demsph::coupling

@@ -43,7 +43,8 @@ struct FluidPairPower {
   double viscous = 0.0, compression = 0.0;
 };
 template <class Kernel, class Real>
-FluidPairPower fluidPairPower(const sph::FluidState<Real>& s, const sph::Domain& domain, double h, double eta) {
+FluidPairPower fluidPairPower(const sph::FluidState<Real>& s, const sph::Domain& domain, double h,
+                              double eta) {
   FluidPairPower out;
   sph::CellList<Real> cells;
   cells.build(s.x, domain, Real(Kernel::support * h));
@@ -55,7 +56,8 @@ FluidPairPower fluidPairPower(const sph::FluidState<Real>& s, const sph::Domain&
     const double dWdr = kernels::kernelDWdr<Kernel>(r, h);
     const double rhoI = double(s.rho[i]), rhoJ = double(s.rho[j]);
     const Eigen::Vector3d vij = (s.v[i] - s.v[j]).template cast<double>();
-    // Morris (Eq. 18): a_ij^V = m 2η r W'/(ρ_i ρ_j (r² + ε h²)) v_ij; pressure (Eq. 15) along ∇_i W = (W'/r) d.
+    // Morris (Eq. 18): a_ij^V = m 2η r W'/(ρ_i ρ_j (r² + ε h²)) v_ij; pressure (Eq. 15) along ∇_i W = (W'/r)
+    // d.
     out.viscous -= m * m * 2.0 * eta * r * dWdr / (rhoI * rhoJ * (r2 + epsH2)) * vij.squaredNorm();
     const double pTerm = double(s.p[i]) / (rhoI * rhoI) + double(s.p[j]) / (rhoJ * rhoJ);
     out.compression += m * m * pTerm * (dWdr / r) * d.dot(vij);

@@ -7,6 +7,8 @@
 //       continuum η γ̇² per unit volume;
 //   (c) a damped two-sphere collision: the contact damping integrated over the impact equals the kinetic
 //       energy lost, ½ m* v² (1 − e²), and the elastic part's integral vanishes.
+#include "run/power_balance.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,7 +26,6 @@
 #include "kernels/smoothing/cubic_spline.hpp"
 #include "kernels/smoothing/quintic_spline.hpp"
 #include "kernels/smoothing/wendland_c2.hpp"
-#include "run/power_balance.hpp"
 #include "run/run_case.hpp"
 #include "run/run_test_support.hpp"
 
@@ -62,7 +63,8 @@ CouettePower runCouettePower(const std::string& wall) {
   }
   const int layers = wall == "dummy_particles" ? 3 : 1;
   for (json& b : doc["bodies"]) b["tile"]["counts"] = {9, layers, 9};
-  doc["bodies"][0]["position"][1] = -(double(layers) - 0.5) * l;  // the bottom plate's top face stays at y = 0
+  doc["bodies"][0]["position"][1] =
+      -(double(layers) - 0.5) * l;  // the bottom plate's top face stays at y = 0
   doc["time"]["end"] = 0.5e-6;
   doc["monitors"] = {{"power", {{"type", "power_balance"}, {"window", 0.5}}}};
   const cases::CaseDef def = cases::parseCase(doc, "couette_s5_l1.json", sourcePath("data/cases/paper"));
@@ -85,8 +87,7 @@ CouettePower runCouettePower(const std::string& wall) {
   std::size_t first = 0;
   while (first < t.size() && t[first] < 0.25e-6 * (1.0 - 1e-9)) ++first;
   EXPECT_LT(first + 1, t.size());
-  if (first + 1 < t.size())
-    out.kineticRate = (e.back() - e[first]) / (t.back() - t[first]) / P0;
+  if (first + 1 < t.size()) out.kineticRate = (e.back() - e[first]) / (t.back() - t[first]) / P0;
   out.residual = out.input - out.viscous - out.compression - out.kineticRate;
   std::cout << "couette_s5_l1 (short) " << wall << ", over eta A V^2/s: input " << out.input << ", viscous "
             << out.viscous << ", compression " << out.compression << ", dE/dt " << out.kineticRate
@@ -142,8 +143,8 @@ TEST(PowerBalanceCouette, DummyParticlesPlateInputEqualsDissipation) {
 
 // ---- (b) the pair sum on a lattice ------------------------------------------------------------------------
 
-/// The Morris pair sum's dissipation [W] of v = (γ̇ y, 0, 0) on a simple cubic lattice of spacing l, h = 1.5 l,
-/// `layers` layers along y (not periodic), 15 × 15 along the periodic x and z (3 supports of the quintic).
+/// The Morris pair sum's dissipation [W] of v = (γ̇ y, 0, 0) on a simple cubic lattice of spacing l, h = 1.5
+/// l, `layers` layers along y (not periodic), 15 × 15 along the periodic x and z (3 supports of the quintic).
 template <class Kernel>
 double latticeShearDissipation(int layers, double l, double eta, double gammaDot) {
   const int n = 15;
@@ -199,10 +200,10 @@ TEST(PowerBalancePairSum, UniformShearDissipationIsEtaGammaDotSquaredOnALattice)
 // ---- (c) a damped collision -------------------------------------------------------------------------------
 
 struct Collision {
-  double lost = 0.0;     ///< kinetic energy lost [J]
-  double expected = 0.0; ///< ½ m* v² (1 − e²) from the rebound [J]
+  double lost = 0.0;                                    ///< kinetic energy lost [J]
+  double expected = 0.0;                                ///< ½ m* v² (1 − e²) from the rebound [J]
   double damping = 0.0, friction = 0.0, elastic = 0.0;  ///< ∫ power dt over the impact [J]
-  double initial = 0.0;  ///< kinetic energy before [J]
+  double initial = 0.0;                                 ///< kinetic energy before [J]
 };
 
 /// Two free true spheres of radius R (SiC-like density) approaching at relative speed v along x, offset by
@@ -238,8 +239,10 @@ Collision collide(const k::Material& m, double v, double offset, double steps) {
     out.friction += 0.5 * dt * (before.friction + now.friction);
     out.elastic += 0.5 * dt * (before.elastic + now.elastic);
     before = now;
-    if (!solver.contacts().empty()) started = true;
-    else if (started) break;
+    if (!solver.contacts().empty())
+      started = true;
+    else if (started)
+      break;
   }
   out.lost = out.initial - solver.kineticEnergy();
   const auto b = solver.bodies();
@@ -264,7 +267,8 @@ constexpr double kCollision = 0.01;
 
 TEST(PowerBalanceCollision, DampingIntegratedOverAHeadOnImpactIsTheKineticEnergyLost) {
   const double v = 1.0;
-  const Collision gh = collide<k::GeneralizedHertz, k::NoFriction>(k::Material{4e11, 0.2, 0.5, 0.0}, v, 0.0, 50);
+  const Collision gh =
+      collide<k::GeneralizedHertz, k::NoFriction>(k::Material{4e11, 0.2, 0.5, 0.0}, v, 0.0, 50);
   const Collision lv = collide<k::LinearVolume, k::NoFriction>(k::Material{4e11, 0.2, 0.5, 0.0}, v, 0.0, 50);
   k::Material liggghts{4e11, 0.2, 0.0, 0.0};
   liggghts.restitution = 0.7;
@@ -273,7 +277,7 @@ TEST(PowerBalanceCollision, DampingIntegratedOverAHeadOnImpactIsTheKineticEnergy
   reportCollision("linear_volume", lv);
   reportCollision("hertz_liggghts", hl);
   for (const Collision* c : {&gh, &lv, &hl}) {
-    EXPECT_GT(c->lost, 0.05 * c->initial);  // a damped impact: e well below 1
+    EXPECT_GT(c->lost, 0.05 * c->initial);                 // a damped impact: e well below 1
     EXPECT_NEAR(c->lost, c->expected, 1e-9 * c->initial);  // head on: the KE lost is ½ m* v² (1 − e²)
     EXPECT_NEAR(c->damping, c->lost, kCollision * c->lost);
     EXPECT_NEAR(c->elastic, 0.0, kCollision * c->lost);  // the elastic part returns what it took
@@ -289,8 +293,8 @@ TEST(PowerBalanceCollision, DampingIntegratedOverAHeadOnImpactIsTheKineticEnergy
 TEST(PowerBalanceCollision, DampingAndFrictionOfAGlancingImpactAreTheKineticEnergyLost) {
   // Offset by 0.5 R: friction (μ 0.3, smoothed Coulomb) slides and spins the spheres; translational and
   // rotational kinetic energy lost equals the damping and the friction dissipated.
-  const Collision c = collide<k::GeneralizedHertz, k::SmoothedCoulomb>(k::Material{4e11, 0.2, 0.5, 0.3}, 1.0,
-                                                                       0.5, 50);
+  const Collision c =
+      collide<k::GeneralizedHertz, k::SmoothedCoulomb>(k::Material{4e11, 0.2, 0.5, 0.3}, 1.0, 0.5, 50);
   reportCollision("generalized_hertz + smoothed_coulomb, glancing", c);
   EXPECT_GT(c.friction, 0.01 * c.initial);  // friction took a share that counts
   EXPECT_NEAR(c.damping + c.friction, c.lost, kCollision * c.lost);
