@@ -371,13 +371,53 @@ struct WallForceMonitor {
   static constexpr const char* kType = "wall_force";
   std::string wall;
 };
+/// Which contacts contact_count counts.
+enum class ContactsBetween {
+  All,   ///< every contact of the last force evaluation
+  Free,  ///< those between two free bodies (grain–grain), not those with a fixed or prescribed body
+};
 struct ContactCountMonitor {
   static constexpr const char* kType = "contact_count";  ///< contacts of the last force evaluation [-]
+  ContactsBetween between = ContactsBetween::All;
+};
+// ---- the slurry's monitors (docs/slurry.md): what a process engineer asks of a lapping gap -----------------
+/// F s / (η A V): the body's force component along `axis` (contacts + fluid) over the pure fluid's plane
+/// Couette force η A V / s [-] (a coupled case: η is the fluid's viscosity).
+struct RelativeViscosityMonitor {
+  static constexpr const char* kType = "relative_viscosity";
+  std::string body;
+  double gap = 0.0;    ///< s, the plates' distance [m], > 0
+  double speed = 0.0;  ///< V, the velocity of the other plate relative to this body along axis [m/s], ≠ 0
+  double area = 0.0;   ///< A, the body's wetted area [m²], > 0
+  Axis axis = 0;       ///< the plates' motion [-]
+};
+/// A body's force along `axis` in two parts: the contacts' (normal and friction, from every other body) and
+/// the fluid's (the coupling's reactions and a mean pressure gradient's force; 0 in a DEM case) [N].
+struct BodyLoadSplitMonitor {
+  static constexpr const char* kType = "body_load_split";
+  std::string body;
+  Axis axis = 1;  ///< [-]
+};
+/// The number of contacts between a body and the others [-], and a histogram of their normal forces written
+/// to NAME_histogram.csv at every output time.
+struct ContactHistogramMonitor {
+  static constexpr const char* kType = "contact_histogram";
+  std::string body;
+  int bins = 10;                              ///< [-]
+  std::array<double, 2> range{0.0, 1.0};  ///< [lo, hi) of the normal force Fn [N]
+};
+/// Mean and standard deviation (over the bodies, population: divided by their number) of the centroid
+/// velocity [m/s] and of the angular velocity [rad/s] of a set of bodies.
+struct BodyStatisticsMonitor {
+  static constexpr const char* kType = "body_statistics";
+  std::vector<std::string> bodies;  ///< names of case bodies (a tiled body: each of its copies)
 };
 using MonitorKind = std::variant<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor,
                                  MaxMachMonitor, VelocityProfileMonitor, PressureProfileMonitor,
                                  BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
-                                 BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor, WallForceMonitor>;
+                                 BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor, WallForceMonitor,
+                                 RelativeViscosityMonitor, BodyLoadSplitMonitor, ContactHistogramMonitor,
+                                 BodyStatisticsMonitor>;
 
 /// An independent value a monitor's window mean is compared with (printed at the end of `run`, written to
 /// summary.json): one number per column, in the monitor's unit, and where it comes from.

@@ -1,6 +1,7 @@
 #include "cases/monitor_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <type_traits>
 #include <utility>
@@ -67,6 +68,64 @@ MonitorKind parsePressureProfile(const JsonView& v, const MonitorContext&) {
   return PressureProfileMonitor{parseBins(v)};
 }
 
+MonitorKind parseContactCount(const JsonView& v, const MonitorContext&) {
+  ContactCountMonitor m;
+  if (const auto b = v.find("between")) {
+    const std::string between = b->json().is_string() ? b->asString() : std::string();
+    if (between == "free")
+      m.between = ContactsBetween::Free;
+    else if (between != "all")
+      b->expected("\"all\" (every contact) or \"free\" (between two free bodies)");
+  }
+  return m;
+}
+
+// The slurry's monitors (docs/slurry.md).
+
+MonitorKind parseRelativeViscosity(const JsonView& v, const MonitorContext& context) {
+  RelativeViscosityMonitor m;
+  m.body = parseName(v.at("body"), context.bodyNames, "the name of a body, one of ", "");
+  m.gap = v.requirePositive("gap");
+  m.speed = v.requireDouble("speed");
+  if (m.speed == 0.0 || !(std::abs(m.speed) < 299792458.0))
+    v.at("speed").expected("a non-zero speed [m/s] below the speed of light (V of eta A V / s)");
+  m.area = v.requirePositive("area");
+  m.axis = parseAxis(v.at("axis"));
+  return m;
+}
+
+MonitorKind parseBodyLoadSplit(const JsonView& v, const MonitorContext& context) {
+  return BodyLoadSplitMonitor{parseName(v.at("body"), context.bodyNames, "the name of a body, one of ", ""),
+                              parseAxis(v.at("axis"))};
+}
+
+MonitorKind parseContactHistogram(const JsonView& v, const MonitorContext& context) {
+  ContactHistogramMonitor m;
+  m.body = parseName(v.at("body"), context.bodyNames, "the name of a body, one of ", "");
+  m.bins = v.requireInt("bins", 1, 100000);
+  const JsonView r = v.at("range");
+  const std::vector<JsonView> ends = r.json().is_array() ? r.items() : std::vector<JsonView>{};
+  if (ends.size() != 2) r.expected("[lo, hi] of the normal force [N]");
+  const double lo = ends[0].asDouble(), hi = ends[1].asDouble();
+  if (!(hi > lo)) r.expected("[lo, hi] with hi > lo [N]");
+  m.range = {lo, hi};
+  return m;
+}
+
+MonitorKind parseBodyStatistics(const JsonView& v, const MonitorContext& context) {
+  const JsonView list = v.at("bodies");
+  if (!list.json().is_array() || list.json().empty())
+    list.expected("a non-empty array of body names [\"NAME\", ...]");
+  BodyStatisticsMonitor m;
+  for (const JsonView& item : list.items()) {
+    std::string name = parseName(item, context.bodyNames, "the name of a body, one of ", "");
+    if (std::find(m.bodies.begin(), m.bodies.end(), name) != m.bodies.end())
+      item.expected("a body not already in the list");
+    m.bodies.push_back(std::move(name));
+  }
+  return m;
+}
+
 // ---- the table --------------------------------------------------------------------------------------------
 
 constexpr MonitorKey kBodyKeys[] = {{"body", true}};
@@ -74,6 +133,12 @@ constexpr MonitorKey kWallKeys[] = {{"wall", true}};
 constexpr MonitorKey kVelocityProfileKeys[] = {
     {"axis", true}, {"component", true}, {"bins", true}, {"range", false}};
 constexpr MonitorKey kPressureProfileKeys[] = {{"axis", true}, {"bins", true}, {"range", false}};
+constexpr MonitorKey kContactCountKeys[] = {{"between", false}};
+constexpr MonitorKey kRelativeViscosityKeys[] = {
+    {"body", true}, {"gap", true}, {"speed", true}, {"area", true}, {"axis", true}};
+constexpr MonitorKey kBodyLoadSplitKeys[] = {{"body", true}, {"axis", true}};
+constexpr MonitorKey kContactHistogramKeys[] = {{"body", true}, {"bins", true}, {"range", true}};
+constexpr MonitorKey kBodyStatisticsKeys[] = {{"bodies", true}};
 
 template <class Kind, std::size_t I = 0>
 constexpr std::size_t kindIndexOf() {
@@ -107,8 +172,13 @@ constexpr MonitorType kMonitorTypes[] = {
                                     parseBodyMonitor<BodyAngularVelocityMonitor>),
     row<BodyForceMonitor>(Bodies, kBodyKeys, Vector, "N", parseBodyMonitor<BodyForceMonitor>),
     row<BodyTorqueMonitor>(Bodies, kBodyKeys, Vector, "N m", parseBodyMonitor<BodyTorqueMonitor>),
-    row<ContactCountMonitor>(Bodies, {}, Scalar, "-", parseBare<ContactCountMonitor>),
+    row<ContactCountMonitor>(Bodies, kContactCountKeys, Scalar, "-", parseContactCount),
     row<WallForceMonitor>(Walls, kWallKeys, Vector, "N", parseWallForce),
+    // the slurry's (docs/slurry.md)
+    row<RelativeViscosityMonitor>(Coupled, kRelativeViscosityKeys, Scalar, "-", parseRelativeViscosity),
+    row<BodyLoadSplitMonitor>(Bodies, kBodyLoadSplitKeys, Split, "N", parseBodyLoadSplit),
+    row<ContactHistogramMonitor>(Bodies, kContactHistogramKeys, Scalar, "-", parseContactHistogram),
+    row<BodyStatisticsMonitor>(Bodies, kBodyStatisticsKeys, Statistics, "m/s, rad/s", parseBodyStatistics),
 };
 
 constexpr bool inKindOrder() {
@@ -132,6 +202,8 @@ bool listedIn(const MonitorType& t, bool fluid, bool bodies) {
       return fluid && !bodies;  // a case with bodies has no fluid.walls (the reader refuses them)
     case Bodies:
       return bodies;
+    case Coupled:
+      return fluid && bodies;
   }
   return false;
 }
@@ -160,8 +232,12 @@ MonitorDef parseMonitor(const std::string& name, const JsonView& v, const Monito
     typeView.expected("a DEM monitor type (this case has bodies and no \"fluid\"), one of " +
                       typeList(false, true));
   }
-  if (t->side == Bodies && !bodies) {
+  if ((t->side == Bodies || t->side == Coupled) && !bodies) {
     typeView.expected("a fluid monitor type (this case has no bodies), one of " + typeList(true, false));
+  }
+  if (t->side == Coupled && !context.fluid) {  // η A V / s needs the fluid's η
+    typeView.expected("a DEM monitor type (\"" + type + "\" needs a fluid: a coupled case), one of " +
+                      typeList(false, true));
   }
   std::vector<std::string_view> allowed{"type", "window"};
   for (const MonitorKey& k : t->keys) allowed.push_back(k.name);
@@ -224,6 +300,14 @@ std::vector<std::string> monitorColumns(const MonitorDef& monitor) {
       return {n + "_x", n + "_y", n + "_z"};
     case Range:
       return {n + "_min", n + "_max"};
+    case Split:
+      return {n + "_contact", n + "_fluid"};
+    case Statistics: {
+      std::vector<std::string> columns;
+      for (const char* q : {"_v_mean_", "_v_std_", "_w_mean_", "_w_std_"})
+        for (const char* k : {"x", "y", "z"}) columns.push_back(n + q + k);
+      return columns;
+    }
     case Bins: {
       const int bins = std::visit(
           []<class Kind>(const Kind& k) {

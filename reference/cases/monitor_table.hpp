@@ -23,6 +23,7 @@ enum class MonitorSide {
   Walls,  ///< fluid.walls, which only a fluid case (no bodies) can have: taken where there is a fluid, listed
           ///< in the messages of fluid cases only
   Bodies,  ///< the bodies: DEM and coupled cases
+  Coupled,  ///< the bodies in the fluid (relative_viscosity): coupled cases only, sampled with the bodies
 };
 
 /// The series.csv columns of a monitor named NAME.
@@ -31,6 +32,8 @@ enum class MonitorColumns {
   Vector,  ///< NAME_x, NAME_y, NAME_z
   Range,   ///< NAME_min, NAME_max
   Bins,    ///< NAME_0 … NAME_<bins−1>
+  Split,   ///< NAME_contact, NAME_fluid
+  Statistics,  ///< NAME_v_mean_{x,y,z}, NAME_v_std_{x,y,z}, NAME_w_mean_{x,y,z}, NAME_w_std_{x,y,z}
 };
 
 /// What the monitors of a case may name: whether it has a fluid, its bodies, its fluid's walls.

@@ -3,6 +3,7 @@
 // The virtual calls are per step (kick, drift, force evaluation) and per body, never per particle pair.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -27,6 +28,10 @@ class DemSide {
   virtual const geometry::ConvexPolyhedron& worldShape(std::size_t i) const = 0;
   /// Add a force [N] and a torque about the centroid [N m] to body i (after computeForces, before kick).
   virtual void addLoad(std::size_t i, const Vec3& force, const Vec3& torque) = 0;
+  /// Per body, the sum of the forces addLoad added since the last computeForces [N]: the fluid's part of
+  /// each body's force (the coupling's reactions, a mean pressure gradient's force), kept apart from the
+  /// contacts' for the monitors (body_load_split). Recorded beside the bodies' forces, it changes none.
+  virtual std::span<const Vec3> loadForces() const = 0;
   virtual double contactTimeStep(double speed) const = 0;
   virtual std::size_t contactCount() const = 0;
   /// The contacts of the last force evaluation.
@@ -43,9 +48,12 @@ template <class Detector, class Law, class Friction>
 class DemSideOf final : public DemSide {
  public:
   DemSideOf(std::vector<dem::DemBody> bodies, const dem::DemParams& params)
-      : solver_(std::move(bodies), params) {}
+      : solver_(std::move(bodies), params), loads_(solver_.bodies().size(), Vec3::Zero()) {}
   void kickDrift(double dt) override { solver_.kickDrift(dt); }
-  void computeForces() override { solver_.computeForces(); }
+  void computeForces() override {
+    solver_.computeForces();
+    std::fill(loads_.begin(), loads_.end(), Vec3::Zero());
+  }
   void kick(double dt) override { solver_.kick(dt); }
   std::span<const dem::DemBody> bodies() const override { return solver_.bodies(); }
   const geometry::ConvexPolyhedron& worldShape(std::size_t i) const override { return solver_.worldShape(i); }
@@ -53,7 +61,9 @@ class DemSideOf final : public DemSide {
     dem::RigidBody& b = solver_.bodies()[i].body;
     b.force += force;
     b.torque += torque;
+    loads_[i] += force;
   }
+  std::span<const Vec3> loadForces() const override { return loads_; }
   double contactTimeStep(double speed) const override { return solver_.contactTimeStep(speed); }
   std::size_t contactCount() const override { return solver_.contacts().size(); }
   std::span<const dem::Contact> contacts() const override { return solver_.contacts(); }
@@ -65,6 +75,7 @@ class DemSideOf final : public DemSide {
 
  private:
   dem::DemSolver<Detector, Law, Friction> solver_;
+  std::vector<Vec3> loads_;  ///< loadForces() [N]
 };
 
 }  // namespace demsph::coupling

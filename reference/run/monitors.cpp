@@ -98,24 +98,59 @@ void MonitorSet::setWalls(std::size_t fluidCount, std::vector<FluidWallRange> wa
   }
 }
 
-DemMonitorSet::DemMonitorSet(std::vector<cases::MonitorDef> monitors, const std::vector<BodyGroup>& groups)
-    : MonitorSeries(std::move(monitors)), members_(monitors_.size()) {
-  for (std::size_t i = 0; i < monitors_.size(); ++i) {
-    const std::string* name = monitoredBody(monitors_[i].kind);
-    if (!name) continue;
+DemMonitorSet::DemMonitorSet(std::vector<cases::MonitorDef> monitors, const std::vector<BodyGroup>& groups,
+                             double viscosity)
+    : MonitorSeries(std::move(monitors)),
+      members_(monitors_.size()),
+      inGroup_(monitors_.size()),
+      histogram_(monitors_.size()),
+      histogramFile_(monitors_.size()),
+      viscosity_(viscosity) {
+  std::size_t bodyCount = 0;
+  for (const BodyGroup& g : groups)
+    for (std::size_t b : g.members) bodyCount = std::max(bodyCount, b + 1);
+  auto membersOf = [&](const std::size_t i, const std::string& name) -> const std::vector<std::size_t>& {
     const auto it =
-        std::find_if(groups.begin(), groups.end(), [&](const BodyGroup& g) { return g.name == *name; });
+        std::find_if(groups.begin(), groups.end(), [&](const BodyGroup& g) { return g.name == name; });
     if (it == groups.end())
-      throw std::invalid_argument("monitor \"" + monitors_[i].name + "\": no body \"" + *name + "\"");
-    members_[i] = it->members;
+      throw std::invalid_argument("monitor \"" + monitors_[i].name + "\": no body \"" + name + "\"");
+    return it->members;
+  };
+  for (std::size_t i = 0; i < monitors_.size(); ++i) {
+    if (const auto* stats = std::get_if<cases::BodyStatisticsMonitor>(&monitors_[i].kind)) {
+      for (const std::string& name : stats->bodies)
+        for (std::size_t b : membersOf(i, name)) members_[i].push_back(b);
+    } else if (const std::string* name = monitoredBody(monitors_[i].kind)) {
+      members_[i] = membersOf(i, *name);
+    }
+    inGroup_[i].assign(bodyCount, 0);
+    for (std::size_t b : members_[i]) inGroup_[i][b] = 1;
+    if (const auto* h = std::get_if<cases::ContactHistogramMonitor>(&monitors_[i].kind))
+      histogram_[i].assign(static_cast<std::size_t>(h->bins), 0.0);
   }
 }
 
-void DemMonitorSet::sample(double t, std::span<const dem::DemBody> bodies, std::size_t contacts) {
+void DemMonitorSet::writeHistograms(const std::filesystem::path& dir, double t) const {
+  for (std::size_t i = 0; i < monitors_.size(); ++i) {
+    if (!std::holds_alternative<cases::ContactHistogramMonitor>(monitors_[i].kind)) continue;
+    if (!histogramFile_[i]) {
+      std::vector<std::string> columns;
+      for (std::size_t k = 0; k < histogram_[i].size(); ++k)
+        columns.push_back(monitors_[i].name + "_" + std::to_string(k));
+      histogramFile_[i] = std::make_unique<io::SeriesWriter>(
+          dir / (monitors_[i].name + "_histogram.csv"), std::move(columns));
+    }
+    histogramFile_[i]->row(t, histogram_[i]);
+  }
+}
+
+void DemMonitorSet::sample(double t, std::span<const dem::DemBody> bodies,
+                           std::span<const dem::Contact> contacts, std::span<const Vec3> loads) {
   double* row = newRow(t);
   for (std::size_t i = 0; i < monitors_.size(); ++i) {
     double* out = row + offsets_[i];
     const std::vector<std::size_t>& group = members_[i];
+    const std::vector<char>& in = inGroup_[i];
     auto put = [&](const Vec3& x) {
       for (int k = 0; k < 3; ++k) out[k] = x[k];
     };
@@ -124,15 +159,30 @@ void DemMonitorSet::sample(double t, std::span<const dem::DemBody> bodies, std::
       for (std::size_t b : group) s += get(bodies[b].body);
       return Vec3(s / double(group.size()));
     };
+    // The contacts of the group with the other bodies: f(contact, force of the contact on the group [N]).
+    auto groupContacts = [&](auto f) {
+      for (const dem::Contact& c : contacts) {
+        const bool a = in[c.a], b = in[c.b];
+        if (a == b) continue;  // none of the group, or within it
+        const Vec3 onB = c.normalForce * c.normal - c.tangentialForce;
+        f(c, b ? onB : Vec3(-onB));
+      }
+    };
     std::visit(
-        [&]<class Kind>(const Kind&) {
+        [&]<class Kind>(const Kind& kind) {
           if constexpr (std::is_same_v<Kind, cases::KineticEnergyMonitor>) {
             double e = 0.0;
             for (const dem::DemBody& d : bodies)
               e += d.body.motion == dem::Motion::Free ? d.body.kineticEnergy() : 0.0;
             out[0] = e;
           } else if constexpr (std::is_same_v<Kind, cases::ContactCountMonitor>) {
-            out[0] = double(contacts);
+            std::size_t n = contacts.size();
+            if (kind.between == cases::ContactsBetween::Free)
+              n = std::size_t(std::count_if(contacts.begin(), contacts.end(), [&](const dem::Contact& c) {
+                return bodies[c.a].body.motion == dem::Motion::Free &&
+                       bodies[c.b].body.motion == dem::Motion::Free;
+              }));
+            out[0] = double(n);
           } else if constexpr (std::is_same_v<Kind, cases::BodyPositionMonitor>) {
             put(mean([](const dem::RigidBody& b) { return b.x; }));
           } else if constexpr (std::is_same_v<Kind, cases::BodyVelocityMonitor>) {
@@ -153,6 +203,46 @@ void DemMonitorSet::sample(double t, std::span<const dem::DemBody> bodies, std::
                 torque += bodies[b].body.torque + (bodies[b].body.x - centre).cross(bodies[b].body.force);
               put(torque);
             }
+          } else if constexpr (std::is_same_v<Kind, cases::RelativeViscosityMonitor>) {
+            // F s / (η A V), F the total force along the axis: the contacts' and the fluid's (a plate is
+            // not free, so no gravity is in it).
+            double f = 0.0;
+            for (std::size_t b : group) f += bodies[b].body.force[kind.axis];
+            out[0] = f * kind.gap / (viscosity_ * kind.area * kind.speed);
+          } else if constexpr (std::is_same_v<Kind, cases::BodyLoadSplitMonitor>) {
+            double contact = 0.0, fluid = 0.0;
+            groupContacts([&](const dem::Contact&, const Vec3& f) { contact += f[kind.axis]; });
+            if (!loads.empty())
+              for (std::size_t b : group) fluid += loads[b][kind.axis];
+            out[0] = contact;
+            out[1] = fluid;
+          } else if constexpr (std::is_same_v<Kind, cases::ContactHistogramMonitor>) {
+            // Bin k holds the contacts with Fn in [lo + k w, lo + (k + 1) w); those outside the range count
+            // in the edge bins.
+            std::vector<double>& bins = histogram_[i];
+            std::fill(bins.begin(), bins.end(), 0.0);
+            const double lo = kind.range[0], width = (kind.range[1] - kind.range[0]) / kind.bins;
+            std::size_t n = 0;
+            groupContacts([&](const dem::Contact& c, const Vec3&) {
+              const double x = std::floor((c.normalForce - lo) / width);
+              const double k = std::clamp(std::isfinite(x) ? x : 0.0, 0.0, double(kind.bins - 1));
+              bins[static_cast<std::size_t>(k)] += 1.0;
+              ++n;
+            });
+            out[0] = double(n);
+          } else if constexpr (std::is_same_v<Kind, cases::BodyStatisticsMonitor>) {
+            // Mean and population standard deviation over the bodies, two passes (no cancellation).
+            const double n = double(group.size());
+            const Vec3 vMean = mean([](const dem::RigidBody& b) { return b.v; });
+            const Vec3 wMean = mean([](const dem::RigidBody& b) { return b.omega(); });
+            Vec3 vVar = Vec3::Zero(), wVar = Vec3::Zero();
+            for (std::size_t b : group) {
+              vVar += (bodies[b].body.v - vMean).cwiseAbs2();
+              wVar += (bodies[b].body.omega() - wMean).cwiseAbs2();
+            }
+            const Vec3 parts[4] = {vMean, Vec3((vVar / n).cwiseSqrt()), wMean, Vec3((wVar / n).cwiseSqrt())};
+            for (int p = 0; p < 4; ++p)
+              for (int k = 0; k < 3; ++k) out[3 * p + k] = parts[p][k];
           } else {
             // A fluid monitor: the case reader refuses it in a case without a fluid (a coupled run samples
             // it with a MonitorSet).
@@ -168,11 +258,13 @@ namespace {
 
 /// Which part of a coupled run samples a monitor: the fluid, the bodies, or both (kinetic energy).
 bool onFluid(const cases::MonitorKind& k) {
-  return cases::monitorType(k).side != cases::MonitorSide::Bodies;
+  const cases::MonitorSide side = cases::monitorType(k).side;
+  return side != cases::MonitorSide::Bodies && side != cases::MonitorSide::Coupled;
 }
 bool onBodies(const cases::MonitorKind& k) {
   const cases::MonitorSide side = cases::monitorType(k).side;
-  return side == cases::MonitorSide::Bodies || side == cases::MonitorSide::Any;
+  return side == cases::MonitorSide::Bodies || side == cases::MonitorSide::Any ||
+         side == cases::MonitorSide::Coupled;
 }
 std::vector<cases::MonitorDef> selectMonitors(const std::vector<cases::MonitorDef>& all,
                                               bool (*keep)(const cases::MonitorKind&)) {
@@ -186,10 +278,10 @@ std::vector<cases::MonitorDef> selectMonitors(const std::vector<cases::MonitorDe
 
 CoupledMonitorSet::CoupledMonitorSet(const std::vector<cases::MonitorDef>& monitors,
                                      const sph::Domain& domain, double soundSpeed,
-                                     const std::vector<BodyGroup>& groups)
+                                     const std::vector<BodyGroup>& groups, double viscosity)
     : MonitorSeries(monitors),
       fluid_(selectMonitors(monitors, onFluid), domain, soundSpeed),
-      dem_(selectMonitors(monitors, onBodies), groups) {
+      dem_(selectMonitors(monitors, onBodies), groups, viscosity) {
   std::size_t fc = 0, dc = 0;
   for (const cases::MonitorDef& m : monitors_) {
     const std::size_t width = cases::monitorColumns(m).size();

@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <memory>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -18,6 +20,7 @@
 
 #include "cases/case_def.hpp"
 #include "dem/dem_solver.hpp"
+#include "io/series_csv.hpp"
 #include "io/summary.hpp"
 #include "sph/fluid_state.hpp"
 
@@ -125,32 +128,55 @@ struct BodyGroup {
 /// The monitors of a DEM run: body_position, body_velocity, body_angular_velocity, body_force, body_torque
 /// (of the body group a monitor names: a group of several copies reports the mean position and velocity,
 /// the angular velocity of its first copy (they move together), the total force and the total torque about
-/// the mean position), contact_count, and kinetic_energy (Σ over the free bodies of ½ m v² + ½ L·ω).
+/// the mean position), contact_count, and kinetic_energy (Σ over the free bodies of ½ m v² + ½ L·ω); the
+/// slurry's relative_viscosity, body_load_split, contact_histogram (its histogram rows written by
+/// writeHistograms) and body_statistics.
+///
+/// A contact belongs to a group's contacts when exactly one of its two bodies is in the group (the copies of
+/// a tiled body do not count against one another); its force on the group is Fn n − F_t on body b, the
+/// opposite on body a (dem::Contact).
 class DemMonitorSet : public MonitorSeries {
  public:
-  /// A body monitor's "body" is looked up in `groups` (std::invalid_argument if absent: the case reader
-  /// has checked the names).
-  DemMonitorSet(std::vector<cases::MonitorDef> monitors, const std::vector<BodyGroup>& groups);
+  /// A body monitor's "body" (body_statistics' "bodies") is looked up in `groups` (std::invalid_argument if
+  /// absent: the case reader has checked the names). `viscosity` η [Pa s]: relative_viscosity's (a coupled
+  /// case's fluid; unused otherwise).
+  DemMonitorSet(std::vector<cases::MonitorDef> monitors, const std::vector<BodyGroup>& groups,
+                double viscosity = 0.0);
 
-  /// Evaluate every monitor on the bodies and the contact count of the last force evaluation at time t [s].
-  void sample(double t, std::span<const dem::DemBody> bodies, std::size_t contacts);
+  /// Evaluate every monitor at time t [s] on the bodies and the contacts of the last force evaluation;
+  /// `loads`: per body, the forces added to it after the contacts (a coupled run's fluid reactions,
+  /// coupling::DemSide::loadForces) [N]; empty: none (a DEM run).
+  void sample(double t, std::span<const dem::DemBody> bodies, std::span<const dem::Contact> contacts,
+              std::span<const geometry::Vec3> loads = {});
+
+  /// Append the last sample's histograms, one row at time t [s], to DIR/NAME_histogram.csv for each
+  /// contact_histogram monitor NAME (the file created, with its header "time,NAME_0,…", at the first call).
+  /// Throws io::OutputError if a file cannot be written.
+  void writeHistograms(const std::filesystem::path& dir, double t) const;
 
  private:
   std::vector<std::vector<std::size_t>> members_;  ///< per monitor: the group's bodies (body monitors only)
+  std::vector<std::vector<char>> inGroup_;  ///< per monitor: per body, whether it is in members_ (contacts)
+  std::vector<std::vector<double>> histogram_;  ///< per monitor: the last sample's bins (contact_histogram)
+  mutable std::vector<std::unique_ptr<io::SeriesWriter>> histogramFile_;  ///< per monitor, once written
+  double viscosity_;  ///< η [Pa s]
 };
 
 /// The monitors of a coupled run: the fluid's (MonitorSet) and the bodies' (DemMonitorSet) in one series;
 /// kinetic_energy is the sum of the fluid's and the free bodies'.
 class CoupledMonitorSet : public MonitorSeries {
  public:
+  /// `viscosity` η [Pa s] (relative_viscosity).
   CoupledMonitorSet(const std::vector<cases::MonitorDef>& monitors, const sph::Domain& domain,
-                    double soundSpeed, const std::vector<BodyGroup>& groups);
+                    double soundSpeed, const std::vector<BodyGroup>& groups, double viscosity);
 
+  /// The fluid, the bodies and the contacts of the last force evaluation, and the forces the fluid added to
+  /// each body (DemMonitorSet::sample).
   template <class Real>
   void sample(double t, const sph::FluidState<Real>& state, std::span<const dem::DemBody> bodies,
-              std::size_t contacts) {
+              std::span<const dem::Contact> contacts, std::span<const geometry::Vec3> loads) {
     fluid_.sample(t, state);
-    dem_.sample(t, bodies, contacts);
+    dem_.sample(t, bodies, contacts, loads);
     double* row = newRow(t);
     const auto f = fluid_.last(), d = dem_.last();
     for (std::size_t i = 0; i < monitors_.size(); ++i) {
@@ -164,6 +190,7 @@ class CoupledMonitorSet : public MonitorSeries {
     }
   }
   const std::vector<std::string>& emptyBinMessages() const { return fluid_.emptyBinMessages(); }
+  void writeHistograms(const std::filesystem::path& dir, double t) const { dem_.writeHistograms(dir, t); }
 
  private:
   static constexpr std::size_t kNone = std::size_t(-1);

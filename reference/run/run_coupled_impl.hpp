@@ -63,7 +63,8 @@ class CoupledRun {
         gradientLoad_(gradientLoads(scene)),
         anyGradientLoad_(!scene.meanPressureGradient.isZero(0.0)),
         demLimit_(setUp(*options.log)),
-        monitors_(scene.fluid.monitors, scene.fluid.domain, fluid_.soundSpeed(), scene.dem.groups),
+        monitors_(scene.fluid.monitors, scene.fluid.domain, fluid_.soundSpeed(), scene.dem.groups,
+                  scene.fluid.fluid.viscosity.value_or(0.0)),
         mach_(fluid_.soundSpeed(), *options.log),
         overlap_(*options.log) {}
 
@@ -93,10 +94,13 @@ class CoupledRun {
     insideMax_ = std::max<std::uint64_t>(insideMax_, coupling_.insideCount());
     couplingMax_ = std::max<std::uint64_t>(couplingMax_, coupling_.contactCount());
   }
-  void sample(double t) { monitors_.sample(t, fluid_.state(), dem_->bodies(), dem_->contactCount()); }
+  void sample(double t) {
+    monitors_.sample(t, fluid_.state(), dem_->bodies(), dem_->contacts(), dem_->loadForces());
+  }
   void write(RunOutput& out, double t) const {
     out.writeBoth(
         t, fluid_.state(), [&] { return surfaceMesh(*dem_); }, monitors_.last());
+    monitors_.writeHistograms(out.dir(), t);
   }
   void summarize(io::RunSummary& s, bool unstable) {
     s.kernel = kernels::nameOf<Kernel>();

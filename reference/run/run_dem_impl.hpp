@@ -47,10 +47,11 @@ class DemRun {
                    step);  // at t = 0: bodies may start deep in one another
     contactsMax_ = std::max<std::uint64_t>(contactsMax_, solver_.contacts().size());
   }
-  void sample(double t) { monitors_.sample(t, solver_.bodies(), solver_.contacts().size()); }
+  void sample(double t) { monitors_.sample(t, solver_.bodies(), solver_.contacts()); }
   void write(RunOutput& out, double t) const {
     out.writeBodies(
         t, [&] { return surfaceMesh(solver_); }, monitors_.last());
+    monitors_.writeHistograms(out.dir(), t);
   }
   void summarize(io::RunSummary& s, bool /*unstable*/) const {
     s.detector = kernels::nameOf<Detector>();

@@ -177,13 +177,20 @@ TEST(MonitorTable, TheDocsListEveryMonitorTypeWithItsKeysColumnsAndSide) {
         return "`NAME_min`, `NAME_max`";
       case MonitorColumns::Bins:
         return "`NAME_0` … `NAME_<bins−1>`";
+      case MonitorColumns::Split:
+        return "`NAME_contact`, `NAME_fluid`";
+      case MonitorColumns::Statistics:
+        return "`NAME_v_mean_x`, `NAME_v_mean_y`, `NAME_v_mean_z`, `NAME_v_std_x`, `NAME_v_std_y`, "
+               "`NAME_v_std_z`, `NAME_w_mean_x`, `NAME_w_mean_y`, `NAME_w_mean_z`, `NAME_w_std_x`, "
+               "`NAME_w_std_y`, `NAME_w_std_z`";
     }
     return "?";
   };
   for (const MonitorType& t : monitorTypes()) {
     const std::string type(t.type);
-    const bool fluidTable = t.side != MonitorSide::Bodies,
-               demTable = t.side == MonitorSide::Bodies || t.side == MonitorSide::Any;
+    const bool fluidTable = t.side != MonitorSide::Bodies && t.side != MonitorSide::Coupled,
+               demTable = t.side == MonitorSide::Bodies || t.side == MonitorSide::Any ||
+                          t.side == MonitorSide::Coupled;
     for (std::size_t k = 0; k < 2; ++k) {
       const bool expected = k == 0 ? fluidTable : demTable;
       const std::vector<std::string>& cells = rows[type][k];

@@ -104,6 +104,10 @@ demsph_add_test(run_dem_case_format_test SOURCES dem_case_reader_test.cpp)
 target_link_libraries(run_dem_case_format_test PRIVATE demsph_cases)
 demsph_add_test(run_dem_test SOURCES dem_run_test.cpp)
 target_link_libraries(run_dem_test PRIVATE demsph_run)
+# The slurry's monitors (issue 19): load split, contact histogram, grain contacts, statistics, relative
+# viscosity on hand-computed scenes and a Hertz contact of known force.
+demsph_add_test(run_slurry_monitors_test SOURCES slurry_monitors_test.cpp)
+target_link_libraries(run_slurry_monitors_test PRIVATE demsph_run)
 demsph_add_test(run_dem_cli_test SOURCES dem_cli_test.cpp)
 target_compile_definitions(run_dem_cli_test PRIVATE DEMSPH_EXE="$<TARGET_FILE:demsph>")
 add_dependencies(run_dem_cli_test demsph)

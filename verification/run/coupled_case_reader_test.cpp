@@ -151,7 +151,8 @@ TEST(CoupledCaseFormat, AnUnknownMonitorTypeInACoupledCaseListsBothSets) {
       doc, {"/monitors/q/type: expected a monitor type, one of \"kinetic_energy\", \"total_momentum\", "
             "\"density_range\", \"max_mach\", \"velocity_profile\", \"pressure_profile\", \"body_position\", "
             "\"body_velocity\", \"body_angular_velocity\", \"body_force\", \"body_torque\", "
-            "\"contact_count\", found \"pressure\""});
+            "\"contact_count\", \"relative_viscosity\", \"body_load_split\", \"contact_histogram\", "
+            "\"body_statistics\", found \"pressure\""});
 }
 
 TEST(CoupledCaseFormat, OneSidedCasesKeepTheirMonitorErrors) {
@@ -168,6 +169,103 @@ TEST(CoupledCaseFormat, OneSidedCasesKeepTheirMonitorErrors) {
   expectError(demOnly, {"/monitors/rho/type: expected a DEM monitor type (this case has bodies and no "
                         "\"fluid\")",
                         "found \"density_range\""});
+}
+
+// ---- the slurry's monitors (relative_viscosity, body_load_split, contact_histogram, body_statistics,
+// contact_count's "between") ---------------------------------------------------------------------------------
+
+TEST(CoupledCaseFormat, TheSlurryMonitorsAreReadWithTheirKeys) {
+  json doc = fluidOverTiledPlate();
+  doc["monitors"] = {
+      {"eta", {{"type", "relative_viscosity"}, {"body", "plate"}, {"gap", 9e-6}, {"speed", -0.1},
+               {"area", 1e-10}, {"axis", "x"}}},
+      {"load", {{"type", "body_load_split"}, {"body", "plate"}, {"axis", "y"}}},
+      {"hits", {{"type", "contact_histogram"}, {"body", "plate"}, {"bins", 4}, {"range", {0.0, 2e-6}}}},
+      {"grains", {{"type", "body_statistics"}, {"bodies", {"plate"}}}},
+      {"nfree", {{"type", "contact_count"}, {"between", "free"}}},
+      {"nall", {{"type", "contact_count"}, {"between", "all"}}}};
+  const CaseDef def = parseInline(doc);
+  ASSERT_EQ(def.monitors.size(), 6u);  // sorted by name: eta, grains, hits, load, nall, nfree
+  const auto& eta = std::get<RelativeViscosityMonitor>(def.monitors[0].kind);
+  EXPECT_EQ(eta.body, "plate");
+  EXPECT_EQ(eta.gap, 9e-6);
+  EXPECT_EQ(eta.speed, -0.1);
+  EXPECT_EQ(eta.area, 1e-10);
+  EXPECT_EQ(eta.axis, 0);
+  EXPECT_EQ(std::get<BodyStatisticsMonitor>(def.monitors[1].kind).bodies, std::vector<std::string>{"plate"});
+  const auto& hits = std::get<ContactHistogramMonitor>(def.monitors[2].kind);
+  EXPECT_EQ(hits.bins, 4);
+  EXPECT_EQ(hits.range[1], 2e-6);
+  EXPECT_EQ(std::get<BodyLoadSplitMonitor>(def.monitors[3].kind).axis, 1);
+  EXPECT_EQ(std::get<ContactCountMonitor>(def.monitors[4].kind).between, ContactsBetween::All);
+  EXPECT_EQ(std::get<ContactCountMonitor>(def.monitors[5].kind).between, ContactsBetween::Free);
+  EXPECT_EQ(monitorColumns(def.monitors[3]), (std::vector<std::string>{"load_contact", "load_fluid"}));
+  const std::vector<std::string> stats = monitorColumns(def.monitors[1]);
+  ASSERT_EQ(stats.size(), 12u);
+  EXPECT_EQ(stats[0], "grains_v_mean_x");
+  EXPECT_EQ(stats[5], "grains_v_std_z");
+  EXPECT_EQ(stats[11], "grains_w_std_z");
+  EXPECT_EQ(monitorColumns(def.monitors[2]), std::vector<std::string>{"hits"});  // the count
+}
+
+TEST(CoupledCaseErrors, TheSlurryMonitorKeysAreChecked) {
+  const json eta = {{"type", "relative_viscosity"}, {"body", "plate"}, {"gap", 9e-6}, {"speed", 0.1},
+                    {"area", 1e-10}, {"axis", "x"}};
+  auto with = [&](const json& monitor) {
+    json doc = fluidOverTiledPlate();
+    doc["monitors"] = {{"m", monitor}};
+    return doc;
+  };
+  auto set = [](json m, const char* key, const json& value) {
+    m[key] = value;
+    return m;
+  };
+  expectError(with(set(eta, "gap", 0)), {"inline.json: /monitors/m/gap: expected a positive finite number, found 0"});
+  expectError(with(set(eta, "speed", 0)),
+              {"/monitors/m/speed: expected a non-zero speed [m/s] below the speed of light", "found 0"});
+  expectError(with(set(eta, "speed", 3e8)), {"/monitors/m/speed: expected a non-zero speed", "found 300000000"});
+  expectError(with(set(eta, "area", -1)), {"/monitors/m/area: expected a positive finite number, found -1"});
+  expectError(with(set(eta, "axis", "w")), {"/monitors/m/axis: expected", "found \"w\""});
+  expectError(with(set(eta, "body", "plat")),
+              {"/monitors/m/body: expected the name of a body, one of \"plate\", found \"plat\""});
+  json noArea = eta;
+  noArea.erase("area");
+  expectError(with(noArea), {"/monitors/m/area: missing (required key)"});
+  // A DEM case has no η: relative_viscosity is refused there, and not listed among its types.
+  json demOnly = with(eta);
+  for (const char* key : {"fluid", "domain"}) demOnly.erase(key);
+  expectError(demOnly, {"/monitors/m/type: expected a DEM monitor type (\"relative_viscosity\" needs a "
+                        "fluid: a coupled case), one of \"kinetic_energy\"",
+                        "\"body_statistics\", found \"relative_viscosity\""});
+
+  const json load = {{"type", "body_load_split"}, {"body", "plate"}, {"axis", "y"}};
+  expectError(with(set(load, "axis", 1)), {"/monitors/m/axis: expected", "found 1"});
+  json noAxis = load;
+  noAxis.erase("axis");
+  expectError(with(noAxis), {"/monitors/m/axis: missing (required key)"});
+
+  const json hist = {{"type", "contact_histogram"}, {"body", "plate"}, {"bins", 4}, {"range", {0.0, 1e-6}}};
+  expectError(with(set(hist, "bins", 0)), {"/monitors/m/bins: expected an integer", "found 0"});
+  expectError(with(set(hist, "range", {1e-6, 1e-6})),
+              {"/monitors/m/range: expected [lo, hi] with hi > lo [N], found [1e-06,1e-06]"});
+  expectError(with(set(hist, "range", 5)), {"/monitors/m/range: expected [lo, hi] of the normal force [N]"});
+  json noRange = hist;
+  noRange.erase("range");
+  expectError(with(noRange), {"/monitors/m/range: missing (required key)"});
+
+  const json stats = {{"type", "body_statistics"}, {"bodies", {"plate"}}};
+  expectError(with(set(stats, "bodies", json::array())),
+              {"/monitors/m/bodies: expected a non-empty array of body names", "found []"});
+  expectError(with(set(stats, "bodies", "grain_")),
+              {"/monitors/m/bodies: expected a non-empty array of body names", "found \"grain_\""});
+  expectError(with(set(stats, "bodies", {"plate", "grain"})),
+              {"/monitors/m/bodies/1: expected the name of a body, one of \"plate\", found \"grain\""});
+  expectError(with(set(stats, "bodies", {"plate", "plate"})),
+              {"/monitors/m/bodies/1: expected a body not already in the list, found \"plate\""});
+
+  expectError(with({{"type", "contact_count"}, {"between", "grains"}}),
+              {"/monitors/m/between: expected \"all\" (every contact) or \"free\" (between two free "
+               "bodies), found \"grains\""});
 }
 
 TEST(CoupledCaseFormat, InspectReportsTheTileOfATiledBody) {

@@ -265,7 +265,8 @@ TEST(DemCaseErrors, MonitorsMustFitTheCase) {
         doc, std::string(
                  "/monitors/m/type: expected a DEM monitor type (this case has bodies and no "
                  "\"fluid\"), one of \"kinetic_energy\", \"body_position\", \"body_velocity\", "
-                 "\"body_angular_velocity\", \"body_force\", \"body_torque\", \"contact_count\", found \"") +
+                 "\"body_angular_velocity\", \"body_force\", \"body_torque\", \"contact_count\", "
+                 "\"body_load_split\", \"contact_histogram\", \"body_statistics\", found \"") +
                  fluidOnly + "\"");
   }
   doc["monitors"] = {{"u", {{"type", "velocity_profile"}, {"axis", "y"}, {"component", "x"}, {"bins", 2}}}};
