@@ -380,7 +380,8 @@ struct ContactCountMonitor {
   static constexpr const char* kType = "contact_count";  ///< contacts of the last force evaluation [-]
   ContactsBetween between = ContactsBetween::All;
 };
-// ---- the slurry's monitors (docs/slurry.md): what a process engineer asks of a lapping gap -----------------
+// ---- the slurry's monitors (docs/slurry.md): what a process engineer asks of a lapping gap
+// -----------------
 /// F s / (η A V): the body's force component along `axis` (contacts + fluid) over the pure fluid's plane
 /// Couette force η A V / s [-] (a coupled case: η is the fluid's viscosity).
 struct RelativeViscosityMonitor {
@@ -403,7 +404,7 @@ struct BodyLoadSplitMonitor {
 struct ContactHistogramMonitor {
   static constexpr const char* kType = "contact_histogram";
   std::string body;
-  int bins = 10;                              ///< [-]
+  int bins = 10;                          ///< [-]
   std::array<double, 2> range{0.0, 1.0};  ///< [lo, hi) of the normal force Fn [N]
 };
 /// Mean and standard deviation (over the bodies, population: divided by their number) of the centroid
@@ -412,12 +413,12 @@ struct BodyStatisticsMonitor {
   static constexpr const char* kType = "body_statistics";
   std::vector<std::string> bodies;  ///< names of case bodies (a tiled body: each of its copies)
 };
-using MonitorKind = std::variant<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor,
-                                 MaxMachMonitor, VelocityProfileMonitor, PressureProfileMonitor,
-                                 BodyPositionMonitor, BodyVelocityMonitor, BodyAngularVelocityMonitor,
-                                 BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor, WallForceMonitor,
-                                 RelativeViscosityMonitor, BodyLoadSplitMonitor, ContactHistogramMonitor,
-                                 BodyStatisticsMonitor>;
+using MonitorKind =
+    std::variant<KineticEnergyMonitor, TotalMomentumMonitor, DensityRangeMonitor, MaxMachMonitor,
+                 VelocityProfileMonitor, PressureProfileMonitor, BodyPositionMonitor, BodyVelocityMonitor,
+                 BodyAngularVelocityMonitor, BodyForceMonitor, BodyTorqueMonitor, ContactCountMonitor,
+                 WallForceMonitor, RelativeViscosityMonitor, BodyLoadSplitMonitor, ContactHistogramMonitor,
+                 BodyStatisticsMonitor>;
 
 /// An independent value a monitor's window mean is compared with (printed at the end of `run`, written to
 /// summary.json): one number per column, in the monitor's unit, and where it comes from.

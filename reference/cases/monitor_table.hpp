@@ -22,17 +22,17 @@ enum class MonitorSide {
   Fluid,  ///< the fluid: fluid and coupled cases
   Walls,  ///< fluid.walls, which only a fluid case (no bodies) can have: taken where there is a fluid, listed
           ///< in the messages of fluid cases only
-  Bodies,  ///< the bodies: DEM and coupled cases
+  Bodies,   ///< the bodies: DEM and coupled cases
   Coupled,  ///< the bodies in the fluid (relative_viscosity): coupled cases only, sampled with the bodies
 };
 
 /// The series.csv columns of a monitor named NAME.
 enum class MonitorColumns {
-  Scalar,  ///< NAME
-  Vector,  ///< NAME_x, NAME_y, NAME_z
-  Range,   ///< NAME_min, NAME_max
-  Bins,    ///< NAME_0 … NAME_<bins−1>
-  Split,   ///< NAME_contact, NAME_fluid
+  Scalar,      ///< NAME
+  Vector,      ///< NAME_x, NAME_y, NAME_z
+  Range,       ///< NAME_min, NAME_max
+  Bins,        ///< NAME_0 … NAME_<bins−1>
+  Split,       ///< NAME_contact, NAME_fluid
   Statistics,  ///< NAME_v_mean_{x,y,z}, NAME_v_std_{x,y,z}, NAME_w_mean_{x,y,z}, NAME_w_std_{x,y,z}
 };
 

@@ -137,8 +137,8 @@ void DemMonitorSet::writeHistograms(const std::filesystem::path& dir, double t) 
       std::vector<std::string> columns;
       for (std::size_t k = 0; k < histogram_[i].size(); ++k)
         columns.push_back(monitors_[i].name + "_" + std::to_string(k));
-      histogramFile_[i] = std::make_unique<io::SeriesWriter>(
-          dir / (monitors_[i].name + "_histogram.csv"), std::move(columns));
+      histogramFile_[i] = std::make_unique<io::SeriesWriter>(dir / (monitors_[i].name + "_histogram.csv"),
+                                                             std::move(columns));
     }
     histogramFile_[i]->row(t, histogram_[i]);
   }

@@ -159,7 +159,7 @@ class DemMonitorSet : public MonitorSeries {
   std::vector<std::vector<char>> inGroup_;  ///< per monitor: per body, whether it is in members_ (contacts)
   std::vector<std::vector<double>> histogram_;  ///< per monitor: the last sample's bins (contact_histogram)
   mutable std::vector<std::unique_ptr<io::SeriesWriter>> histogramFile_;  ///< per monitor, once written
-  double viscosity_;  ///< η [Pa s]
+  double viscosity_;                                                      ///< η [Pa s]
 };
 
 /// The monitors of a coupled run: the fluid's (MonitorSet) and the bodies' (DemMonitorSet) in one series;

@@ -25,9 +25,8 @@ fs::path RunOutput::prepare(const fs::path& dir) {
     throw io::OutputError(dir.string() + ": cannot create the output folder" +
                           (ec ? ": " + ec.message() : std::string(": a file of that name exists")));
   }
-  static const std::regex kOwn(
-      R"(summary\.json|series\.csv|(fluid|bodies)\.pvd|(fluid|bodies)_[0-9]{6}\.vtp)"
-      R"(|[A-Za-z0-9_]+_histogram\.csv)");
+  static const std::regex kOwn(R"(summary\.json|series\.csv|(fluid|bodies)\.pvd|(fluid|bodies)_[0-9]{6}\.vtp)"
+                               R"(|[A-Za-z0-9_]+_histogram\.csv)");
   std::vector<fs::path> stale;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     if (e.is_regular_file() && std::regex_match(e.path().filename().string(), kOwn))

@@ -9,7 +9,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "cases/case_reader.hpp"
 #include "cases/json_reader.hpp"
@@ -97,6 +100,48 @@ TEST(SlurryGenerator, GrainsFillTheAskedFractionApartAndClearOfThePlates) {
             EXPECT_GE(geometry::closestPoint(other, v).distance, clearance * (1 - 1e-9)) << i << " " << j;
         }
   EXPECT_GT(pairs, 0) << "no pair close enough to test the clearance: the check would be empty";
+}
+
+TEST(SlurryGenerator, WritesTheProcessMonitors) {
+  // docs/slurry.md, "Monitors": each plate's relative viscosity with the signs that give +1 for the pure
+  // fluid, the workpiece's load split and contact histogram, the grains' statistics and grain contacts.
+  const json spec = shippedSpec();
+  const cases::CaseDef def = cases::parseCase(generate(spec), "slurry.json", ".");
+  const double s = spec["gap"]["height"], lx = spec["gap"]["length"][0], lz = spec["gap"]["length"][1];
+  const double V = spec["gap"]["plate_speed"];
+  auto find = [&](const std::string& name) -> const cases::MonitorDef& {
+    for (const cases::MonitorDef& m : def.monitors)
+      if (m.name == name) return m;
+    throw std::runtime_error("no monitor " + name);
+  };
+  for (const auto& [name, body, speed] : {std::tuple{"eta_r_workpiece", "workpiece", V},
+                                          std::tuple{"eta_r_lapping_plate", "lapping_plate", -V}}) {
+    const auto& eta = std::get<cases::RelativeViscosityMonitor>(find(name).kind);
+    EXPECT_EQ(eta.body, body);
+    EXPECT_EQ(eta.speed, speed) << name;  // the other plate's velocity relative to this one
+    EXPECT_EQ(eta.gap, s);
+    EXPECT_DOUBLE_EQ(eta.area, lx * lz);
+    EXPECT_EQ(eta.axis, 0);
+    ASSERT_TRUE(find(name).reference.has_value());
+    EXPECT_EQ(find(name).reference->value, std::vector<double>{1.0});
+  }
+  const auto& load = std::get<cases::BodyLoadSplitMonitor>(find("workpiece_load").kind);
+  EXPECT_EQ(load.body, "workpiece");
+  EXPECT_EQ(load.axis, 1);  // normal to the plates
+  const auto& hist = std::get<cases::ContactHistogramMonitor>(find("workpiece_contacts").kind);
+  EXPECT_EQ(hist.body, "workpiece");
+  EXPECT_EQ(hist.range[0], 0.0);
+  // 6 π η r_max V, the Stokes drag of the largest grain at the plate speed (the spec's values).
+  const double rMax = spec["grains"]["radius"].is_object() ? double(spec["grains"]["radius"]["max"])
+                                                           : double(spec["grains"]["radius"]);
+  const double eta = def.fluid->viscosity.value();  // PEG300's, the spec's default
+  EXPECT_NEAR(hist.range[1], 6.0 * std::numbers::pi * eta * rMax * V, 1e-15 * hist.range[1]);  // rounding
+  std::vector<std::string> grainNames;
+  for (const cases::BodyDef& b : def.bodies)
+    if (b.name.rfind("grain_", 0) == 0) grainNames.push_back(b.name);
+  EXPECT_EQ(std::get<cases::BodyStatisticsMonitor>(find("grains").kind).bodies, grainNames);
+  EXPECT_EQ(std::get<cases::ContactCountMonitor>(find("grain_contacts").kind).between,
+            cases::ContactsBetween::Free);
 }
 
 TEST(SlurryGenerator, RefusesWhatItCannotHonourSayingWhatToChange) {

@@ -19,6 +19,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "cases/case_reader.hpp"
 #include "run/run_case.hpp"
@@ -38,6 +39,8 @@ struct CouetteResult {
   double firstLayer = 0.0;    ///< the first bin's mean / V [-]
   double startUpError = 0.0;  ///< max over the outputs of |F(t)/F∞ − series| [-]
   std::size_t inside = 0;     ///< fluid particles inside solids, most at any step [-]
+  double etaBottom = 0.0;     ///< window mean of relative_viscosity on the fixed plate [-]
+  double etaTop = 0.0;        ///< the same on the moving plate (its speed relative to the other: −V) [-]
 };
 
 /// Run a Couette case (optionally shortened) with the given wall coupling and measure it.
@@ -60,6 +63,17 @@ CouetteResult runCouette(const std::string& caseName, const std::string& wall, b
     doc["time"]["end"] = 0.5e-6;
     for (auto& [name, m] : doc["monitors"].items()) m["window"] = 0.5;
   }
+  // Both plates' relative viscosity (docs/case-format.md): F s / (η A V), each with the other plate's
+  // velocity relative to it, so that both read +1 for the exact Couette force.
+  for (const auto& [name, body, speed] :
+       {std::tuple{"eta_bottom", "bottom", V}, std::tuple{"eta_top", "top", -V}})
+    doc["monitors"][name] = {{"type", "relative_viscosity"},
+                             {"body", body},
+                             {"gap", s},
+                             {"speed", speed},
+                             {"area", lx * lz},
+                             {"axis", "x"},
+                             {"window", doc["monitors"]["plate_force"]["window"]}};
   const cases::CaseDef def = cases::parseCase(doc, caseName + ".json", sourcePath("data/cases/paper"));
   const fs::path dir = freshDir("_" + caseName + "_" + wall);
   std::ostringstream log;
@@ -70,6 +84,8 @@ CouetteResult runCouette(const std::string& caseName, const std::string& wall, b
   CouetteResult out;
   for (const io::MonitorResult& m : r.summary.monitors) {
     if (m.name == "plate_force") out.force = m.mean.at(0) / F0;
+    if (m.name == "eta_bottom") out.etaBottom = m.mean.at(0);
+    if (m.name == "eta_top") out.etaTop = m.mean.at(0);
     if (m.name == "velocity_profile") {
       const std::size_t n = m.mean.size();
       double sum = 0.0;
@@ -95,7 +111,8 @@ CouetteResult runCouette(const std::string& caseName, const std::string& wall, b
 void report(const std::string& name, const std::string& wall, const CouetteResult& r) {
   std::cout << name << " " << wall << ": F/(eta A V/s) = " << r.force << ", profile RMS = " << r.profileRms
             << " V, first layer = " << r.firstLayer << " V, start-up max |error| = " << r.startUpError
-            << " F_inf, inside solids = " << r.inside << "\n";
+            << " F_inf, inside solids = " << r.inside << ", relative_viscosity bottom " << r.etaBottom
+            << ", top " << r.etaTop << "\n";
 }
 
 TEST(CouetteShort, WallIntegralGivesTheAnalyticForceProfileAndStartUp) {
@@ -111,6 +128,12 @@ TEST(CouetteShort, WallIntegralGivesTheAnalyticForceProfileAndStartUp) {
   // output (measured 1.2 %; the full l = 2 µm case at the same s/l reaches 4 %, its outputs are coarser).
   EXPECT_LT(r.startUpError, 0.02);
   EXPECT_EQ(r.inside, 0u);  // no particle ever enters a plate
+  // relative_viscosity reads the same force through its own route: F s / (η A V) is the plate force over
+  // η A V / s to rounding; both plates within the coupling's Couette error, +1.1 % at s/l = 5 on the full
+  // case (docs/validation.md), plus the same again for the shortened run's window: 2 %, two-sided.
+  EXPECT_NEAR(r.etaBottom, r.force, 1e-12);
+  EXPECT_NEAR(r.etaBottom, 1.0, 0.02);
+  EXPECT_NEAR(r.etaTop, 1.0, 0.02);
 }
 
 TEST(CouetteShort, ThePapersCouplingIsBiasedHighWithSlip) {

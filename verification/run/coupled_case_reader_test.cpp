@@ -172,13 +172,19 @@ TEST(CoupledCaseFormat, OneSidedCasesKeepTheirMonitorErrors) {
 }
 
 // ---- the slurry's monitors (relative_viscosity, body_load_split, contact_histogram, body_statistics,
-// contact_count's "between") ---------------------------------------------------------------------------------
+// contact_count's "between")
+// ---------------------------------------------------------------------------------
 
 TEST(CoupledCaseFormat, TheSlurryMonitorsAreReadWithTheirKeys) {
   json doc = fluidOverTiledPlate();
   doc["monitors"] = {
-      {"eta", {{"type", "relative_viscosity"}, {"body", "plate"}, {"gap", 9e-6}, {"speed", -0.1},
-               {"area", 1e-10}, {"axis", "x"}}},
+      {"eta",
+       {{"type", "relative_viscosity"},
+        {"body", "plate"},
+        {"gap", 9e-6},
+        {"speed", -0.1},
+        {"area", 1e-10},
+        {"axis", "x"}}},
       {"load", {{"type", "body_load_split"}, {"body", "plate"}, {"axis", "y"}}},
       {"hits", {{"type", "contact_histogram"}, {"body", "plate"}, {"bins", 4}, {"range", {0.0, 2e-6}}}},
       {"grains", {{"type", "body_statistics"}, {"bodies", {"plate"}}}},
@@ -209,8 +215,12 @@ TEST(CoupledCaseFormat, TheSlurryMonitorsAreReadWithTheirKeys) {
 }
 
 TEST(CoupledCaseErrors, TheSlurryMonitorKeysAreChecked) {
-  const json eta = {{"type", "relative_viscosity"}, {"body", "plate"}, {"gap", 9e-6}, {"speed", 0.1},
-                    {"area", 1e-10}, {"axis", "x"}};
+  const json eta = {{"type", "relative_viscosity"},
+                    {"body", "plate"},
+                    {"gap", 9e-6},
+                    {"speed", 0.1},
+                    {"area", 1e-10},
+                    {"axis", "x"}};
   auto with = [&](const json& monitor) {
     json doc = fluidOverTiledPlate();
     doc["monitors"] = {{"m", monitor}};
@@ -220,10 +230,12 @@ TEST(CoupledCaseErrors, TheSlurryMonitorKeysAreChecked) {
     m[key] = value;
     return m;
   };
-  expectError(with(set(eta, "gap", 0)), {"inline.json: /monitors/m/gap: expected a positive finite number, found 0"});
+  expectError(with(set(eta, "gap", 0)),
+              {"inline.json: /monitors/m/gap: expected a positive finite number, found 0"});
   expectError(with(set(eta, "speed", 0)),
               {"/monitors/m/speed: expected a non-zero speed [m/s] below the speed of light", "found 0"});
-  expectError(with(set(eta, "speed", 3e8)), {"/monitors/m/speed: expected a non-zero speed", "found 300000000"});
+  expectError(with(set(eta, "speed", 3e8)),
+              {"/monitors/m/speed: expected a non-zero speed", "found 300000000"});
   expectError(with(set(eta, "area", -1)), {"/monitors/m/area: expected a positive finite number, found -1"});
   expectError(with(set(eta, "axis", "w")), {"/monitors/m/axis: expected", "found \"w\""});
   expectError(with(set(eta, "body", "plat")),

@@ -261,13 +261,12 @@ TEST(DemCaseErrors, MonitorsMustFitTheCase) {
   expectError(doc, "/monitors/v/axis: unknown key; allowed keys here are \"type\", \"window\", \"body\"");
   for (const char* fluidOnly : {"total_momentum", "density_range", "max_mach"}) {
     doc["monitors"] = {{"m", {{"type", fluidOnly}}}};
-    expectError(
-        doc, std::string(
-                 "/monitors/m/type: expected a DEM monitor type (this case has bodies and no "
-                 "\"fluid\"), one of \"kinetic_energy\", \"body_position\", \"body_velocity\", "
-                 "\"body_angular_velocity\", \"body_force\", \"body_torque\", \"contact_count\", "
-                 "\"body_load_split\", \"contact_histogram\", \"body_statistics\", found \"") +
-                 fluidOnly + "\"");
+    expectError(doc,
+                std::string("/monitors/m/type: expected a DEM monitor type (this case has bodies and no "
+                            "\"fluid\"), one of \"kinetic_energy\", \"body_position\", \"body_velocity\", "
+                            "\"body_angular_velocity\", \"body_force\", \"body_torque\", \"contact_count\", "
+                            "\"body_load_split\", \"contact_histogram\", \"body_statistics\", found \"") +
+                    fluidOnly + "\"");
   }
   doc["monitors"] = {{"u", {{"type", "velocity_profile"}, {"axis", "y"}, {"component", "x"}, {"bins", 2}}}};
   expectError(doc, "/monitors/u/type: expected a DEM monitor type");

@@ -40,11 +40,8 @@ dem::Contact contact(std::uint32_t a, std::uint32_t b, const Vec3& normal, doubl
 /// (prescribed). Unit masses and inertia, at rest unless a test sets their velocities.
 struct Scene {
   std::vector<dem::DemBody> bodies;
-  std::vector<run::BodyGroup> groups{{"workpiece", {0, 1}},
-                                     {"grain_0", {2}},
-                                     {"grain_1", {3}},
-                                     {"grain_2", {4}},
-                                     {"lapping_plate", {5}}};
+  std::vector<run::BodyGroup> groups{
+      {"workpiece", {0, 1}}, {"grain_0", {2}}, {"grain_1", {3}}, {"grain_2", {4}}, {"lapping_plate", {5}}};
   Scene() : bodies(6) {
     for (dem::DemBody& b : bodies) {
       b.body.mass = 1.0;
@@ -91,8 +88,9 @@ TEST(SlurryMonitors, LoadSplitCountsAndHistogramOfAConstructedScene) {
   const std::vector<dem::Contact> contacts = sceneContacts();
   set.sample(0.0, scene.bodies, contacts, loads);
   const std::span<const double> v = set.last();
-  ASSERT_EQ(set.columns(), (std::vector<std::string>{"load_contact", "load_fluid", "shear_contact", "shear_fluid",
-                                                     "grain_contact", "grain_fluid", "hits", "all", "free"}));
+  ASSERT_EQ(set.columns(),
+            (std::vector<std::string>{"load_contact", "load_fluid", "shear_contact", "shear_fluid",
+                                      "grain_contact", "grain_fluid", "hits", "all", "free"}));
   // By hand: on the workpiece along y, −3e-6 − 5e-6 − 9e-6 (the copies' own contact left out); its fluid
   // part 1.5e-6 + 2.5e-6. Along x, the friction of the first contact on a, +1e-7, and 2e-7 + 3e-7. On
   // grain_0 along y: +3e-6 from the workpiece (b of its contact), none along y from grain_1 (normal x).
@@ -140,8 +138,8 @@ TEST(SlurryMonitors, StatisticsOfPrescribedVelocitiesAndSpins) {
   set.sample(0.0, scene.bodies, {});
   const std::span<const double> s = set.last();
   ASSERT_EQ(s.size(), 12u);
-  const double expected[12] = {3.0, -1.0, 0.0, std::sqrt(14.0 / 3.0), 0.0, 0.0,
-                               1.0, 0.0, 20.0, std::sqrt(2.0), 0.0, std::sqrt(200.0 / 3.0)};
+  const double expected[12] = {3.0, -1.0, 0.0,  std::sqrt(14.0 / 3.0), 0.0, 0.0,
+                               1.0, 0.0,  20.0, std::sqrt(2.0),        0.0, std::sqrt(200.0 / 3.0)};
   // A few roundings of numbers of order 30 (ω through L = I ω and back): 1e-13 absolute.
   for (int k = 0; k < 12; ++k) EXPECT_NEAR(s[k], expected[k], 1e-13) << set.columns()[k];
 }
@@ -174,7 +172,8 @@ TEST(SlurryMonitors, LoadSplitOfAHertzContactOnTheWorkpiece) {
                             geometry::Pose{Vec3::Zero(), geometry::Quat::Identity()}, m, dem::Motion::Fixed));
   bodies.push_back(makeBody("grain", geometry::shapes::cube(a), 2500,
                             geometry::Pose{Vec3(0.0, a - d, 0.0), geometry::Quat::Identity()}, m));
-  dem::DemSolver<kernels::HalfspaceOverlap, kernels::GeneralizedHertz, kernels::NoFriction> solver(bodies, {});
+  dem::DemSolver<kernels::HalfspaceOverlap, kernels::GeneralizedHertz, kernels::NoFriction> solver(bodies,
+                                                                                                   {});
   ASSERT_EQ(solver.contacts().size(), 1u);
   const double fn = E / (2.0 * (1.0 - nu * nu)) * (4.0 / (3.0 * std::sqrt(std::numbers::pi))) * a * d;
 
