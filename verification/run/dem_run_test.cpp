@@ -225,6 +225,60 @@ TEST(DemRunOutput, AnotherRunReplacesTheBodyFilesAndTurningVtkOffWritesNone) {
   EXPECT_TRUE(fs::exists(dir / "series.csv"));
 }
 
+TEST(DemRunOutput, AContactHistogramRowPerOutputTimeAndAnotherRunReplacesIt) {
+  // The mover meets the wall face on face at t0 = 0.75 mm / 10 m/s = 75 µs. A face contact under the
+  // generalized Hertz law is a linear spring, Fn = E* k a d (the overlap a² d, depth d), so the undamped
+  // impact is half an oscillation of K = E* k a with the mover's mass m: Fn(t) = v sqrt(K m) sin(ω (t − t0)),
+  // ω = sqrt(K / m), for t − t0 < π / ω (24.4 µs). Its force is in the wall's histogram rows, in the bin of
+  // Fn, and body_load_split gives it as the wall's contact force along +x (the normal from mover to wall).
+  json doc = twoCubes();
+  doc["output"] = {{"interval", 5e-6}, {"vtk", false}};
+  // Bins of 1.1 N: the closed-form forces at the outputs (1.93, 3.08, 3.01, 1.73 N) are 0.1 N or more from
+  // every bin edge.
+  doc["monitors"]["hits"] = {
+      {"type", "contact_histogram"}, {"body", "wall"}, {"bins", 4}, {"range", {0.0, 4.4}}};
+  doc["monitors"]["load"] = {{"type", "body_load_split"}, {"body", "wall"}, {"axis", "x"}};
+  const fs::path dir = freshDir();
+  std::ostringstream log;
+  runQuiet(parseInline(doc), dir, log);
+  const auto series = readSeries(dir / "series.csv");
+  const auto hist = readSeries(dir / "hits_histogram.csv");
+  ASSERT_EQ(hist.at("time"), series.at("time"));  // one row per output time
+  const std::vector<double>& time = series.at("time");
+  ASSERT_EQ(time.size(), 21u);
+  const double a = 1e-3, E = 1e8, nu = 0.3, m = 2500.0 * a * a * a, v = 10.0, t0 = 75e-6;
+  const double K = E / (2.0 * (1.0 - nu * nu)) * 4.0 / (3.0 * std::sqrt(std::numbers::pi)) * a;
+  const double omega = std::sqrt(K / m), fMax = v * std::sqrt(K * m);
+  int touching = 0;
+  for (std::size_t r = 0; r < time.size(); ++r) {
+    SCOPED_TRACE("t = " + std::to_string(time[r]));
+    double sum = 0.0;
+    for (int k = 0; k < 4; ++k) sum += hist.at("hits_" + std::to_string(k))[r];
+    EXPECT_EQ(sum, series.at("hits")[r]);         // every contact in one bin
+    EXPECT_EQ(series.at("load_fluid")[r], 0.0);   // no fluid
+    if (std::abs(time[r] - t0) < 1e-9) continue;  // the touching instant: a contact of zero depth or none
+    const double phase = omega * (time[r] - t0);
+    if (phase <= 0.0 || phase >= std::numbers::pi) {
+      EXPECT_EQ(series.at("hits")[r], 0.0);
+      EXPECT_EQ(series.at("load_contact")[r], 0.0);
+      continue;
+    }
+    ++touching;
+    const double fn = fMax * std::sin(phase);
+    EXPECT_EQ(series.at("hits")[r], 1.0);
+    // Velocity Verlet at 50 steps per contact (its phase error (ω dt)²/24 ≈ 2e-4 per radian), the impact
+    // starting on a step (75 µs is an output time): 1 % of the peak force, 0.03 N.
+    EXPECT_NEAR(series.at("load_contact")[r], fn, 0.01 * fMax);
+    EXPECT_EQ(hist.at("hits_" + std::to_string(int(fn / 1.1)))[r], 1.0) << "Fn " << fn << " N";
+  }
+  EXPECT_EQ(touching, 4);  // 80, 85, 90 and 95 µs; the contact ends at 99.4 µs
+  // Another run's own files replace these: the histogram of a monitor it no longer has is removed.
+  doc["monitors"].erase("hits");
+  runQuiet(parseInline(doc), dir, log);
+  EXPECT_FALSE(fs::exists(dir / "hits_histogram.csv"));
+  EXPECT_TRUE(fs::exists(dir / "series.csv"));
+}
+
 // ---- monitors and motion ----------------------------------------------------------------------------------
 
 TEST(DemRunMonitors, FreeFlightUnderGravityIsExactAndAPrescribedBodyMovesAsTold) {
