@@ -41,6 +41,9 @@ struct CouetteResult {
   std::size_t inside = 0;     ///< fluid particles inside solids, most at any step [-]
   double etaBottom = 0.0;     ///< window mean of relative_viscosity on the fixed plate [-]
   double etaTop = 0.0;        ///< the same on the moving plate (its speed relative to the other: −V) [-]
+  double splitContact = 0.0;  ///< window mean of the fixed plate's body_load_split along x, contacts [N]
+  double splitFluid = 0.0;    ///< the same, the fluid's part [N]
+  double plateForce = 0.0;    ///< window mean of the fixed plate's body_force x [N]
 };
 
 /// Run a Couette case (optionally shortened) with the given wall coupling and measure it.
@@ -74,6 +77,10 @@ CouetteResult runCouette(const std::string& caseName, const std::string& wall, b
                              {"area", lx * lz},
                              {"axis", "x"},
                              {"window", doc["monitors"]["plate_force"]["window"]}};
+  doc["monitors"]["split"] = {{"type", "body_load_split"},
+                              {"body", "bottom"},
+                              {"axis", "x"},
+                              {"window", doc["monitors"]["plate_force"]["window"]}};
   const cases::CaseDef def = cases::parseCase(doc, caseName + ".json", sourcePath("data/cases/paper"));
   const fs::path dir = freshDir("_" + caseName + "_" + wall);
   std::ostringstream log;
@@ -86,6 +93,11 @@ CouetteResult runCouette(const std::string& caseName, const std::string& wall, b
     if (m.name == "plate_force") out.force = m.mean.at(0) / F0;
     if (m.name == "eta_bottom") out.etaBottom = m.mean.at(0);
     if (m.name == "eta_top") out.etaTop = m.mean.at(0);
+    if (m.name == "split") {
+      out.splitContact = m.mean.at(0);
+      out.splitFluid = m.mean.at(1);
+    }
+    if (m.name == "plate_force") out.plateForce = m.mean.at(0);
     if (m.name == "velocity_profile") {
       const std::size_t n = m.mean.size();
       double sum = 0.0;
@@ -134,6 +146,10 @@ TEST(CouetteShort, WallIntegralGivesTheAnalyticForceProfileAndStartUp) {
   EXPECT_NEAR(r.etaBottom, r.force, 1e-12);
   EXPECT_NEAR(r.etaBottom, 1.0, 0.02);
   EXPECT_NEAR(r.etaTop, 1.0, 0.02);
+  // A plate no grain touches: its force is the fluid's part of body_load_split, the same sum (DemSide's
+  // record of the coupling's loads) to rounding, and its contact part is none.
+  EXPECT_EQ(r.splitContact, 0.0);
+  EXPECT_NEAR(r.splitFluid, r.plateForce, 1e-12 * std::abs(r.plateForce));
 }
 
 TEST(CouetteShort, ThePapersCouplingIsBiasedHighWithSlip) {
