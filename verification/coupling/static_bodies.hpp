@@ -18,6 +18,7 @@ class StaticBodies final : public coupling::DemSide {
   explicit StaticBodies(std::vector<dem::DemBody> b) : bodies_(std::move(b)) {
     for (const dem::DemBody& d : bodies_) world_.push_back(d.local.transformed(d.body.pose()));
     load_.assign(bodies_.size(), {geometry::Vec3::Zero(), geometry::Vec3::Zero()});
+    force_.assign(bodies_.size(), geometry::Vec3::Zero());
   }
   void kickDrift(double) override {}
   void computeForces() override {}
@@ -27,7 +28,9 @@ class StaticBodies final : public coupling::DemSide {
   void addLoad(std::size_t i, const geometry::Vec3& f, const geometry::Vec3& t) override {
     load_[i].first += f;
     load_[i].second += t;
+    force_[i] += f;
   }
+  std::span<const geometry::Vec3> loadForces() const override { return force_; }
   double contactTimeStep(double) const override { return 0.0; }
   std::size_t contactCount() const override { return 0; }
   std::span<const dem::Contact> contacts() const override { return {}; }
@@ -47,6 +50,7 @@ class StaticBodies final : public coupling::DemSide {
  private:
   std::vector<dem::DemBody> bodies_;
   std::vector<geometry::ConvexPolyhedron> world_;
+  std::vector<geometry::Vec3> force_;  ///< loadForces(): load_'s forces [N]
 };
 
 }  // namespace demsph::verification
