@@ -50,11 +50,12 @@ class DemRun {
   void sample(double t) {
     PowerTerms power;  // power_balance: the contacts' powers (no fluid)
     if (monitors_.hasPowerBalance()) power.contact = solver_.contactPower();
-    monitors_.sample(t, solver_.bodies(), solver_.contacts().size(), power);
+    monitors_.sample(t, solver_.bodies(), solver_.contacts(), {}, power);
   }
   void write(RunOutput& out, double t) const {
     out.writeBodies(
         t, [&] { return surfaceMesh(solver_); }, monitors_.last());
+    monitors_.writeHistograms(out.dir(), t);
   }
   void summarize(io::RunSummary& s, bool /*unstable*/) const {
     s.detector = kernels::nameOf<Detector>();
