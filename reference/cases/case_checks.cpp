@@ -278,6 +278,13 @@ void checkFluid(const CaseDef& def, const JsonView& fluidView, const JsonView& d
   checkFluidFitsDomain(*def.fluid, *def.domain, def.model, fluidView, domainView);
 }
 
+void checkDemSubcycling(const CaseDef& def, const JsonView& root) {
+  if (!def.time || !def.time->demSubcycling || (def.fluid && !def.bodies.empty())) return;
+  root.at("time").at("dem_subcycling")
+      .fail(std::string("true sub-cycles the DEM inside the fluid's step, and this case has ") +
+            (def.fluid ? "no bodies" : "no fluid") + ": drop the key or set it false");
+}
+
 void checkMeanPressureGradient(const CaseDef& def, const JsonView& domainView) {
   if (!def.domain || !def.domain->meanPressureGradientCarriesWeight) return;
   const JsonView at = *domainView.find("mean_pressure_gradient");

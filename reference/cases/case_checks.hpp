@@ -50,6 +50,9 @@ void checkFluid(const CaseDef& def, const JsonView& fluid, const JsonView& domai
 /// gravity, and no body or wall that carries a load of its own.
 void checkMeanPressureGradient(const CaseDef& def, const JsonView& domain);
 
+/// time.dem_subcycling true sub-cycles the DEM inside the fluid's step: only a case with a fluid and bodies.
+void checkDemSubcycling(const CaseDef& def, const JsonView& root);
+
 // ---- before a run (run/scene.cpp) -------------------------------------------------------------------------
 
 /// A fluid run: a fluid and no bodies.

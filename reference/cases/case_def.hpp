@@ -302,6 +302,9 @@ struct TimeDef {
   std::optional<double> dt;      ///< fixed time step [s]; absent: automatic
   double safetyFactor = 1.0;     ///< automatic step = safetyFactor × the stability limit [-]
   bool allowUnstableDt = false;  ///< a step above kStepMargin (1.1) × the limit at t = 0 only warns
+  /// A coupled case: the step is the fluid's, and the DEM takes ceil(dt / (safetyFactor × t_c/50)) equal
+  /// sub-steps inside it with the fluid's reactions held (run_coupled_impl.hpp); false: one step for both.
+  bool demSubcycling = false;
 };
 
 struct OutputDef {

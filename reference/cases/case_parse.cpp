@@ -386,13 +386,14 @@ DomainDef parseDomain(const JsonView& v) {
 }
 
 TimeDef parseTime(const JsonView& v) {
-  v.checkObject({"end", "dt", "safety_factor", "allow_unstable_dt"});
+  v.checkObject({"end", "dt", "safety_factor", "allow_unstable_dt", "dem_subcycling"});
   TimeDef time;
   time.end = v.requirePositive("end");
   if (const auto dt = v.find("dt")) time.dt = dt->asPositive();
   checkTime(v);
   if (const auto s = v.find("safety_factor")) time.safetyFactor = s->asPositive();
   time.allowUnstableDt = v.optionalBool("allow_unstable_dt", false);
+  time.demSubcycling = v.optionalBool("dem_subcycling", false);
   return time;
 }
 
@@ -595,6 +596,7 @@ CaseDef parseCase(const nlohmann::json& document, const std::string& fileName, c
     checkFluid(def, *fluidView, *domainView);
   }
   if (domainView) checkMeanPressureGradient(def, *domainView);
+  checkDemSubcycling(def, root);
   if (const auto mon = root.find("monitors")) {
     MonitorContext context;
     context.fluid = def.fluid.has_value();

@@ -1,6 +1,6 @@
 // summary.json: what a run did and what its monitors measured (format in docs/case-format.md, "Running a
 // case"). Keys in this order: case, model, steps, sim_time, wall_seconds, threads, particles, dt, dt_limits,
-// [max_mach: fluid runs], [impact_speed, contacts_max: DEM runs], status, [diagnostic], monitors. The model
+// [dem_substeps: a sub-cycled coupled run], [max_mach: fluid runs], [impact_speed, contacts_max: DEM runs], status, [diagnostic], monitors. The model
 // holds the axes of the run: kernel, eos, viscosity, scalar for a fluid; detector, normal_law, friction for
 // the DEM.
 #pragma once
@@ -55,6 +55,10 @@ struct RunSummary {
   std::uint64_t insideSolidsEnd = 0;      ///< fluid particles on or inside a solid at the end [-]
   std::uint64_t insideSolidsMax = 0;      ///< most of them at any step [-]
   std::uint64_t couplingContactsMax = 0;  ///< most particle–body contacts in one step [-]
+  /// time.dem_subcycling of a coupled run: the DEM's sub-steps per fluid step, most, in the last step, and in
+  /// all steps [-] (written only when sub-cycled).
+  bool demSubcycling = false;
+  std::uint64_t demSubstepsMax = 0, demSubstepsLast = 0, demSubstepsTotal = 0;
   std::string status = "ok";              ///< "ok" or "unstable"
   std::string diagnostic;                 ///< why the run stopped (status "unstable" only)
   std::vector<MonitorResult> monitors;

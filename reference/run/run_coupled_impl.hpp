@@ -11,14 +11,32 @@
 //               phase has a candidate pair), the DEM contact limit t_c/50 at the impact speed. A grain far
 //               from everything does not force the DEM's much shorter step on the fluid; the bounding spheres
 //               meet long before the bodies do (a body moves |v| dt, nanometres, per step).
+//   sub-cycled  with time.dem_subcycling: the stable step is the fluid's alone, and while a candidate pair
+//               exists the DEM takes n = ceil(dt / (safety_factor × t_c/50)) equal sub-steps h = dt / n in
+//               it, each a velocity Verlet step (kickDrift(h), computeForces + the held loads, kick(h)); the
+//               held loads are the fluid's reactions of the previous fluid step's end (time t) and the mean
+//               pressure gradient's force. The last sub-step runs the SPH step between its drift and its
+//               force evaluation (the bodies at t + dt), so its closing kick has the new reactions at t + dt,
+//               and n = 1 is the one step above, bit for bit. Order: the contacts are integrated at the DEM's
+//               own step, as in a DEM run; the coupling force is held over a fluid step (zero-order hold: the
+//               standard CFD-DEM coupling interval), which gives a body the impulse dt F(t) + (h/2)(F(t + dt) −
+//               F(t)) instead of the trapezoid (dt/2)(F(t) + F(t + dt)): an error of (dt − h)/2 × ΔF per
+//               step, O(dt_fluid) in the coupling force, and a velocity that lags by (dt − h)/2 × (F(T) −
+//               F(0))/m over a run, since the per-step errors telescope (they do not accumulate while the
+//               force is steady).
 //   set-up      the same evaluation at t = 0; the step refused above kStepMargin = 1.1 × the fluid's limit
-//               (checkTimeStep) and, with a candidate pair, the DEM's (checkDemTimeStep); warnings for light
-//               bodies and for an unfilled kernel next to the bodies.
-//   watchdog    the fluid's (checkState) and the bodies' (checkBodies); the Mach and deep-overlap watches.
+//               (checkTimeStep) and, with a candidate pair, the DEM's (checkDemTimeStep); sub-cycled, the DEM's
+//               sub-step safety_factor × t_c/50 against its limit (checkDemSubStep, with or without a pair),
+//               and no run length in DEM steps (the run's steps are the fluid's); warnings for light bodies
+//               and for an unfilled kernel next to the bodies.
+//   watchdog    the fluid's (checkState) and the bodies' (checkBodies, with the DEM's last step: h when
+//               sub-cycled, so its travel and half-step velocity are the sub-step's); the Mach and
+//               deep-overlap watches.
 //   output      as runModel and runDem: fluid and bodies VTK collections with the same times.
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -62,7 +80,9 @@ class CoupledRun {
         coupling_(makeCoupling(scene, *dem_)),
         gradientLoad_(gradientLoads(scene)),
         anyGradientLoad_(!scene.meanPressureGradient.isZero(0.0)),
+        subcycling_(scene.fluid.time.demSubcycling),
         demLimit_(setUp(*options.log)),
+        demSubStep_(scene.fluid.time.safetyFactor * demLimit_),
         monitors_(scene.fluid.monitors, scene.fluid.domain, fluid_.soundSpeed(), scene.dem.groups),
         mach_(fluid_.soundSpeed(), *options.log),
         overlap_(*options.log) {}
@@ -70,19 +90,28 @@ class CoupledRun {
   CoupledMonitorSet& monitors() { return monitors_; }
   double stableStep() {
     limits_ = fluid_.limits();
+    if (subcycling_) return limits_.min();  // the DEM sub-cycles inside the fluid's step
     const double demStep = dem_->candidateCount() > 0 ? demLimit_ : std::numeric_limits<double>::infinity();
     return std::min(limits_.min(), demStep);
   }
   void step(double dt) {
-    dem_->kickDrift(dt);
-    fluid_.step(dt, external());
-    dem_->computeForces();
-    bodyLoads();
-    dem_->kick(dt);
+    const std::uint64_t n = substepsFor(dt);
+    const double h = n == 1 ? dt : dt / double(n);
+    for (std::uint64_t k = 1; k <= n; ++k) {
+      dem_->kickDrift(h);
+      if (k == n) fluid_.step(dt, external());  // the bodies at t + dt; the new reactions
+      dem_->computeForces();
+      bodyLoads();  // the fluid's reactions at t (held), at t + dt in the last sub-step
+      dem_->kick(h);
+    }
+    demStep_ = h;
+    substepsLast_ = n;
+    substepsMax_ = std::max(substepsMax_, n);
+    substepsTotal_ += n;
   }
-  std::optional<std::string> check(double dt) const {
+  std::optional<std::string> check(double /*dt*/) const {
     std::optional<std::string> bad = checkState(fluid_.state(), scene_.fluid.fluid.density);
-    if (!bad) bad = checkBodies(dem_->bodies(), scene_.dem.impactSpeed, dt);
+    if (!bad) bad = checkBodies(dem_->bodies(), scene_.dem.impactSpeed, demStep_);
     return bad;
   }
   void watch(double t, std::uint64_t step) {
@@ -128,6 +157,10 @@ class CoupledRun {
     s.insideSolidsEnd = coupling_.insideCount();
     s.insideSolidsMax = insideMax_;
     s.couplingContactsMax = couplingMax_;
+    s.demSubcycling = subcycling_;
+    s.demSubstepsMax = substepsMax_;
+    s.demSubstepsLast = substepsLast_;
+    s.demSubstepsTotal = substepsTotal_;
   }
 
  private:
@@ -151,6 +184,14 @@ class CoupledRun {
       if (ds.bodies[i].body.motion == dem::Motion::Free)
         load[i] = -scene.meanPressureGradient * ds.bodies[i].local.volume();
     return load;
+  }
+  /// The DEM's sub-steps in a fluid step of dt [s]: 1 unless sub-cycled with a candidate pair (then
+  /// ceil(dt / demSubStep_), at least 1).
+  std::uint64_t substepsFor(double dt) const {
+    if (!subcycling_ || dem_->candidateCount() == 0 || !(demSubStep_ < std::numeric_limits<double>::infinity()))
+      return 1;
+    const double n = std::ceil(dt / demSubStep_);
+    return n > 1.0 ? std::uint64_t(n) : 1;
   }
   /// The wall accelerations the coupling adds to the fluid's rates.
   auto external() {
@@ -180,7 +221,10 @@ class CoupledRun {
                                                             : std::numeric_limits<double>::infinity();
     limits_ = fluid_.limits();
     checkTimeStep(fs, limits_, log);
-    if (dem_->candidateCount() > 0) checkDemTimeStep(ds, demLimit, dem_->lawName(), log);
+    if (subcycling_)
+      checkDemSubStep(ds, demLimit, dem_->lawName(), log);
+    else if (dem_->candidateCount() > 0)
+      checkDemTimeStep(ds, demLimit, dem_->lawName(), log);
     warnLightBodies(ds, fs.fluid.density, log);
     if (scene_.packing.open > 0 || scene_.packing.minFill < coupling::kFilledFraction)
       log << "demsph: warning: fluid particles next to the bodies have a kernel that the fluid and the dummy "
@@ -199,7 +243,11 @@ class CoupledRun {
   std::vector<Eigen::Vector3d> gradientLoad_;  ///< −G V per free body [N]
   bool anyGradientLoad_;
   sph::TimeStepLimits limits_;  ///< of the state before the last step (after summarize: of the last good one)
+  bool subcycling_;             ///< time.dem_subcycling: the DEM sub-cycles inside the fluid's step
   double demLimit_;             ///< the DEM contact limit t_c/50 at the impact speed [s]
+  double demSubStep_;           ///< sub-cycled: the largest DEM sub-step, safety_factor × demLimit_ [s]
+  double demStep_ = 0.0;        ///< the DEM's last (sub-)step [s]
+  std::uint64_t substepsLast_ = 0, substepsMax_ = 0, substepsTotal_ = 0;  ///< DEM sub-steps per fluid step
   CoupledMonitorSet monitors_;
   MachWatch mach_;
   DeepOverlapWatch overlap_;

@@ -10,13 +10,31 @@
 
 namespace demsph::run {
 
-void checkDemTimeStep(const DemScene& scene, double limit, std::string_view law, std::ostream& log,
-                      std::size_t memoryBudget) {
+namespace {
+
+std::string contactLimitDetail(const DemScene& scene, std::string_view law) {
   std::ostringstream detail;
   detail.precision(4);
   detail << "t_c/" << dem::kStepsPerContact << ", t_c the duration of an impact under the " << law
          << " law at the impact speed " << scene.impactSpeed << " m/s, from " << scene.impactSpeedSource
          << ", or of a body's largest face landing flat, if shorter";
+  return detail.str();
+}
+
+}  // namespace
+
+void checkDemSubStep(const DemScene& scene, double limit, std::string_view law, std::ostream& log) {
+  if (!(limit < std::numeric_limits<double>::infinity())) return;  // no free body: one sub-step
+  cases::TimeDef automatic = scene.time;  // the sub-step is safety_factor × limit at most, whatever the dt
+  automatic.dt.reset();
+  checkStepMargin(automatic, scene.caseFile, limit, "DEM contact limit",
+                  contactLimitDetail(scene, law) + "; the DEM sub-step of time.dem_subcycling", log);
+}
+
+void checkDemTimeStep(const DemScene& scene, double limit, std::string_view law, std::ostream& log,
+                      std::size_t memoryBudget) {
+  std::ostringstream detail;
+  detail << contactLimitDetail(scene, law);
   const double dt0 = scene.time.dt ? *scene.time.dt : scene.time.safetyFactor * limit;
   checkRunLength(scene.time, scene.output, scene.caseFile, dt0, detail.str(),
                  monitorColumnCount(scene.monitors), memoryBudget);

@@ -23,4 +23,10 @@ RunResult runDem(const DemScene& scene, const RunOptions& options);
 void checkDemTimeStep(const DemScene& scene, double limit, std::string_view law, std::ostream& log,
                       std::size_t memoryBudget = 0);
 
+/// The coupled run's check of the DEM's sub-step (time.dem_subcycling) at t = 0: its largest sub-step,
+/// time.safety_factor × `limit` [s] (a fixed time.dt is the fluid's step, split into sub-steps no longer than
+/// that), refused above kStepMargin × `limit` at /time/safety_factor, or with allow_unstable_dt a warning. No
+/// run length: the run's steps are the fluid's. An infinite limit accepts any step.
+void checkDemSubStep(const DemScene& scene, double limit, std::string_view law, std::ostream& log);
+
 }  // namespace demsph::run

@@ -99,6 +99,22 @@ TEST(SlurryGenerator, GrainsFillTheAskedFractionApartAndClearOfThePlates) {
   EXPECT_GT(pairs, 0) << "no pair close enough to test the clearance: the check would be empty";
 }
 
+// The case sub-cycles the DEM inside the fluid's step (time.dem_subcycling, read back by the case reader),
+// unless the spec's own time section says otherwise; the rest of the spec's time section is copied as given.
+TEST(SlurryGenerator, TheCaseSubCyclesTheDemUnlessTheSpecSaysOtherwise) {
+  json spec = shippedSpec();
+  const cases::CaseDef on = cases::parseCase(generate(spec), "slurry.json", ".");
+  ASSERT_TRUE(on.time.has_value());
+  EXPECT_TRUE(on.time->demSubcycling);
+  EXPECT_EQ(on.time->end, spec["time"]["end"].get<double>());
+  spec.erase("time");  // the default time section: sub-cycled too
+  EXPECT_TRUE(cases::parseCase(generate(spec), "slurry.json", ".").time->demSubcycling);
+  spec["time"] = {{"end", 2e-8}, {"dem_subcycling", false}};
+  const cases::CaseDef off = cases::parseCase(generate(spec), "slurry.json", ".");
+  EXPECT_FALSE(off.time->demSubcycling);
+  EXPECT_EQ(off.time->end, 2e-8);
+}
+
 TEST(SlurryGenerator, RefusesWhatItCannotHonourSayingWhatToChange) {
   auto with = [](const char* pointer, json value) {
     json spec = shippedSpec();
