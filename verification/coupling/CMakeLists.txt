@@ -34,3 +34,7 @@ target_link_libraries(coupling_stokes_test PRIVATE demsph_run)
 # placements: 13 s in Release, label `long`).
 demsph_add_test(coupling_fluid_packing_test SOURCES fluid_packing_test.cpp LONG "TheFluidFillsTheBoxLessTheBodyAtAnyPlacement")
 target_link_libraries(coupling_fluid_packing_test PRIVATE demsph_run)
+# The DEM sub-cycled inside the fluid's step (time.dem_subcycling) against one step for both: a grain
+# translating over a plate and one colliding with it (~s in Release).
+demsph_add_test(coupling_subcycling_test SOURCES subcycling_test.cpp)
+target_link_libraries(coupling_subcycling_test PRIVATE demsph_run)
