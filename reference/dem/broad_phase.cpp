@@ -44,6 +44,42 @@ bool testPair(std::span<const BoundingSphere> s, const PeriodicBox& box, std::ui
   return true;
 }
 
+}  // namespace
+
+bool testCandidate(std::span<const BoundingSphere> s, const PeriodicBox& box, std::uint32_t i, std::uint32_t j,
+                   std::vector<CandidatePair>& out) {
+  return testPair(s, box, i, j, out);
+}
+
+void VerletPairs::find(std::span<const BoundingSphere> spheres, const PeriodicBox& box,
+                       std::vector<CandidatePair>& out) {
+  const std::size_t n = spheres.size();
+  bool relist = anchor_.size() != n;
+  if (!relist) {
+    const double reach = 0.25 * skin_ * skin_;  // (skin/2)²
+    for (std::size_t i = 0; i < n && !relist; ++i)
+      relist = box.minimumImage(anchor_[i], spheres[i].centre).squaredNorm() > reach;
+  }
+  if (relist) {
+    if (anchor_.size() != n) {  // the skin from the radii, once
+      std::vector<double> radii(n);
+      for (std::size_t i = 0; i < n; ++i) radii[i] = spheres[i].radius;
+      if (n > 0) std::nth_element(radii.begin(), radii.begin() + n / 2, radii.end());
+      skin_ = n > 0 ? kVerletSkin * radii[n / 2] : 0.0;
+    }
+    grown_.assign(spheres.begin(), spheres.end());
+    for (BoundingSphere& g : grown_) g.radius += 0.5 * skin_;
+    candidatePairs(grown_, box, near_, scratch_);
+    anchor_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) anchor_[i] = spheres[i].centre;
+    ++listings_;
+  }
+  out.clear();
+  for (const CandidatePair& p : near_) testPair(spheres, box, p.a, p.b, out);
+}
+
+namespace {
+
 void sortPairs(std::vector<CandidatePair>& pairs) {
   std::sort(pairs.begin(), pairs.end(), [](const CandidatePair& x, const CandidatePair& y) {
     return x.a != y.a ? x.a < y.a : x.b < y.b;

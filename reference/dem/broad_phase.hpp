@@ -73,6 +73,36 @@ struct BroadPhaseScratch {
 void candidatePairs(std::span<const BoundingSphere> spheres, const PeriodicBox& box,
                     std::vector<CandidatePair>& out, BroadPhaseScratch& scratch);
 
+/// Whether the spheres i and j are a candidate pair now (at least one mobile, overlapping at the minimum
+/// image); if so the pair (a < b, with its shift) is appended to `out`: the one pair test of every search.
+bool testCandidate(std::span<const BoundingSphere> spheres, const PeriodicBox& box, std::uint32_t i,
+                   std::uint32_t j, std::vector<CandidatePair>& out);
+
+/// The candidate pairs of a scene whose spheres move a little per call (a DEM step), through a Verlet list:
+/// the pairs within r_a + r_b + skin (candidatePairs on the spheres grown by skin/2), listed again only when
+/// a sphere's centre has moved more than skin/2 (minimum image) since the last listing; every call tests the
+/// listed pairs against the spheres as they are (testCandidate). So the result is candidatePairs', pair for
+/// pair and bit for bit (the same test on the same numbers, in the same sorted order): a pair that overlaps
+/// now was within r_a + r_b + skin at the listing, as neither sphere moved more than skin/2 since (the
+/// minimum-image distance obeys the triangle inequality). The spheres' radii and mobility must not change.
+class VerletPairs {
+ public:
+  /// The pairs of `spheres` now into `out` (replaced), sorted by (a, b).
+  void find(std::span<const BoundingSphere> spheres, const PeriodicBox& box, std::vector<CandidatePair>& out);
+  std::uint64_t listings() const { return listings_; }
+
+ private:
+  std::vector<BoundingSphere> grown_;
+  std::vector<Vec3> anchor_;  ///< the centres at the last listing [m]
+  std::vector<CandidatePair> near_;
+  BroadPhaseScratch scratch_;
+  double skin_ = 0.0;  ///< [m]
+  std::uint64_t listings_ = 0;
+};
+
+/// The Verlet list's skin: this × the median radius [-].
+inline constexpr double kVerletSkin = 0.2;
+
 /// The same by testing every pair (the oracle).
 std::vector<CandidatePair> candidatePairsBruteForce(std::span<const BoundingSphere> spheres,
                                                     const PeriodicBox& box);

@@ -18,7 +18,11 @@
 //
 // A scene pays only for what moves: a fixed body's world shape is placed once; a prescribed one follows its
 // motion (placed every step), never searched against other immobile bodies; without a free body there is no
-// broad phase at all (broad_phase.hpp: only pairs with a free body are candidates).
+// broad phase at all (broad_phase.hpp: only pairs with a free body are candidates). The broad phase is a
+// Verlet list (dem::VerletPairs: pairs within the bounding spheres plus a skin of 0.2 × the median radius,
+// listed again when a body moved half the skin; every step tests only those), and the angular velocities are
+// those of the bodies in a pair: the same pairs and forces bit for bit, at a fraction of the cost when a few
+// grains move among many tiles.
 //
 // Threads (OpenMP): the bodies are placed in parallel, the broad phase queries in parallel (its list sorted
 // after), and the candidate pairs' contacts are evaluated in parallel into one record per pair; the forces
@@ -142,9 +146,13 @@ class DemSolver {
       pairs_.clear();
       return;
     }
-    omega_.resize(bodies_.size());
-    for (std::size_t i = 0; i < bodies_.size(); ++i) omega_[i] = bodies_[i].body.omega();
-    candidatePairs(spheres_, params_.box, pairs_, broadScratch_);
+    pairs_.clear();
+    verlet_.find(spheres_, params_.box, pairs_);
+    omega_.resize(bodies_.size());  // the bodies of a pair only (a plate of many tiles has few in reach)
+    for (const CandidatePair& pair : pairs_) {
+      omega_[pair.a] = bodies_[pair.a].body.omega();
+      omega_[pair.b] = bodies_[pair.b].body.omega();
+    }
     // Each pair's contact in parallel (one record per pair), then the forces in pair order.
     results_.resize(pairs_.size());
     touching_.assign(pairs_.size(), 0);
@@ -301,7 +309,7 @@ class DemSolver {
   std::vector<geometry::ConvexPolyhedron> world_;
   std::vector<dem::BoundingSphere> spheres_;
   std::vector<CandidatePair> pairs_;
-  dem::BroadPhaseScratch broadScratch_;  ///< the broad phase's lists, kept from step to step
+  dem::VerletPairs verlet_;              ///< the broad phase, listed again only when a body moved skin/2
   std::vector<Contact> results_;         ///< per candidate pair: its contact (valid where touching_)
   std::vector<char> touching_;           ///< per candidate pair
   std::vector<Contact> contacts_;

@@ -112,5 +112,35 @@ TEST(DemBroadPhase, WrapAndMinimumImageFollowThePeriodicAxesOnly) {
   EXPECT_NEAR(d.z(), -0.2, 1e-15);
 }
 
+// The Verlet list (VerletPairs) against the oracle at every one of 400 small moves of random spheres in a box
+// periodic along x and z (the mobile ones drifting at random velocities, across the periodic faces; the
+// immobile ones still): the same pairs and shifts, bit for bit, while it lists again only now and then (the
+// moves are ~1/20 of its skin: far fewer listings than calls, or it would save nothing).
+TEST(DemBroadPhase, TheVerletListMatchesAllPairsAtEveryStepOfAMotion) {
+  Rng rng(4242);
+  const PeriodicBox box{Vec3(0, 0, 0), Vec3(4, 2, 4), {true, false, true}};
+  std::vector<BoundingSphere> s;
+  std::vector<Vec3> v;
+  for (int i = 0; i < 300; ++i) {
+    const bool mobile = rng.uniform() < 0.3;
+    s.push_back({rng.inBox(box.lo, box.hi), rng.uniform(0.05, 0.15), mobile});
+    v.push_back(mobile ? Vec3(rng.inBox(Vec3(-1, -1, -1), Vec3(1, 1, 1)) * 0.0005) : Vec3::Zero());
+  }
+  dem::VerletPairs verlet;
+  std::vector<CandidatePair> fast;
+  std::size_t pairs = 0;
+  for (int step = 0; step < 400; ++step) {
+    for (std::size_t i = 0; i < s.size(); ++i) s[i].centre = box.wrap(Vec3(s[i].centre + v[i]));
+    verlet.find(s, box, fast);
+    const auto oracle = dem::candidatePairsBruteForce(s, box);
+    expectSameLists(fast, oracle);
+    pairs += oracle.size();
+    if (::testing::Test::HasFailure()) break;
+  }
+  EXPECT_GT(pairs, 400u * 20u);  // representative: tens of pairs per step
+  EXPECT_GT(verlet.listings(), 1u);
+  EXPECT_LT(verlet.listings(), 100u);
+}
+
 }  // namespace
 }  // namespace demsph::verification
