@@ -280,7 +280,8 @@ void checkFluid(const CaseDef& def, const JsonView& fluidView, const JsonView& d
 
 void checkDemSubcycling(const CaseDef& def, const JsonView& root) {
   if (!def.time || !def.time->demSubcycling || (def.fluid && !def.bodies.empty())) return;
-  root.at("time").at("dem_subcycling")
+  root.at("time")
+      .at("dem_subcycling")
       .fail(std::string("true sub-cycles the DEM inside the fluid's step, and this case has ") +
             (def.fluid ? "no bodies" : "no fluid") + ": drop the key or set it false");
 }

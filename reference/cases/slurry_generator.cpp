@@ -119,8 +119,8 @@ SlurrySpec parseSlurrySpec(const nlohmann::json& document, const std::string& fi
   if (!s.model.is_object()) root.at("model").expected("an object (the case's model section)");
   if (!s.model.contains("wall_coupling")) s.model["wall_coupling"] = "dummy_particles";
   s.time = root.has("time") ? root.at("time").json() : nlohmann::json{{"end", 1e-5}};
-  // The DEM sub-cycled inside the fluid's step (a case's time.dem_subcycling), unless the spec says otherwise:
-  // SiC grains need steps 300 × shorter than the fluid's.
+  // The DEM sub-cycled inside the fluid's step (a case's time.dem_subcycling), unless the spec says
+  // otherwise: SiC grains need steps 300 × shorter than the fluid's.
   if (s.time.is_object() && !s.time.contains("dem_subcycling")) s.time["dem_subcycling"] = true;
   s.output =
       root.has("output") ? root.at("output").json() : nlohmann::json{{"interval", 1e-7}, {"vtk", false}};

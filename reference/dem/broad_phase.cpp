@@ -46,8 +46,8 @@ bool testPair(std::span<const BoundingSphere> s, const PeriodicBox& box, std::ui
 
 }  // namespace
 
-bool testCandidate(std::span<const BoundingSphere> s, const PeriodicBox& box, std::uint32_t i, std::uint32_t j,
-                   std::vector<CandidatePair>& out) {
+bool testCandidate(std::span<const BoundingSphere> s, const PeriodicBox& box, std::uint32_t i,
+                   std::uint32_t j, std::vector<CandidatePair>& out) {
   return testPair(s, box, i, j, out);
 }
 

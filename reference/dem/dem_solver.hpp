@@ -309,9 +309,9 @@ class DemSolver {
   std::vector<geometry::ConvexPolyhedron> world_;
   std::vector<dem::BoundingSphere> spheres_;
   std::vector<CandidatePair> pairs_;
-  dem::VerletPairs verlet_;              ///< the broad phase, listed again only when a body moved skin/2
-  std::vector<Contact> results_;         ///< per candidate pair: its contact (valid where touching_)
-  std::vector<char> touching_;           ///< per candidate pair
+  dem::VerletPairs verlet_;       ///< the broad phase, listed again only when a body moved skin/2
+  std::vector<Contact> results_;  ///< per candidate pair: its contact (valid where touching_)
+  std::vector<char> touching_;    ///< per candidate pair
   std::vector<Contact> contacts_;
   std::vector<Vec3> omega_;           ///< world angular velocities at the force evaluation [rad/s]
   std::vector<char> placed_;          ///< per body: its world shape placed at placedPose_

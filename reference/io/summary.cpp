@@ -65,7 +65,8 @@ nlohmann::ordered_json summaryJson(const RunSummary& s) {
   if (dem) limits["contact"] = limit(s.dtContact, "dt_limits.contact");
   j["dt_limits"] = std::move(limits);
   if (s.demSubcycling)
-    j["dem_substeps"] = Json{{"max", s.demSubstepsMax}, {"last", s.demSubstepsLast}, {"total", s.demSubstepsTotal}};
+    j["dem_substeps"] =
+        Json{{"max", s.demSubstepsMax}, {"last", s.demSubstepsLast}, {"total", s.demSubstepsTotal}};
   if (fluid) j["max_mach"] = finite(s.maxMach, "max_mach");
   if (dem) {
     j["impact_speed"] = finite(s.impactSpeed, "impact_speed");

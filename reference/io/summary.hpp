@@ -1,8 +1,8 @@
 // summary.json: what a run did and what its monitors measured (format in docs/case-format.md, "Running a
 // case"). Keys in this order: case, model, steps, sim_time, wall_seconds, threads, particles, dt, dt_limits,
-// [dem_substeps: a sub-cycled coupled run], [max_mach: fluid runs], [impact_speed, contacts_max: DEM runs], status, [diagnostic], monitors. The model
-// holds the axes of the run: kernel, eos, viscosity, scalar for a fluid; detector, normal_law, friction for
-// the DEM.
+// [dem_substeps: a sub-cycled coupled run], [max_mach: fluid runs], [impact_speed, contacts_max: DEM runs],
+// status, [diagnostic], monitors. The model holds the axes of the run: kernel, eos, viscosity, scalar for a
+// fluid; detector, normal_law, friction for the DEM.
 #pragma once
 
 #include <cstdint>
@@ -59,8 +59,8 @@ struct RunSummary {
   /// all steps [-] (written only when sub-cycled).
   bool demSubcycling = false;
   std::uint64_t demSubstepsMax = 0, demSubstepsLast = 0, demSubstepsTotal = 0;
-  std::string status = "ok";              ///< "ok" or "unstable"
-  std::string diagnostic;                 ///< why the run stopped (status "unstable" only)
+  std::string status = "ok";  ///< "ok" or "unstable"
+  std::string diagnostic;     ///< why the run stopped (status "unstable" only)
   std::vector<MonitorResult> monitors;
 };
 

@@ -19,16 +19,16 @@
 //               force evaluation (the bodies at t + dt), so its closing kick has the new reactions at t + dt,
 //               and n = 1 is the one step above, bit for bit. Order: the contacts are integrated at the DEM's
 //               own step, as in a DEM run; the coupling force is held over a fluid step (zero-order hold: the
-//               standard CFD-DEM coupling interval), which gives a body the impulse dt F(t) + (h/2)(F(t + dt) −
-//               F(t)) instead of the trapezoid (dt/2)(F(t) + F(t + dt)): an error of (dt − h)/2 × ΔF per
+//               standard CFD-DEM coupling interval), which gives a body the impulse dt F(t) + (h/2)(F(t + dt)
+//               − F(t)) instead of the trapezoid (dt/2)(F(t) + F(t + dt)): an error of (dt − h)/2 × ΔF per
 //               step, O(dt_fluid) in the coupling force, and a velocity that lags by (dt − h)/2 × (F(T) −
 //               F(0))/m over a run, since the per-step errors telescope (they do not accumulate while the
 //               force is steady).
 //   set-up      the same evaluation at t = 0; the step refused above kStepMargin = 1.1 × the fluid's limit
-//               (checkTimeStep) and, with a candidate pair, the DEM's (checkDemTimeStep); sub-cycled, the DEM's
-//               sub-step safety_factor × t_c/50 against its limit (checkDemSubStep, with or without a pair),
-//               and no run length in DEM steps (the run's steps are the fluid's); warnings for light bodies
-//               and for an unfilled kernel next to the bodies.
+//               (checkTimeStep) and, with a candidate pair, the DEM's (checkDemTimeStep); sub-cycled, the
+//               DEM's sub-step safety_factor × t_c/50 against its limit (checkDemSubStep, with or without a
+//               pair), and no run length in DEM steps (the run's steps are the fluid's); warnings for light
+//               bodies and for an unfilled kernel next to the bodies.
 //   watchdog    the fluid's (checkState) and the bodies' (checkBodies, with the DEM's last step: h when
 //               sub-cycled, so its travel and half-step velocity are the sub-step's); the Mach and
 //               deep-overlap watches.
@@ -188,7 +188,8 @@ class CoupledRun {
   /// The DEM's sub-steps in a fluid step of dt [s]: 1 unless sub-cycled with a candidate pair (then
   /// ceil(dt / demSubStep_), at least 1).
   std::uint64_t substepsFor(double dt) const {
-    if (!subcycling_ || dem_->candidateCount() == 0 || !(demSubStep_ < std::numeric_limits<double>::infinity()))
+    if (!subcycling_ || dem_->candidateCount() == 0 ||
+        !(demSubStep_ < std::numeric_limits<double>::infinity()))
       return 1;
     const double n = std::ceil(dt / demSubStep_);
     return n > 1.0 ? std::uint64_t(n) : 1;

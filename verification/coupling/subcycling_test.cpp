@@ -1,8 +1,9 @@
 // The DEM sub-cycled inside the fluid's step (time.dem_subcycling, run_coupled_impl.hpp) against the same
 // run with one step for both (the DEM's contact limit t_c/50 for the fluid too). The scene: a free cube of
-// edge 2 µm (E 1e10 Pa: t_c/50 ≈ 6e-11 s, so about 60 sub-steps per fluid step of 3.5e-9 s) just above a fixed
-// plate of 9 × 9 cubes under PEG300 (a fixed lid on top, periodic x and z), close enough that the DEM's broad
-// phase has candidate pairs from the start (bounding spheres overlapping) so that the sub-cycling is on.
+// edge 2 µm (E 1e10 Pa: t_c/50 ≈ 6e-11 s, so about 60 sub-steps per fluid step of 3.5e-9 s) just above a
+// fixed plate of 9 × 9 cubes under PEG300 (a fixed lid on top, periodic x and z), close enough that the DEM's
+// broad phase has candidate pairs from the start (bounding spheres overlapping) so that the sub-cycling is
+// on.
 //
 //   translating  the cube started at 1 m/s along x, parallel to the plate, slowed by the fluid. The
 //                sub-cycled run holds the coupling force over a fluid step (zero-order hold): its velocity
@@ -31,9 +32,9 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-constexpr double kL = 1e-6;          // fluid spacing and plate tile edge [m]
-constexpr double kEdge = 2e-6;       // the free cube's edge [m]
-constexpr double kDensity = 3210.0;  // [kg/m³]
+constexpr double kL = 1e-6;                                 // fluid spacing and plate tile edge [m]
+constexpr double kEdge = 2e-6;                              // the free cube's edge [m]
+constexpr double kDensity = 3210.0;                         // [kg/m³]
 constexpr double kMass = kDensity * kEdge * kEdge * kEdge;  // 2.568e-14 kg
 
 /// The scene: the cube's lower face `gap` above the plate, velocity `v`; sub-cycled or not.
@@ -139,9 +140,9 @@ TEST(DemSubcycling, ACollisionInTheFluidRestitutesAsWithOneStep) {
   const SceneRun sub = runScene(scene(0.02 * kL, v0, true, end, 1e-9), "_sub");
   const SceneRun one = runScene(scene(0.02 * kL, v0, false, end, 1e-9), "_one");
   // The restitution from the grain's velocity: its impact speed (the most negative v_y before the first
-  // contact) and its rebound (the largest v_y after), sampled every 1 ns (the contact lasts t_c ≈ 3 ns; both runs at the same times);
-  // and the fluid force on it just before the contact and just after it (no contact: body_force is the
-  // fluid's alone).
+  // contact) and its rebound (the largest v_y after), sampled every 1 ns (the contact lasts t_c ≈ 3 ns; both
+  // runs at the same times); and the fluid force on it just before the contact and just after it (no contact:
+  // body_force is the fluid's alone).
   struct Bounce {
     double impact = 0.0, rebound = 0.0, fluidBefore = 0.0, fluidAfter = 0.0;
     double restitution() const { return -rebound / impact; }
@@ -181,16 +182,15 @@ TEST(DemSubcycling, ACollisionInTheFluidRestitutesAsWithOneStep) {
   const double bound = 2.0 * 0.5 * double(s.demSubstepsMax - 1) * h *
                        std::abs(bo.fluidAfter - bo.fluidBefore) / (kMass * std::abs(bo.impact));
   std::cout << "collision: impact " << bo.impact << " / " << bs.impact << " m/s, restitution "
-            << bo.restitution() << " (one step) / " << bs.restitution() << " (sub-cycled, " << s.demSubstepsMax
-            << " sub-steps); the fluid force " << bo.fluidBefore << " N before, " << bo.fluidAfter
-            << " N after; bound on the difference " << bound << "\n";
+            << bo.restitution() << " (one step) / " << bs.restitution() << " (sub-cycled, "
+            << s.demSubstepsMax << " sub-steps); the fluid force " << bo.fluidBefore << " N before, "
+            << bo.fluidAfter << " N after; bound on the difference " << bound << "\n";
   // The DEM's contact is undamped (damping 0): the DEM alone rebounds at e = 1 (within 2.5e-4, docs/dem.md);
   // here the fluid takes a third of the speed in the 20 ns of the run.
   EXPECT_GT(bo.restitution(), 0.3);
   EXPECT_LT(bo.restitution(), 1.0);
   EXPECT_NEAR(bs.restitution(), bo.restitution(), bound);
 }
-
 
 // The key is read with the case format's errors (file, JSON path, what was expected, what was found), is only
 // for a case with a fluid and bodies, and the DEM's sub-step is checked at t = 0 as a DEM step is: a
@@ -203,20 +203,23 @@ TEST(DemSubcycling, TheKeyIsCheckedAndTheSubStepIsRefusedAboveTheDemLimit) {
   json fluidOnly = periodicFluidCase(9, 9, 9, 1e-9);
   fluidOnly["time"]["dem_subcycling"] = true;
   e = caseErrorOf(fluidOnly);
-  EXPECT_TRUE(contains(e, "inline.json: /time/dem_subcycling: true sub-cycles the DEM inside the fluid's step, "
-                          "and this case has no bodies"))
+  EXPECT_TRUE(contains(e,
+                       "inline.json: /time/dem_subcycling: true sub-cycles the DEM inside the fluid's step, "
+                       "and this case has no bodies"))
       << e;
   fluidOnly["time"]["dem_subcycling"] = false;  // false is what absent means: accepted
   EXPECT_NO_THROW(parseInline(fluidOnly));
-  // With allow_unstable_dt both checks only warn, so each says its own (the fluid's step is 2 × its limit too).
+  // With allow_unstable_dt both checks only warn, so each says its own (the fluid's step is 2 × its limit
+  // too).
   doc = scene(0.4 * kL, json{1.0, 0.0, 0.0}, true, 1e-10, 1e-10);
   doc["time"]["safety_factor"] = 2.0;
   doc["time"]["allow_unstable_dt"] = true;
   const cases::CaseDef def = cases::parseCase(doc, "subcycling.json", ".");
   std::ostringstream log;
   run::runCase(def, run::RunOptions{freshDir(), true, 2.0, &log});
-  EXPECT_TRUE(contains(log.str(), "subcycling.json: /time/safety_factor: the automatic step safety_factor × "
-                                  "limit"))
+  EXPECT_TRUE(contains(log.str(),
+                       "subcycling.json: /time/safety_factor: the automatic step safety_factor × "
+                       "limit"))
       << log.str();
   EXPECT_TRUE(contains(log.str(), "× the DEM contact limit")) << log.str();
   EXPECT_TRUE(contains(log.str(), "the DEM sub-step of time.dem_subcycling")) << log.str();
@@ -224,7 +227,8 @@ TEST(DemSubcycling, TheKeyIsCheckedAndTheSubStepIsRefusedAboveTheDemLimit) {
   doc["time"].erase("allow_unstable_dt");
   e = "";
   try {
-    run::runCase(cases::parseCase(doc, "subcycling.json", "."), run::RunOptions{freshDir("_refused"), true, 2.0, &log});
+    run::runCase(cases::parseCase(doc, "subcycling.json", "."),
+                 run::RunOptions{freshDir("_refused"), true, 2.0, &log});
   } catch (const cases::CaseError& err) {
     e = err.what();
   }
