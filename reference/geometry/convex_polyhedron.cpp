@@ -341,7 +341,16 @@ ConvexPolyhedron ConvexPolyhedron::transformed(const Pose& pose) const {
 void ConvexPolyhedron::assignTransformed(const ConvexPolyhedron& src, const Pose& pose) {
   *this = src;  // copy assignment: reuses this body's vectors (and the faces' loops) when the sizes allow
   const Mat3 r = pose.orientation.normalized().toRotationMatrix();
-  for (Vec3& v : vertices_) v = pose.position + r * v;
+  // A pure translation (a prescribed body's shift, every DEM step): r is the identity exactly, and r v is v
+  // but for the sign of a zero, which adding a position without a −0 component does not keep (+0 + ±0 = +0;
+  // p + ±0 = p): the same bits without the products.
+  const auto negativeZero = [](double x) { return x == 0.0 && std::signbit(x); };
+  const bool noNegativeZero = !negativeZero(pose.position.x()) && !negativeZero(pose.position.y()) &&
+                              !negativeZero(pose.position.z());
+  if (noNegativeZero && r == Mat3::Identity())
+    for (Vec3& v : vertices_) v = pose.position + v;
+  else
+    for (Vec3& v : vertices_) v = pose.position + r * v;
   for (Face& f : faces_) {
     f.plane.normal = r * f.plane.normal;
     f.plane.offset += f.plane.normal.dot(pose.position);
