@@ -38,3 +38,7 @@ target_link_libraries(coupling_fluid_packing_test PRIVATE demsph_run)
 # sum on a lattice, damped collisions (~10 s in Release; the Couette runs: label `long`).
 demsph_add_test(coupling_power_balance_test SOURCES power_balance_test.cpp LONG "PowerBalanceCouette[.]")
 target_link_libraries(coupling_power_balance_test PRIVATE demsph_run)
+# The DEM sub-cycled inside the fluid's step (time.dem_subcycling) against one step for both: a grain
+# translating over a plate and one colliding with it (~s in Release).
+demsph_add_test(coupling_subcycling_test SOURCES subcycling_test.cpp)
+target_link_libraries(coupling_subcycling_test PRIVATE demsph_run)
