@@ -59,10 +59,17 @@ run() {
 generate() {
   local s="$out/cases/_spec_$(basename "$3")"
   jq --argjson phi "$1" --argjson l "$2" --arg tend "${T_END:-}" \
-    '.grains.volume_fraction = $phi | .fluid.spacing = $l | .name += "_study"
+    '.grains.volume_fraction = $phi | .fluid.spacing = $l | .name += "_study" | .output.vtk = false
      | if $tend != "" then .time.end = ($tend | tonumber) else . end' "$spec" >"$s"
-  "$demsph" generate slurry "$s" --out "$3" >/dev/null
-  rm -f "$s"
+  "$demsph" generate slurry "$s" --out "$3.tmp" >/dev/null
+  # The power balance over the same window as the plate forces (docs/validation.md, "Power balance").
+  jq '.monitors.power = {"type": "power_balance", "window": .monitors.workpiece_force.window}' "$3.tmp" >"$3"
+  rm -f "$s" "$3.tmp"
+}
+
+# balance DIR: the window means' (viscous + contact) / input of the power_balance monitor "power".
+balance() {
+  jq -r '.monitors.power.mean | ((.[1] + .[2]) / .[0])' "$1/summary.json"
 }
 
 # eta_r DIR MONITOR: the monitor's window mean x over its reference x (the plane-Couette force η A V / s).
@@ -74,20 +81,20 @@ table="$out/results.md"
 dat="$out/slurry_viscosity.dat"
 : >"$dat"
 {
-  echo "| l [m] | φ asked | φ placed | grains | η_r workpiece | η_r lapping plate | mean / η_r0 | status | wall [s] |"
-  echo "|---|---|---|---|---|---|---|---|---|"
+  echo "| l [m] | φ asked | φ placed | grains | η_r workpiece | η_r lapping plate | mean / η_r0 | (viscous + contact) / input | status | wall [s] |"
+  echo "|---|---|---|---|---|---|---|---|---|---|"
 } >"$table"
 for l in $spacings; do
   # The pure fluid at this spacing: the first φ's case without its grains.
   first=${phis%% *}
   generate "$first" "$l" "$out/cases/phi${first}_l$l.json"
-  jq '.name += "_fluid" | .bodies |= map(select(.name | startswith("grain_") | not))' \
+  jq '.name += "_fluid" | .bodies |= map(select(.name | startswith("grain_") | not)) | del(.monitors.grains)' \
     "$out/cases/phi${first}_l$l.json" >"$out/cases/phi0_l$l.json"
   run "$out/cases/phi0_l$l.json" "$out/phi0_l$l"
   r0w=$(eta_r "$out/phi0_l$l" workpiece_force)
   r0l=$(eta_r "$out/phi0_l$l" lapping_plate_force)
   r0=$(awk -v a="$r0w" -v b="$r0l" 'BEGIN { print (a + b) / 2 }')
-  printf '| %s | 0 | 0 | 0 | %.4f | %.4f | 1 | %s | %s |\n' "$l" "$r0w" "$r0l" \
+  printf '| %s | 0 | 0 | 0 | %.4f | %.4f | 1 | %.4f | %s | %s |\n' "$l" "$r0w" "$r0l" "$(balance "$out/phi0_l$l")" \
     "$(jq -r .status "$out/phi0_l$l/summary.json")" "$(jq -r .wall_seconds "$out/phi0_l$l/summary.json")" >>"$table"
   echo "$l 0 1 1 1" >>"$dat"
   for phi in $phis; do
@@ -100,8 +107,8 @@ for l in $spacings; do
     rw=$(eta_r "$d" workpiece_force)
     rl=$(eta_r "$d" lapping_plate_force)
     rel=$(awk -v a="$rw" -v b="$rl" -v r0="$r0" 'BEGIN { print (a + b) / 2 / r0 }')
-    printf '| %s | %s | %s | %s | %.4f | %.4f | %.4f | %s | %s |\n' "$l" "$phi" "${placed:-?}" "$grains" "$rw" "$rl" \
-      "$rel" "$(jq -r .status "$d/summary.json")" "$(jq -r .wall_seconds "$d/summary.json")" >>"$table"
+    printf '| %s | %s | %s | %s | %.4f | %.4f | %.4f | %.4f | %s | %s |\n' "$l" "$phi" "${placed:-?}" "$grains" "$rw" "$rl" \
+      "$rel" "$(balance "$d")" "$(jq -r .status "$d/summary.json")" "$(jq -r .wall_seconds "$d/summary.json")" >>"$table"
     echo "$l ${placed:-$phi} $rel $(awk -v a="$rw" -v r0="$r0" 'BEGIN { print a / r0 }') \
 $(awk -v b="$rl" -v r0="$r0" 'BEGIN { print b / r0 }')" >>"$dat"
   done

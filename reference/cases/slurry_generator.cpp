@@ -172,7 +172,10 @@ nlohmann::json generateSlurryCase(const SlurrySpec& s, const std::string& fileNa
   double volume = 0.0;
   while (true) {
     Grain g;
-    g.seed = rng();
+    // A grain's seed below 2^53: JSON numbers beyond it are not interoperable (RFC 8259, section 6), and jq
+    // 1.6, which the docs' scripts use to edit cases, rounds them to a double, silently giving the grain
+    // another shape than the one placed here.
+    g.seed = rng() >> 11;
     g.radius = s.radiusMin + (s.radiusMax - s.radiusMin) * geometry::shapes::uniform01(rng);
     std::vector<geometry::Plane> planes =
         geometry::shapes::randomGrainPlanes({s.planes, g.seed, g.radius, s.minRatio});

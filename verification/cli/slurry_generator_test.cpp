@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -51,6 +52,23 @@ TEST(SlurryGenerator, SameSpecSameBytesAnotherSeedAnotherCase) {
   json other = shippedSpec();
   other["grains"]["seed"] = 20;
   EXPECT_NE(a, cases::slurryCaseText(generate(other)));
+}
+
+// Every grain's seed survives a tool that reads JSON numbers as doubles (jq 1.6, which the docs' scripts use
+// to edit cases; RFC 8259, section 6): below 2^53, so the double is the integer and the grain the case reader
+// builds is the one the generator placed. (A seed above 2^53, as a raw mt19937_64 draw nearly always is, was
+// rounded by jq and gave another shape, overlapping its neighbours by 0.6 of a radius.)
+TEST(SlurryGenerator, GrainSeedsSurviveADoubleRoundTrip) {
+  const json doc = generate(shippedSpec());
+  int grains = 0;
+  for (const json& b : doc["bodies"]) {
+    if (!b["shape"].contains("seed")) continue;
+    const std::uint64_t seed = b["shape"]["seed"].get<std::uint64_t>();
+    EXPECT_LT(seed, std::uint64_t{1} << 53) << b["name"];
+    EXPECT_EQ(static_cast<std::uint64_t>(static_cast<double>(seed)), seed) << b["name"];
+    ++grains;
+  }
+  EXPECT_GT(grains, 0);
 }
 
 TEST(SlurryGenerator, GrainsFillTheAskedFractionApartAndClearOfThePlates) {

@@ -248,7 +248,7 @@ TEST(CoupledCaseErrors, TheSlurryMonitorKeysAreChecked) {
   for (const char* key : {"fluid", "domain"}) demOnly.erase(key);
   expectError(demOnly, {"/monitors/m/type: expected a DEM monitor type (\"relative_viscosity\" needs a "
                         "fluid: a coupled case), one of \"kinetic_energy\"",
-                        "\"body_statistics\", found \"relative_viscosity\""});
+                        "\"body_statistics\", \"power_balance\", found \"relative_viscosity\""});
 
   const json load = {{"type", "body_load_split"}, {"body", "plate"}, {"axis", "y"}};
   expectError(with(set(load, "axis", 1)), {"/monitors/m/axis: expected", "found 1"});
