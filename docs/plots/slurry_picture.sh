@@ -16,8 +16,9 @@
 # The VTK files are read by vtp_side_view.awk (ASCII PolyData as reference/io/vtk.cpp writes it).
 #
 # Environment: DEMSPH (default build/bin/demsph of this repository), SPEC (default data/slurry/lapping_phi10.json),
-# T_END (default 1e-7 s: ~7400 steps of the DEM's 1.35e-11 s, ~1 minute on 2 threads of a quiet machine),
-# INTERVAL (default 5e-9 s: 21 outputs of 1.8 MB each), THREADS (default 2), SKIP_RUN=1 (draw the run already in
+# T_END (default 2e-6 s: 1.6 viscous times s^2/nu of the gap, the DEM sub-cycled in 570 fluid steps, about 30 s
+# on one thread), INTERVAL (default 1e-7 s: 21 outputs of 1.8 MB each), THREADS (default 1: a sub-cycled
+# slurry runs faster on one thread than on two, docs/slurry.md), SKIP_RUN=1 (draw the run already in
 # RUN_DIR, any slurry run with VTK output: nothing is generated or run).
 # Needs bash, jq, awk, sed and gnuplot.
 set -euo pipefail
@@ -37,13 +38,13 @@ if [[ ${SKIP_RUN:-0} != 1 ]]; then
   [[ -x $demsph ]] || { echo "$0: $demsph: not executable (build: cmake --build build --target demsph)" >&2; exit 1; }
   mkdir -p "$run_dir"
   "$demsph" generate slurry "$spec" --out "$run_dir/case.generated.json" >&2
-  jq --argjson t_end "${T_END:-1e-7}" --argjson interval "${INTERVAL:-5e-9}" \
+  jq --argjson t_end "${T_END:-2e-6}" --argjson interval "${INTERVAL:-1e-7}" \
     '.time.end = $t_end | .output.interval = $interval | .output.vtk = true' \
     "$run_dir/case.generated.json" >"$run_dir/case.json"
   rm "$run_dir/case.generated.json"
   t0=$SECONDS
   rc=0
-  "$demsph" run "$run_dir/case.json" --out "$run_dir" --threads "${THREADS:-2}" --quiet >&2 || rc=$?
+  "$demsph" run "$run_dir/case.json" --out "$run_dir" --threads "${THREADS:-1}" --quiet >&2 || rc=$?
   [[ $rc -eq 0 || $rc -eq 3 ]] || { echo "$0: demsph run failed (exit status $rc)" >&2; exit 1; }
   echo "$0: run $(jq -r .status "$run_dir/summary.json") after $((SECONDS - t0)) s" >&2
 fi

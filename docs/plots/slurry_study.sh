@@ -5,7 +5,8 @@
 #
 #   docs/plots/slurry_study.sh OUT_ROOT
 #
-# For every φ of PHIS (default "0.01 0.02 0.05 0.1 0.2 0.3") and every spacing of SPACINGS (default "1e-6"):
+# For every φ of PHIS (default "0.01 0.02 0.05 0.1 0.15": the shipped spec's box holds no more than φ ≈ 0.19
+# by random sequential addition) and every spacing of SPACINGS (default "1e-6"):
 #   OUT_ROOT/cases/phi<φ>_l<l>.json   the spec's case (demsph generate slurry, volume_fraction and spacing set)
 #   OUT_ROOT/phi<φ>_l<l>/             its run
 # and per spacing the pure fluid (the φ = 0.01 case without its grains: the fluid packing fills their room),
@@ -17,10 +18,11 @@
 # η_r/η_r0 − 1 = [η] φ through the origin); and the plot IMG_DIR/slurry_viscosity.png of η_r/η_r0 against φ
 # with Einstein's 1 + 2.5 φ, 1 + [η] φ and Krieger–Dougherty (1 − φ/φ_m)^(−[η]_KD φ_m) for the parameters in
 # KD (default "2.5:0.63 3.1:0.58": [η]:φ_m pairs; spheres at random close packing, and cubes' [η] = 3.1 with a
-# lower φ_m; sources in docs/validation.md).
+# lower φ_m; sources in docs/validation.md), and with the fitted [η] and φ_m = 0.63.
 #
 # Environment: DEMSPH (default build/bin/demsph), SPEC (default data/slurry/lapping_phi10.json), IMG_DIR
-# (default docs/img), T_END (default the spec's time.end), SKIP_RUNS=1 (tables and plot from existing runs).
+# (default docs/img), T_END (default the spec's time.end), SKIP_RUNS=1 (tables and plot from existing runs),
+# RESUME=1 (run only what has no summary.json yet).
 # Needs bash, jq, awk and gnuplot. A run of the shipped spec (10 µs) takes minutes on two cores.
 set -euo pipefail
 
@@ -31,7 +33,7 @@ out=${1%/}
 demsph=${DEMSPH:-$repo/build/bin/demsph}
 spec=${SPEC:-$repo/data/slurry/lapping_phi10.json}
 img_dir=${IMG_DIR:-$repo/docs/img}
-phis=${PHIS:-0.01 0.02 0.05 0.1 0.2 0.3}
+phis=${PHIS:-0.01 0.02 0.05 0.1 0.15}
 spacings=${SPACINGS:-1e-6}
 kd=${KD:-2.5:0.63 3.1:0.58}
 for tool in jq awk gnuplot; do
@@ -44,6 +46,7 @@ mkdir -p "$out/cases" "$img_dir"
 # and tolerated (the row then says so).
 run() {
   [[ ${SKIP_RUNS:-0} == 1 ]] && return 0
+  [[ ${RESUME:-0} == 1 && -f $2/summary.json ]] && return 0
   local rc=0 t0=$SECONDS
   "$demsph" run "$1" --out "$2" --quiet || rc=$?
   if [[ $rc -eq 3 ]]; then
@@ -124,6 +127,8 @@ intrinsic=$(awk -v l="$l1" '$1 == l && $2 > 0 && $2 <= 0.05 { sxy += $2 * ($3 - 
 } >>"$table"
 
 kd_plot=""
+# Krieger–Dougherty with the fitted [η] too (φ_m of spheres), to compare the shape of the curve at moderate φ.
+[[ $intrinsic != nan ]] && kd="$kd $intrinsic:0.63"
 for p in $kd; do
   e=${p%%:*}; m=${p##*:}
   kd_plot+=", (x < $m ? (1 - x / $m)**(-$e * $m) : 1/0) with lines dt 2 lw 2 title sprintf('Krieger-Dougherty [η] = %s, φ_m = %s', '$e', '$m')"
@@ -136,9 +141,10 @@ set ylabel 'relative viscosity η_r / η_{r0}'
 set title 'Slurry in a 10 µm lapping gap: η_r from the plate forces (mean of both plates)'
 set key top left box opaque
 set grid
-set xrange [0:0.32]
-plot '$dat' using 2:3 with points pt 7 ps 1.5 title 'demsph, mean of both plates', \
-     '' using 2:4 with points pt 6 title 'workpiece', '' using 2:5 with points pt 4 title 'lapping plate', \
+set xrange [0:0.2]
+set yrange [0.95:*]
+plot '$dat' using 2:(\$1 == $l1 ? \$3 : 1/0) with points pt 7 ps 1.5 title 'demsph, mean of both plates', \
+     '' using 2:(\$1 == $l1 ? \$4 : 1/0) with points pt 6 title 'workpiece', '' using 2:(\$1 == $l1 ? \$5 : 1/0) with points pt 4 title 'lapping plate', \
      1 + 2.5 * x with lines lw 2 title 'Einstein 1 + 2.5 φ', \
      ('$intrinsic' eq 'nan' ? 1/0 : 1 + $intrinsic * x) with lines lw 2 title 'fit 1 + [η] φ, [η] = $intrinsic'$kd_plot
 EOF

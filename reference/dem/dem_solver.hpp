@@ -170,7 +170,7 @@ class DemSolver {
     results_.resize(pairs_.size());
     touching_.assign(pairs_.size(), 0);
     const std::ptrdiff_t count = std::ptrdiff_t(pairs_.size());
-#pragma omp parallel if (count > 1)
+#pragma omp parallel if (count > kParallelPairs)
     {
       // Periodic images, per thread and per body b (one body's image keeps its sizes: thread_local storage
       // that is reused from step to step without allocating).
@@ -272,6 +272,12 @@ class DemSolver {
   }
 
  private:
+  // Below these counts a sub-step's loop runs on one thread: measured on the slurry's sub-cycled DEM
+  // (docs/slurry.md), a parallel region per sub-step over cheap items (a prescribed tile's translation, a
+  // pair whose bounding spheres barely meet) cost more than it saved, two threads slower than one. The
+  // results do not depend on it (one record per item, summed in order).
+  static constexpr std::ptrdiff_t kParallelPairs = 8;
+  static constexpr std::ptrdiff_t kParallelPlacements = 4096;
   /// Place the bodies' shapes at their poses: a free body from its local shape every step; a fixed one once
   /// (again only if its pose was changed from outside, through bodies()); a prescribed one that only
   /// translated by shifting its world shape, else from its local shape.
@@ -284,7 +290,7 @@ class DemSolver {
         moved_.push_back(i);
     }
     const std::ptrdiff_t count = std::ptrdiff_t(moved_.size());
-#pragma omp parallel for schedule(dynamic, 16) if (count > 16)
+#pragma omp parallel for schedule(dynamic, 16) if (count > kParallelPlacements)
     for (std::ptrdiff_t k = 0; k < count; ++k) {
       const std::size_t i = moved_[std::size_t(k)];
       const DemBody& b = bodies_[i];
